@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.13)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
+if(NOT DEAL_II_WITH_MPI OR NOT DEAL_II_WITH_P4EST)
+  message(FATAL_ERROR "spall needs deal.II configured with MPI and p4est")
+endif()
+deal_ii_initialize_cached_variables()
+
+project(spall VERSION 0.1.0 LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+configure_file(include/spall/base/version.h.in
+               ${CMAKE_BINARY_DIR}/include/spall/base/version.h)
+
+file(GLOB_RECURSE SPALL_SOURCES CONFIGURE_DEPENDS source/*.cc)
+list(FILTER SPALL_SOURCES EXCLUDE REGEX "source/app/")
+add_library(spall_lib STATIC ${SPALL_SOURCES})
+target_include_directories(spall_lib PUBLIC include ${CMAKE_BINARY_DIR}/include)
+deal_ii_setup_target(spall_lib)
+
+add_executable(spall source/app/main.cc)
+target_link_libraries(spall spall_lib)
+deal_ii_setup_target(spall)
+
+enable_testing()
+add_subdirectory(tests)
+option(SPALL_BUILD_BENCH "Build the benchmarks in bench/" OFF)
+if(SPALL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <spall/dem/micro_macro.h>
+#include <spall/dem/pair_key.h>
+#include <spall/dem/particle_store.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace spall::dem
+{
+  /** State of a cohesive link; [fracture] adds the damaged states. */
+  enum class LinkState : std::uint8_t
+  {
+    intact = 0
+  };
+
+  /**
+   * The cohesive links of an assembly, structure of arrays sorted by their first DE.
+   * Created once at t = 0 between DEs with D0 <= lambda (R_I + R_J) (MODEL §2); each
+   * keeps its own stiffnesses (from the micro–macro relations), its stored shear force
+   * and the normal of the previous step, so the shear force is carried exactly into
+   * each new contact plane.
+   */
+  class CohesiveLinks
+  {
+  public:
+    /**
+     * Creates the links between owned DEs of @p particles with gap criterion
+     * D0 <= @p lambda (R_I + R_J), stiffnesses from @p law. Sets n_initial_links and
+     * n_intact_links of the DEs.
+     */
+    void create (ParticleStore &particles, double lambda, const MicroMacro &law);
+
+    std::size_t size () const { return first.size (); }
+
+    /**
+     * Adds the elastic link forces and moments at the current positions to
+     * particles.force/moment. @p dt_increment is the step over which the shear
+     * increment -K_S V_t dt is taken (0 evaluates the forces of the stored state
+     * without advancing it, as at t = 0).
+     */
+    void add_forces (ParticleStore &particles, double dt_increment);
+
+    /** Elastic energy ½ F_N²/K_N + ½ |F_S|²/K_S of the current link forces. */
+    double elastic_energy () const;
+
+    /** Smallest critical step over the links (MODEL §1). */
+    double critical_time_step (const ParticleStore &particles) const;
+
+    /**
+     * Linearised stiffness action around the current state: for DE displacement and
+     * rotation increments (du, dtheta), adds -K (du, dtheta) to (f, m). Used by the
+     * power iteration estimate of the largest eigenfrequency.
+     */
+    void add_stiffness_action (const ParticleStore &particles, const std::vector<Vec3> &du,
+                               const std::vector<Vec3> &dtheta, std::vector<Vec3> &f,
+                               std::vector<Vec3> &m) const;
+
+    /** Largest |F| over the links (for tests and diagnostics). */
+    double max_force_norm () const;
+
+    /** Sorted keys (min gid << 32 | max gid) of the intact links, for contact exclusion. */
+    std::vector<std::uint64_t> bonded_pair_keys (const ParticleStore &particles) const;
+
+    /** Local indices of the two DEs of each link. */
+    std::vector<std::uint32_t> first, second;
+    std::vector<double> initial_distance, normal_stiffness, shear_stiffness;
+    std::vector<double> normal_force;
+    std::vector<Vec3> shear_force, previous_normal;
+    std::vector<LinkState> state;
+  };
+} // namespace spall::dem

@@ -1,0 +1,93 @@
+#pragma once
+
+#include <spall/base/time_function.h>
+#include <spall/dem/de_group.h>
+#include <spall/dem/particle_store.h>
+
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace spall::mesh
+{
+  class HostMesh;
+}
+
+namespace spall::dem
+{
+  /**
+   * Loads and imposed motions on DE groups. Each reads its own subsection (under `DEM`)
+   * and integrates its own external work with the trapezoidal rule
+   * ½ (F^n + F^{n+1})·(x^{n+1} − x^n) that matches the energy ledger.
+   */
+
+  /** Subsection `Initial velocity`: rigid motion V + w × (x − c) plus random noise. */
+  struct InitialVelocity
+  {
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &where,
+                           const mesh::HostMesh &mesh);
+    void apply (ParticleStore &particles) const;
+
+    std::string region = "all";
+    Vec3 velocity, angular_velocity, centre;
+    double random_amplitude = 0.;
+    unsigned int seed = 1;
+    const mesh::HostMesh *mesh = nullptr;
+  };
+
+  /** Subsection `Gravity`: a uniform acceleration of every DE. */
+  struct Gravity
+  {
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (dealii::ParameterHandler &prm);
+    void add_forces (ParticleStore &particles, double dt_work);
+
+    Vec3 acceleration{0., 0., -9.81};
+    double work = 0.;
+  };
+
+  /**
+   * Subsection `Imposed velocity` (repeatable: `Imposed velocity 2`, ...): DEs whose
+   * velocity is V f(t) and whose rotation is blocked; V = 0 fixes them. The reaction
+   * force (what the supports must push) is recorded for probes and its work for the
+   * ledger.
+   */
+  struct ImposedMotion
+  {
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &where);
+    void select (ParticleStore &particles, const mesh::HostMesh &mesh, int group_index);
+    /** Records the reactions at the current forces; adds their work if dt_work > 0. */
+    void add_reactions (const ParticleStore &particles, double time, double dt_work);
+    Vec3 velocity_at (double time) const { return function.value (time) * velocity; }
+
+    std::string name, region_spec, where;
+    Vec3 velocity;
+    base::TimeFunction function;
+    DeGroup group;
+    std::vector<Vec3> reaction, reaction_moment;
+    Vec3 total_reaction;
+    double work = 0.;
+  };
+
+  /** Subsection `Point load` (repeatable): a total force F f(t) shared by a group. */
+  struct PointLoad
+  {
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &where);
+    void select (const ParticleStore &particles, const mesh::HostMesh &mesh);
+    void add_forces (ParticleStore &particles, double time, double dt_work);
+
+    std::string name, region_spec, where;
+    Vec3 force;
+    base::TimeFunction function;
+    DeGroup group;
+    Vec3 previous_per_de;
+    double work = 0.;
+  };
+} // namespace spall::dem

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <spall/base/scene_contents.h>
+#include <spall/dem/cohesive_links.h>
+#include <spall/dem/contact_links.h>
+#include <spall/dem/de_loads.h>
+#include <spall/dem/dem_probe.h>
+#include <spall/dem/micro_macro.h>
+#include <spall/dem/particle_store.h>
+#include <spall/io/vtu_writer.h>
+#include <spall/time/part.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace spall::mesh
+{
+  class HostMesh;
+}
+
+namespace spall::dem
+{
+  /**
+   * The bonded discrete-element assembly of a scene (MODEL §2): the DEs packed in the
+   * DEM zone of the host mesh, their cohesive links, frictional contacts, initial
+   * conditions, loads, imposed motions and probes. Subsections `Concrete` and `DEM`.
+   */
+  class DemPart : public time::Part
+  {
+  public:
+    /** Declares `Concrete` and `DEM` with the repeatable subsections @p contents has. */
+    static void declare_parameters (dealii::ParameterHandler &prm,
+                                    const base::SceneContents &contents);
+
+    /** Reads the parameters, packs the DEM zone and creates the links. */
+    DemPart (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+             const mesh::HostMesh &mesh, const std::string &scene_file, bool writes_output);
+
+    std::string name () const override { return "dem"; }
+    double critical_time_step () const override;
+    void predict_positions (double dt) override;
+    void zero_forces () override;
+    void add_internal_forces (double time, double dt_increment) override;
+    void add_external_forces (double time, double dt_work) override;
+    void update_velocities (double time_mid, double dt) override;
+    void start_half_step (double dt) override;
+    void add_energies (time::EnergyLedger &ledger) const override;
+    bool state_is_finite () const override;
+    std::size_t n_dofs () const override { return 6 * particles.n_owned; }
+    void apply_scaled_stiffness (const std::vector<double> &x,
+                                 std::vector<double> &y) const override;
+    void write_output (const std::string &directory, unsigned int index, double time) override;
+    std::vector<std::string> history_columns () const override;
+    void add_history_values (std::vector<double> &values) const override;
+    void add_summary (io::JsonObject &summary) const override;
+    void describe (std::ostream &out) const override;
+    double link_updates_per_step () const override;
+
+    const ParticleStore &store () const { return particles; }
+    const CohesiveLinks &links () const { return cohesive; }
+    const MicroMacro &elastic_law () const { return law; }
+
+  private:
+    void pack (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh,
+               const std::string &scene_file);
+    io::PointsAndLines particle_grid () const;
+    io::PointsAndLines link_grid () const;
+
+    ParticleStore particles;
+    CohesiveLinks cohesive;
+    std::unique_ptr<ContactLinks> contacts;
+    std::vector<std::uint64_t> bonded_keys;
+    MicroMacro law;
+    double density = 2400., compactness = 1., lambda = 1.;
+    std::optional<Gravity> gravity;
+    std::vector<ImposedMotion> imposed;
+    std::vector<PointLoad> point_loads;
+    std::vector<DemProbe> probes;
+    double kinetic_translational = 0., kinetic_rotational = 0.;
+    bool writes_output, write_links = false;
+    std::unique_ptr<io::PvdRecord> particles_pvd, links_pvd;
+  };
+} // namespace spall::dem

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <spall/dem/de_group.h>
+#include <spall/dem/particle_store.h>
+
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace spall::mesh
+{
+  class HostMesh;
+}
+
+namespace spall::dem
+{
+  /**
+   * Subsection `Probe` (repeatable: `Probe 2`, ...): a scalar of a DE group written to
+   * history.csv: mean displacement, mean velocity (at the half step) or the resultant
+   * of the forces acting on the group (for a fixed group: minus the support reaction),
+   * one component or the norm.
+   */
+  struct DemProbe
+  {
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &where,
+                           const std::string &default_name);
+    void select (const ParticleStore &particles, const mesh::HostMesh &mesh);
+    double value (const ParticleStore &particles) const;
+
+    std::string name, quantity, component, region_spec, where;
+    DeGroup group;
+  };
+} // namespace spall::dem

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <spall/dem/particle_store.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace spall::dem
+{
+  /**
+   * The geometry of a link between DEs I and J at the current positions (MODEL §2.1):
+   * unit normal n from I to J, centre distance D, and the lever arms from each centre to
+   * the contact point C, mid-way between the two surfaces on the centre line.
+   */
+  struct LinkGeometry
+  {
+    Vec3 normal;
+    double distance;
+    /** x_C - x_I and x_C - x_J. */
+    Vec3 arm_i, arm_j;
+  };
+
+  inline LinkGeometry
+  link_geometry (const ParticleStore &p, const std::size_t i, const std::size_t j)
+  {
+    LinkGeometry g;
+    const Vec3 d = p.position[j] - p.position[i];
+    g.distance = norm (d);
+    g.normal = (1. / g.distance) * d;
+    const double to_contact = p.radius[i] + 0.5 * (g.distance - p.radius[i] - p.radius[j]);
+    g.arm_i = to_contact * g.normal;
+    g.arm_j = (to_contact - g.distance) * g.normal;
+    return g;
+  }
+
+  /** Tangential part of the velocity of J relative to I at the contact point. */
+  inline Vec3
+  tangential_velocity (const ParticleStore &p, const std::size_t i, const std::size_t j,
+                       const LinkGeometry &g)
+  {
+    const Vec3 v_c = (p.velocity[j] + cross (p.angular_velocity[j], g.arm_j)) -
+                     (p.velocity[i] + cross (p.angular_velocity[i], g.arm_i));
+    return v_c - dot (v_c, g.normal) * g.normal;
+  }
+
+  /** Adds the link force @p f (acting on J at C, -f on I) and its moments. */
+  inline void
+  apply_link_force (ParticleStore &p, const std::size_t i, const std::size_t j,
+                    const LinkGeometry &g, const Vec3 &f)
+  {
+    p.force[j] += f;
+    p.force[i] -= f;
+    p.moment[i] -= cross (g.arm_i, f);
+    p.moment[j] += cross (g.arm_j, f);
+  }
+
+  /**
+   * Critical step of one link (MODEL §1): 2 / omega with omega^2 = k / m_eff for the
+   * normal spring (translations) and for the shear spring, whose effective inverse mass
+   * at C includes the rotations (arm^2 / J). Imposed DEs have inverse masses 0.
+   */
+  inline double
+  link_critical_time_step (const ParticleStore &p, const std::size_t i, const std::size_t j,
+                           const LinkGeometry &g, const double k_n, const double k_s)
+  {
+    const double inv_m = p.inv_mass[i] + p.inv_mass[j];
+    const double inv_m_shear = inv_m + norm_square (g.arm_i) * p.inv_inertia[i] +
+                               norm_square (g.arm_j) * p.inv_inertia[j];
+    const double omega_square = std::max (k_n * inv_m, k_s * inv_m_shear);
+    return omega_square > 0. ? 2. / std::sqrt (omega_square) : 1e300;
+  }
+} // namespace spall::dem

@@ -1,0 +1,16 @@
+#pragma once
+
+#include <cstdint>
+
+namespace spall::dem
+{
+  /**
+   * Key of an unordered pair of global DE ids (each below 2^32), for sorted lookups of
+   * bonded pairs and for matching contacts across candidate-list rebuilds.
+   */
+  inline std::uint64_t
+  pair_key (const std::uint64_t a, const std::uint64_t b)
+  {
+    return a < b ? (a << 32 | b) : (b << 32 | a);
+  }
+} // namespace spall::dem

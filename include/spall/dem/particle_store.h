@@ -1,0 +1,56 @@
+#pragma once
+
+#include <spall/base/vec3.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace spall::dem
+{
+  using base::Vec3;
+
+  /**
+   * The discrete elements of one assembly, structure of arrays: one array per field so
+   * that each kernel streams only what it reads. Owned DEs come first, ghosts (copies of
+   * DEs owned by another rank, filled by the MPI layer) after them. Each DE carries a
+   * global id that is independent of the number of ranks.
+   *
+   * Fixed or velocity-driven DEs have inv_mass = inv_inertia = 0 in the integrator's
+   * sense: their motion is imposed (see `motion_group`), which also makes the per-link
+   * critical step treat them as infinitely heavy.
+   */
+  struct ParticleStore
+  {
+    std::vector<std::uint64_t> global_id;
+    std::vector<double> radius;
+    std::vector<double> mass, inertia;
+    /** 1/mass and 1/inertia for free DEs, 0 for DEs whose motion is imposed. */
+    std::vector<double> inv_mass, inv_inertia;
+    std::vector<Vec3> position, initial_position;
+    /** Velocities live at half steps: v^{n-1/2} before the update, v^{n+1/2} after. */
+    std::vector<Vec3> velocity, angular_velocity;
+    std::vector<Vec3> force, moment;
+    /** -1 for a free DE, else the index of the imposed-motion group that drives it. */
+    std::vector<int> motion_group;
+    /** Links at t = 0 and currently intact, for the damage ratio. */
+    std::vector<std::uint32_t> n_initial_links, n_intact_links;
+
+    std::size_t n_owned = 0;
+
+    std::size_t size () const { return radius.size (); }
+    std::size_t n_ghosts () const { return size () - n_owned; }
+
+    /** Appends an owned DE at rest; mass and inertia are set by set_material(). */
+    void add (std::uint64_t id, const Vec3 &x, double r);
+
+    /**
+     * Masses with the compactness correction of MODEL §2: M = 4 rho pi R^3 / (3 c),
+     * J = 2/5 M R^2 (c = 1: no correction).
+     */
+    void set_material (double density, double compactness);
+
+    /** Mean radius of the owned DEs. */
+    double mean_radius () const;
+    double max_radius () const;
+  };
+} // namespace spall::dem

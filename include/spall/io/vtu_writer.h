@@ -1,0 +1,66 @@
+#pragma once
+
+#include <spall/base/vec3.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace spall::io
+{
+  /** One named data array attached to points or cells of an unstructured grid. */
+  struct DataArray
+  {
+    std::string name;
+    /** 1 for a scalar, 3 for a vector. */
+    unsigned int n_components = 1;
+    /** n_components values per entry, entry-major. */
+    std::vector<double> values;
+  };
+
+  /**
+   * An unstructured grid made only of vertices (one VTK_VERTEX cell per point, for DEs)
+   * and of two-point lines (VTK_LINE, for links and bars), with point and cell data.
+   * Cells are: first every vertex cell (if with_vertex_cells), then the lines.
+   */
+  struct PointsAndLines
+  {
+    std::vector<base::Vec3> points;
+    bool with_vertex_cells = true;
+    /** Pairs of point indices. */
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> lines;
+    std::vector<DataArray> point_data;
+    /** One value set per cell, in the cell order above. */
+    std::vector<DataArray> cell_data;
+  };
+
+  /**
+   * Writes @p grid as a VTK XML .vtu file (binary, base64-encoded, readable by ParaView).
+   * The file is written to a temporary name and renamed, so a crash never leaves a
+   * half-written file under the final name.
+   */
+  void write_vtu (const std::string &filename, const PointsAndLines &grid);
+
+  /**
+   * Writes the .pvtu that gathers @p piece_files (names relative to the .pvtu), with the
+   * data array layout of @p layout (its values are not used).
+   */
+  void write_pvtu (const std::string &filename, const std::vector<std::string> &piece_files,
+                   const PointsAndLines &layout);
+
+  /** A ParaView collection (.pvd): one dataset per output time. */
+  class PvdRecord
+  {
+  public:
+    explicit PvdRecord (std::string filename);
+    /** Adds (time, file relative to the .pvd) and rewrites the .pvd. */
+    void add (double time, const std::string &file);
+
+  private:
+    std::string filename;
+    std::vector<std::pair<double, std::string>> entries;
+  };
+
+  /** Writes @p text to @p filename atomically (temporary file, then rename). */
+  void write_file_atomically (const std::string &filename, const std::string &text);
+} // namespace spall::io

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <deal.II/distributed/tria.h>
+
+#include <spall/base/vec3.h>
+
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace spall::mesh
+{
+  /**
+   * The host mesh of a scene (DESIGN.md): a p4est-distributed hexahedral mesh covering
+   * the concrete. Generated (box, cylinder) or read from a gmsh .msh file. It gives the
+   * geometry to fill with DEs, the material ids that regions select, and — with [mpi] —
+   * the partition of the DEs among ranks.
+   */
+  class HostMesh
+  {
+  public:
+    enum class Shape
+    {
+      box,
+      cylinder,
+      gmsh
+    };
+
+    HostMesh ();
+
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    /** Reads subsection `Mesh` and builds the triangulation. */
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &scene_file);
+
+    /** Builds a box [lower, upper] with @p subdivisions cells per direction. */
+    void create_box (const base::Vec3 &lower, const base::Vec3 &upper,
+                     const unsigned int subdivisions[3]);
+    /** Builds a cylinder of @p radius and @p length along axis @p axis (0, 1, 2). */
+    void create_cylinder (const base::Vec3 &centre, unsigned int axis, double radius,
+                          double length, unsigned int refinements);
+    /** Reads a gmsh .msh file (hexahedra); physical tags become material ids. */
+    void read_gmsh (const std::string &filename, unsigned int refinements);
+
+    /** True if @p x lies in the meshed domain. */
+    bool contains (const base::Vec3 &x) const;
+    /** Material id of the cell containing @p x, or -1 if outside. */
+    int material_id_at (const base::Vec3 &x) const;
+    /** True if the sphere (centre, radius) lies inside (exact for box and cylinder). */
+    bool contains_sphere (const base::Vec3 &centre, double radius) const;
+
+    base::Vec3 lower_corner () const { return lower; }
+    base::Vec3 upper_corner () const { return upper; }
+    Shape shape () const { return kind; }
+
+    const dealii::parallel::distributed::Triangulation<3> &triangulation () const
+    {
+      return tria;
+    }
+
+  private:
+    void finish_creation ();
+
+    dealii::parallel::distributed::Triangulation<3> tria;
+    Shape kind = Shape::box;
+    base::Vec3 lower, upper;
+    base::Vec3 cylinder_centre;
+    unsigned int cylinder_axis = 0;
+    double cylinder_radius = 0., cylinder_length = 0.;
+  };
+} // namespace spall::mesh

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <spall/io/history_writer.h>
+#include <spall/time/explicit_integrator.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace spall::scene
+{
+  /** True at the first step at or past each multiple of @p interval (0: every step). */
+  class IntervalClock
+  {
+  public:
+    explicit IntervalClock (double interval) : interval (interval) {}
+    bool due (const time::StepState &s) const
+    {
+      return interval <= 0. || s.step == 0 || s.last || s.time >= next - 0.5 * s.dt;
+    }
+    void advance (const time::StepState &s)
+    {
+      while (interval > 0. && next <= s.time + 0.5 * s.dt)
+        next += interval;
+    }
+
+  private:
+    double interval, next = 0.;
+  };
+
+  /** history.csv: time, step, energies, and every part's probe columns. */
+  class HistoryObserver : public time::StepObserver
+  {
+  public:
+    HistoryObserver (const std::string &filename, double interval,
+                     const std::vector<std::unique_ptr<time::Part>> &parts, bool active);
+    bool wants (const time::StepState &s) const override { return clock.due (s); }
+    void observe (const time::StepState &s, const time::EnergyLedger &ledger) override;
+
+  private:
+    IntervalClock clock;
+    const std::vector<std::unique_ptr<time::Part>> &parts;
+    std::unique_ptr<io::HistoryWriter> writer;
+    double initial_mechanical = 0.;
+    std::vector<double> row;
+  };
+
+  /** VTU frames of every part, at an interval of simulated time. */
+  class FrameObserver : public time::StepObserver
+  {
+  public:
+    FrameObserver (std::string directory, double interval,
+                   const std::vector<std::unique_ptr<time::Part>> &parts);
+    bool wants (const time::StepState &s) const override;
+    void observe (const time::StepState &s, const time::EnergyLedger &) override;
+    unsigned int n_frames () const { return frames; }
+
+  private:
+    std::string directory;
+    double interval;
+    IntervalClock clock;
+    const std::vector<std::unique_ptr<time::Part>> &parts;
+    unsigned int frames = 0;
+  };
+} // namespace spall::scene

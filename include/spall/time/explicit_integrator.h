@@ -1,0 +1,84 @@
+#pragma once
+
+#include <spall/base/phase_timer.h>
+#include <spall/time/eigenfrequency_estimate.h>
+#include <spall/time/integrator_settings.h>
+#include <spall/time/part.h>
+#include <spall/time/watchdog.h>
+
+#include <memory>
+#include <ostream>
+#include <vector>
+
+namespace spall::time
+{
+  /** What observers see after each step. */
+  struct StepState
+  {
+    unsigned long step;
+    double time;
+    double dt;
+    bool last;
+  };
+
+  /**
+   * Something done at some steps: history lines, VTU frames, probes. The integrator
+   * asks wants() every step (cheap) and builds the energy ledger only when someone
+   * needs it.
+   */
+  class StepObserver
+  {
+  public:
+    virtual ~StepObserver () = default;
+    virtual bool wants (const StepState &state) const = 0;
+    virtual void observe (const StepState &state, const EnergyLedger &ledger) = 0;
+  };
+
+  /**
+   * The one explicit central-difference loop of MODEL §1 over every part and
+   * interaction of the scene, with the global step dt = c_stab × min dt_crit, the
+   * energy ledger, the stability watchdog, observers, progress line and phase timers.
+   */
+  class ExplicitIntegrator
+  {
+  public:
+    ExplicitIntegrator (const IntegratorSettings &settings,
+                        std::vector<std::unique_ptr<Part>> &parts,
+                        std::vector<std::unique_ptr<Interaction>> &interactions,
+                        std::ostream &log, bool log_active);
+
+    void add_observer (StepObserver &observer) { observers.push_back (&observer); }
+
+    /** Computes dt, the forces at t = 0 and the half-step start; optional eigen check. */
+    void initialize ();
+
+    /** Runs to the end time; throws base::UnstableRun from the watchdog. */
+    void run ();
+
+    double time_step () const { return dt; }
+    double smallest_critical_time_step () const { return dt_crit; }
+    unsigned long n_steps_done () const { return step; }
+    double time () const { return static_cast<double> (step) * dt; }
+    const base::PhaseTimer &timer () const { return phases; }
+    const Watchdog &watchdog () const { return guard; }
+    const EigenfrequencyEstimate &eigenfrequency () const { return eigen; }
+    /** Ledger of the last step (built on demand). */
+    EnergyLedger ledger () const;
+
+  private:
+    void compute_forces (double time, double dt_increment);
+    void notify_observers (const StepState &state);
+
+    IntegratorSettings settings;
+    std::vector<std::unique_ptr<Part>> &parts;
+    std::vector<std::unique_ptr<Interaction>> &interactions;
+    std::vector<StepObserver *> observers;
+    std::ostream &log;
+    bool log_active;
+    double dt = 0., dt_crit = 0.;
+    unsigned long step = 0, n_steps = 0;
+    Watchdog guard;
+    EigenfrequencyEstimate eigen;
+    base::PhaseTimer phases;
+  };
+} // namespace spall::time

@@ -1,0 +1,107 @@
+// The spall executable: run a scene, check it, print the parameters.
+#include <deal.II/base/mpi.h>
+
+#include <spall/base/exceptions.h>
+#include <spall/base/version.h>
+#include <spall/scene/scene.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  const char *usage =
+    "usage:\n"
+    "  spall run SCENE.prm [--output DIR]   run a scene (also under mpirun -np N)\n"
+    "  spall check SCENE.prm                parse and build a scene without running it\n"
+    "  spall info --parameters              every scene parameter: documentation, type,\n"
+    "                                       range and default\n"
+    "  spall --help | --version\n"
+    "exit status: 0 done, 1 internal error, 2 bad input, 3 unstable run\n";
+
+  int
+  print_parameters ()
+  {
+    dealii::ParameterHandler prm;
+    spall::scene::Scene::declare_parameters (prm, spall::base::SceneContents ());
+    prm.print_parameters (std::cout, dealii::ParameterHandler::Text);
+    return 0;
+  }
+
+  int
+  run_scene (const std::vector<std::string> &args, const bool only_check)
+  {
+    spall::base::check_input (args.size () >= 2, std::string ("missing scene file\n") + usage);
+    std::string output;
+    for (std::size_t a = 2; a < args.size (); ++a)
+      {
+        spall::base::check_input (args[a] == "--output" && a + 1 < args.size () && !only_check,
+                                  "unknown option '" + args[a] + "'\n" + usage);
+        output = args[++a];
+      }
+    const bool root = dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0;
+    spall::scene::SceneFile file (args[1]);
+    spall::scene::Scene scene (file, output, std::cout);
+    if (only_check)
+      {
+        if (root)
+          std::cout << args[1] << ": ok\n";
+        return 0;
+      }
+    scene.run ();
+    return 0;
+  }
+} // namespace
+
+int
+main (int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi (argc, argv, 1);
+  const bool root = dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0;
+  const std::vector<std::string> args (argv + 1, argv + argc);
+  try
+    {
+      if (args.empty () || args[0] == "--help" || args[0] == "-h")
+        {
+          if (root)
+            std::cout << "spall " << SPALL_VERSION
+                      << ": bonded discrete elements and finite elements for reinforced "
+                         "concrete under impact\n"
+                      << usage;
+          return args.empty () ? 2 : 0;
+        }
+      if (args[0] == "--version")
+        {
+          if (root)
+            std::cout << "spall " << SPALL_VERSION << "\n";
+          return 0;
+        }
+      if (args[0] == "info")
+        {
+          spall::base::check_input (args.size () == 2 && args[1] == "--parameters",
+                                    std::string ("usage: spall info --parameters\n"));
+          return root ? print_parameters () : 0;
+        }
+      if (args[0] == "run" || args[0] == "check")
+        return run_scene (args, args[0] == "check");
+      throw spall::base::InputError ("unknown command '" + args[0] + "'\n" + usage);
+    }
+  catch (const spall::base::InputError &e)
+    {
+      if (root)
+        std::cerr << "spall: error: " << e.what () << std::endl;
+      return 2;
+    }
+  catch (const spall::base::UnstableRun &e)
+    {
+      if (root)
+        std::cerr << "spall: stopped: " << e.what () << std::endl;
+      return 3;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "spall: internal error: " << e.what () << std::endl;
+      return 1;
+    }
+}

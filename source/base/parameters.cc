@@ -1,0 +1,90 @@
+#include <spall/base/parameters.h>
+
+#include <deal.II/base/utilities.h>
+
+#include <sstream>
+
+namespace spall::base
+{
+  namespace
+  {
+    std::string
+    with_unit (const std::string &unit, const std::string &doc)
+    {
+      return unit.empty () ? doc : "[" + unit + "] " + doc;
+    }
+
+    std::string
+    format_double (const double x)
+    {
+      std::ostringstream s;
+      s.precision (17);
+      s << x;
+      return s.str ();
+    }
+  } // namespace
+
+  void
+  declare_double (dealii::ParameterHandler &prm, const std::string &name,
+                  const double default_value, const double min, const double max,
+                  const std::string &unit, const std::string &doc)
+  {
+    prm.declare_entry (name, format_double (default_value), dealii::Patterns::Double (min, max),
+                       with_unit (unit, doc));
+  }
+
+  void
+  declare_integer (dealii::ParameterHandler &prm, const std::string &name,
+                   const long default_value, const long min, const long max,
+                   const std::string &doc)
+  {
+    prm.declare_entry (name, std::to_string (default_value),
+                       dealii::Patterns::Integer (static_cast<int> (min), static_cast<int> (max)),
+                       doc);
+  }
+
+  std::string
+  to_string (const Vec3 &v)
+  {
+    return format_double (v.x) + ", " + format_double (v.y) + ", " + format_double (v.z);
+  }
+
+  void
+  declare_vec3 (dealii::ParameterHandler &prm, const std::string &name,
+                const Vec3 &default_value, const double min, const double max,
+                const std::string &unit, const std::string &doc)
+  {
+    prm.declare_entry (name, to_string (default_value),
+                       dealii::Patterns::List (dealii::Patterns::Double (min, max), 3, 3, ","),
+                       with_unit (unit, doc));
+  }
+
+  void
+  declare_bool (dealii::ParameterHandler &prm, const std::string &name,
+                const bool default_value, const std::string &doc)
+  {
+    prm.declare_entry (name, default_value ? "true" : "false", dealii::Patterns::Bool (), doc);
+  }
+
+  void
+  declare_choice (dealii::ParameterHandler &prm, const std::string &name,
+                  const std::string &default_value, const std::string &choices,
+                  const std::string &doc)
+  {
+    prm.declare_entry (name, default_value, dealii::Patterns::Selection (choices), doc);
+  }
+
+  void
+  declare_string (dealii::ParameterHandler &prm, const std::string &name,
+                  const std::string &default_value, const std::string &doc)
+  {
+    prm.declare_entry (name, default_value, dealii::Patterns::Anything (), doc);
+  }
+
+  Vec3
+  get_vec3 (const dealii::ParameterHandler &prm, const std::string &name)
+  {
+    const auto parts = dealii::Utilities::split_string_list (prm.get (name), ',');
+    return {std::stod (parts.at (0)), std::stod (parts.at (1)), std::stod (parts.at (2))};
+  }
+} // namespace spall::base

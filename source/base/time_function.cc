@@ -1,0 +1,90 @@
+#include <spall/base/exceptions.h>
+#include <spall/base/time_function.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace spall::base
+{
+  namespace
+  {
+    std::string
+    trim (const std::string &s)
+    {
+      const auto b = s.find_first_not_of (" \t");
+      const auto e = s.find_last_not_of (" \t");
+      return b == std::string::npos ? std::string () : s.substr (b, e - b + 1);
+    }
+
+    double
+    parse_number (const std::string &text, const std::string &where)
+    {
+      std::size_t used = 0;
+      double x = 0.;
+      try
+        {
+          x = std::stod (text, &used);
+        }
+      catch (...)
+        {
+          used = 0;
+        }
+      check_input (used > 0 && trim (text.substr (used)).empty (),
+                   where + ": '" + text + "' is not a number. Expected " + TimeFunction::syntax ());
+      return x;
+    }
+  } // namespace
+
+  std::string
+  TimeFunction::syntax ()
+  {
+    return "'constant', 'step T0' or 'table t0:v0, t1:v1, ...' (times in s, increasing)";
+  }
+
+  TimeFunction
+  TimeFunction::parse (const std::string &raw, const std::string &where)
+  {
+    const std::string text = trim (raw);
+    TimeFunction f;
+    if (text == "constant")
+      return f;
+    if (text.rfind ("step", 0) == 0)
+      {
+        const double t0 = parse_number (trim (text.substr (4)), where);
+        f.times = {t0, t0};
+        f.values = {0., 1.};
+        return f;
+      }
+    check_input (text.rfind ("table", 0) == 0,
+                 where + ": unknown time function '" + text + "'. Expected " + syntax ());
+    f.times.clear ();
+    f.values.clear ();
+    std::stringstream points (text.substr (5));
+    std::string point;
+    while (std::getline (points, point, ','))
+      {
+        const auto colon = point.find (':');
+        check_input (colon != std::string::npos,
+                     where + ": table point '" + trim (point) + "' lacks ':'. Expected " + syntax ());
+        f.times.push_back (parse_number (trim (point.substr (0, colon)), where));
+        f.values.push_back (parse_number (trim (point.substr (colon + 1)), where));
+        check_input (f.times.size () == 1 || f.times.back () > f.times[f.times.size () - 2],
+                     where + ": table times must increase strictly");
+      }
+    check_input (!f.times.empty (), where + ": empty table. Expected " + syntax ());
+    return f;
+  }
+
+  double
+  TimeFunction::value (const double t) const
+  {
+    if (t < times.front ())
+      return values.front ();
+    if (t >= times.back ())
+      return values.back ();
+    const auto upper = std::upper_bound (times.begin (), times.end (), t);
+    const std::size_t i = static_cast<std::size_t> (upper - times.begin ());
+    const double w = (t - times[i - 1]) / (times[i] - times[i - 1]);
+    return (1. - w) * values[i - 1] + w * values[i];
+  }
+} // namespace spall::base

@@ -1,0 +1,192 @@
+#include <spall/dem/cell_grid.h>
+#include <spall/dem/contact_links.h>
+#include <spall/dem/link_kinematics.h>
+#include <spall/dem/pair_key.h>
+#include <spall/dem/shear_rotation.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace spall::dem
+{
+  ContactLinks::ContactLinks (const MicroMacro &law, const double friction_angle,
+                              const double skin)
+    : law (law), tan_friction (std::tan (friction_angle)), skin (skin)
+  {}
+
+  double
+  ContactLinks::stiffness (const ParticleStore &p, const std::size_t i, const std::size_t j) const
+  {
+    return law.normal_stiffness (p.radius[i], p.radius[j], p.radius[i] + p.radius[j]);
+  }
+
+  void
+  ContactLinks::update_candidates (const ParticleStore &p,
+                                   const std::vector<std::uint64_t> &bonded_keys)
+  {
+    bool moved = positions_at_build.size () != p.size ();
+    const double limit = 0.25 * skin * skin;
+    for (std::size_t i = 0; !moved && i < p.size (); ++i)
+      moved = norm_square (p.position[i] - positions_at_build[i]) > limit;
+    if (moved)
+      rebuild (p, bonded_keys);
+  }
+
+  void
+  ContactLinks::rebuild (const ParticleStore &p, const std::vector<std::uint64_t> &bonded_keys)
+  {
+    struct Candidate
+    {
+      std::uint64_t key;
+      std::uint32_t i, j;
+    };
+    std::vector<Candidate> found;
+    CellGrid grid;
+    grid.build (p.position, p.size (), 2. * p.max_radius () + skin);
+    grid.for_each_candidate_pair ([&] (const std::size_t i, const std::size_t j) {
+      const double reach = p.radius[i] + p.radius[j] + skin;
+      if (norm_square (p.position[j] - p.position[i]) > reach * reach)
+        return;
+      const std::uint64_t k = pair_key (p.global_id[i], p.global_id[j]);
+      if (!std::binary_search (bonded_keys.begin (), bonded_keys.end (), k))
+        found.push_back ({k, static_cast<std::uint32_t> (i), static_cast<std::uint32_t> (j)});
+    });
+    std::sort (found.begin (), found.end (),
+               [] (const Candidate &a, const Candidate &b) { return a.key < b.key; });
+
+    // Carry the state of active contacts over to the new list (both sorted by key).
+    std::vector<double> new_normal (found.size (), 0.);
+    std::vector<Vec3> new_shear (found.size ()), new_previous (found.size ());
+    std::vector<std::uint8_t> new_active (found.size (), 0);
+    std::size_t old = 0;
+    for (std::size_t c = 0; c < found.size (); ++c)
+      {
+        while (old < key.size () && key[old] < found[c].key)
+          ++old;
+        if (old < key.size () && key[old] == found[c].key && active[old])
+          {
+            new_normal[c] = normal_force[old];
+            new_shear[c] = shear_force[old];
+            new_previous[c] = previous_normal[old];
+            new_active[c] = 1;
+          }
+      }
+    key.resize (found.size ());
+    first.resize (found.size ());
+    second.resize (found.size ());
+    normal_stiffness.resize (found.size ());
+    for (std::size_t c = 0; c < found.size (); ++c)
+      {
+        key[c] = found[c].key;
+        first[c] = found[c].i;
+        second[c] = found[c].j;
+        normal_stiffness[c] = stiffness (p, found[c].i, found[c].j);
+      }
+    normal_force.swap (new_normal);
+    shear_force.swap (new_shear);
+    previous_normal.swap (new_previous);
+    active.swap (new_active);
+    positions_at_build = p.position;
+    ++rebuilds;
+  }
+
+  void
+  ContactLinks::add_forces (ParticleStore &p, const double dt)
+  {
+    for (std::size_t c = 0; c < first.size (); ++c)
+      {
+        const std::size_t i = first[c], j = second[c];
+        const LinkGeometry g = link_geometry (p, i, j);
+        const double overlap = p.radius[i] + p.radius[j] - g.distance;
+        if (overlap <= 0.)
+          {
+            active[c] = 0;
+            normal_force[c] = 0.;
+            shear_force[c] = Vec3{};
+            continue;
+          }
+        const double k_n = normal_stiffness[c];
+        const double k_s = law.stiffness_ratio () * k_n;
+        const double f_n = k_n * overlap;
+        Vec3 f_s = active[c] ? shear_force[c] : Vec3{};
+        if (dt != 0.)
+          {
+            if (active[c])
+              {
+                const double twist =
+                  0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
+                f_s = rotate_shear_force (f_s, previous_normal[c], g.normal, twist);
+              }
+            f_s -= (k_s * dt) * tangential_velocity (p, i, j, g);
+            const double f_max = tan_friction * f_n;
+            const double f_trial = norm (f_s);
+            if (f_trial > f_max)
+              {
+                // Radial return; the work of the slip (f_trial - f_max)/K_S at the force
+                // f_max is dissipated by friction.
+                friction_work += f_max * (f_trial - f_max) / k_s;
+                f_s *= f_max / f_trial;
+              }
+            shear_force[c] = f_s;
+            previous_normal[c] = g.normal;
+            active[c] = 1;
+          }
+        normal_force[c] = f_n;
+        apply_link_force (p, i, j, g, f_n * g.normal + f_s);
+      }
+  }
+
+  double
+  ContactLinks::elastic_energy () const
+  {
+    const double r = law.stiffness_ratio ();
+    double energy = 0.;
+    for (std::size_t c = 0; c < first.size (); ++c)
+      if (active[c])
+        energy += 0.5 * (normal_force[c] * normal_force[c] +
+                         norm_square (shear_force[c]) / r) / normal_stiffness[c];
+    return energy;
+  }
+
+  std::size_t
+  ContactLinks::n_active () const
+  {
+    return static_cast<std::size_t> (std::count (active.begin (), active.end (), 1));
+  }
+
+  double
+  ContactLinks::critical_time_step (const ParticleStore &p) const
+  {
+    // Candidates, not only active contacts: a pair may close within the next steps,
+    // and the step must already be stable for it.
+    double dt = 1e300;
+    const double r = law.stiffness_ratio ();
+    for (std::size_t c = 0; c < first.size (); ++c)
+      dt = std::min (dt, link_critical_time_step (p, first[c], second[c],
+                                                  link_geometry (p, first[c], second[c]),
+                                                  normal_stiffness[c], r * normal_stiffness[c]));
+    return dt;
+  }
+
+  void
+  ContactLinks::add_stiffness_action (const ParticleStore &p, const std::vector<Vec3> &du,
+                                      const std::vector<Vec3> &dtheta, std::vector<Vec3> &f,
+                                      std::vector<Vec3> &m) const
+  {
+    const double r = law.stiffness_ratio ();
+    for (std::size_t c = 0; c < first.size (); ++c)
+      {
+        if (!active[c])
+          continue;
+        const std::size_t i = first[c], j = second[c];
+        const LinkGeometry g = link_geometry (p, i, j);
+        const Vec3 rel = (du[j] + cross (dtheta[j], g.arm_j)) - (du[i] + cross (dtheta[i], g.arm_i));
+        const double rel_n = dot (rel, g.normal);
+        const Vec3 df = (-normal_stiffness[c]) * (rel_n * g.normal + r * (rel - rel_n * g.normal));
+        f[j] += df;
+        f[i] -= df;
+        m[i] -= cross (g.arm_i, df);
+        m[j] += cross (g.arm_j, df);
+      }
+  }
+} // namespace spall::dem

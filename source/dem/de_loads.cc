@@ -1,0 +1,207 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <spall/base/exceptions.h>
+#include <spall/base/parameters.h>
+#include <spall/dem/de_loads.h>
+#include <spall/mesh/region.h>
+
+#include <random>
+
+namespace spall::dem
+{
+  namespace
+  {
+    const char *region_doc = "DEs whose centre lies in this region: 'all', 'box X0 Y0 Z0 X1 Y1 "
+                             "Z1', 'sphere X Y Z R', 'cylinder X0 Y0 Z0 X1 Y1 Z1 R' or "
+                             "'material ID' (m).";
+
+    mesh::Region
+    checked_group_region (const std::string &spec, const std::string &where,
+                          const mesh::HostMesh &mesh)
+    {
+      return mesh::Region::parse (spec, where + ", entry 'Region'", mesh);
+    }
+
+    void
+    check_not_empty (const DeGroup &group, const std::string &where)
+    {
+      base::check_input (!group.members.empty (), where + ": region '" + group.region +
+                                                    "' holds no DE; widen it or move it");
+    }
+  } // namespace
+
+  void
+  InitialVelocity::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_string (prm, "Region", "all", region_doc);
+    base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Translation velocity V.");
+    base::declare_vec3 (prm, "Angular velocity", {}, -1e7, 1e7, "rad/s",
+                        "Rigid rotation rate w: v = V + w x (x - c), and every DE spins at w.");
+    base::declare_vec3 (prm, "Rotation centre", {}, -1e4, 1e4, "m", "Centre c of the rotation.");
+    base::declare_double (prm, "Random amplitude", 0., 0., 1e5, "m/s",
+                          "Adds to each velocity component a uniform random value in [-a, a].");
+    base::declare_integer (prm, "Random seed", 1, 0, 2147483647, "Seed of the random velocities.");
+  }
+
+  void
+  InitialVelocity::parse_parameters (dealii::ParameterHandler &prm, const std::string &where,
+                                     const mesh::HostMesh &host)
+  {
+    region = prm.get ("Region");
+    checked_group_region (region, where, host);
+    velocity = base::get_vec3 (prm, "Velocity");
+    angular_velocity = base::get_vec3 (prm, "Angular velocity");
+    centre = base::get_vec3 (prm, "Rotation centre");
+    random_amplitude = prm.get_double ("Random amplitude");
+    seed = static_cast<unsigned int> (prm.get_integer ("Random seed"));
+    mesh = &host;
+  }
+
+  void
+  InitialVelocity::apply (ParticleStore &p) const
+  {
+    const auto r = mesh::Region::parse (region, "Initial velocity", *mesh);
+    // Random numbers are drawn per global id so the result does not depend on the order
+    // or the distribution of the DEs.
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        if (!r.contains (p.position[i]))
+          continue;
+        Vec3 v = velocity + cross (angular_velocity, p.position[i] - centre);
+        if (random_amplitude > 0.)
+          {
+            std::mt19937_64 random (seed * 0x9E3779B97F4A7C15ULL + p.global_id[i]);
+            std::uniform_real_distribution<double> unit (-random_amplitude, random_amplitude);
+            for (unsigned int d = 0; d < 3; ++d)
+              v[d] += unit (random);
+          }
+        p.velocity[i] = v;
+        p.angular_velocity[i] = angular_velocity;
+      }
+  }
+
+  void
+  Gravity::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_vec3 (prm, "Acceleration", {0., 0., -9.81}, -1e6, 1e6, "m/s^2",
+                        "Gravitational acceleration.");
+  }
+
+  void
+  Gravity::parse_parameters (dealii::ParameterHandler &prm)
+  {
+    acceleration = base::get_vec3 (prm, "Acceleration");
+  }
+
+  void
+  Gravity::add_forces (ParticleStore &p, const double dt_work)
+  {
+    double power = 0.;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        const Vec3 f = p.mass[i] * acceleration;
+        p.force[i] += f;
+        power += dot (f, p.velocity[i]);
+      }
+    // Constant force: ½ (F^n + F^{n+1}) = F.
+    work += dt_work * power;
+  }
+
+  void
+  ImposedMotion::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_string (prm, "Region", "all", region_doc);
+    base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s",
+                        "Imposed velocity V (0 fixes the DEs); rotations are blocked.");
+    base::declare_string (prm, "Time function", "constant",
+                          "Multiplier f(t) of V: " + base::TimeFunction::syntax () + ".");
+  }
+
+  void
+  ImposedMotion::parse_parameters (dealii::ParameterHandler &prm, const std::string &place)
+  {
+    where = place;
+    region_spec = prm.get ("Region");
+    velocity = base::get_vec3 (prm, "Velocity");
+    function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
+  }
+
+  void
+  ImposedMotion::select (ParticleStore &p, const mesh::HostMesh &host, const int group_index)
+  {
+    group = DeGroup::select (p, checked_group_region (region_spec, where, host));
+    check_not_empty (group, where);
+    for (const std::uint32_t i : group.members)
+      base::check_input (p.motion_group[i] < 0,
+                         where + ": a DE of region '" + region_spec +
+                           "' is already driven by another imposed velocity; regions of "
+                           "imposed velocities must not overlap");
+    for (const std::uint32_t i : group.members)
+      p.motion_group[i] = group_index;
+    reaction.assign (group.members.size (), Vec3{});
+    reaction_moment.assign (group.members.size (), Vec3{});
+  }
+
+  void
+  ImposedMotion::add_reactions (const ParticleStore &p, const double time, const double dt)
+  {
+    const Vec3 v_new = velocity_at (time + 0.5 * dt);
+    double power = 0.;
+    total_reaction = Vec3{};
+    for (std::size_t k = 0; k < group.members.size (); ++k)
+      {
+        const std::uint32_t i = group.members[k];
+        // Reaction = what must be added to the computed force to produce the imposed
+        // acceleration: m dv/dt - f (and I dw/dt - M with w = 0).
+        const Vec3 r = dt > 0. ? (p.mass[i] / dt) * (v_new - p.velocity[i]) - p.force[i]
+                               : -p.force[i];
+        const Vec3 m = dt > 0. ? (-p.inertia[i] / dt) * p.angular_velocity[i] - p.moment[i]
+                               : -p.moment[i];
+        power += dot (reaction[k] + r, p.velocity[i]) + dot (reaction_moment[k] + m, p.angular_velocity[i]);
+        reaction[k] = r;
+        reaction_moment[k] = m;
+        total_reaction += r;
+      }
+    work += 0.5 * dt * power;
+  }
+
+  void
+  PointLoad::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_string (prm, "Region", "all", region_doc);
+    base::declare_vec3 (prm, "Force", {}, -1e12, 1e12, "N",
+                        "Total force F, shared equally by the DEs of the region.");
+    base::declare_string (prm, "Time function", "constant",
+                          "Multiplier f(t) of F: " + base::TimeFunction::syntax () + ".");
+  }
+
+  void
+  PointLoad::parse_parameters (dealii::ParameterHandler &prm, const std::string &place)
+  {
+    where = place;
+    region_spec = prm.get ("Region");
+    force = base::get_vec3 (prm, "Force");
+    function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
+  }
+
+  void
+  PointLoad::select (const ParticleStore &p, const mesh::HostMesh &host)
+  {
+    group = DeGroup::select (p, checked_group_region (region_spec, where, host));
+    check_not_empty (group, where);
+  }
+
+  void
+  PointLoad::add_forces (ParticleStore &p, const double time, const double dt)
+  {
+    const Vec3 per_de = (function.value (time) / static_cast<double> (group.members.size ())) * force;
+    double power = 0.;
+    for (const std::uint32_t i : group.members)
+      {
+        p.force[i] += per_de;
+        power += dot (previous_per_de + per_de, p.velocity[i]);
+      }
+    work += 0.5 * dt * power;
+    previous_per_de = per_de;
+  }
+} // namespace spall::dem

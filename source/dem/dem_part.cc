@@ -1,0 +1,487 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <spall/base/exceptions.h>
+#include <spall/base/parameters.h>
+#include <spall/dem/dem_part.h>
+#include <spall/dem/test_packings.h>
+#include <spall/io/json_writer.h>
+#include <spall/mesh/host_mesh.h>
+#include <spall/mesh/region.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace spall::dem
+{
+  namespace
+  {
+    template <typename Load>
+    void
+    declare_instances (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+                       const std::string &prefix)
+    {
+      auto names = contents.instances ("DEM", prefix);
+      if (names.empty ())
+        names.push_back (prefix); // so that `spall info --parameters` documents it
+      for (const auto &name : names)
+        {
+          prm.enter_subsection (name);
+          Load::declare_parameters (prm);
+          prm.leave_subsection ();
+        }
+    }
+
+    std::string
+    frame_name (const std::string &stem, const unsigned int index)
+    {
+      char buffer[64];
+      std::snprintf (buffer, sizeof buffer, "%s_%05u", stem.c_str (), index);
+      return buffer;
+    }
+  } // namespace
+
+  void
+  DemPart::declare_parameters (dealii::ParameterHandler &prm, const base::SceneContents &contents)
+  {
+    prm.enter_subsection ("Concrete");
+    base::declare_double (prm, "Density", 2400., 1., 1e5, "kg/m^3", "Mass density rho.");
+    base::declare_double (prm, "Young's modulus", 30e9, 1e3, 1e13, "Pa",
+                          "Macroscopic Young's modulus E of the concrete.");
+    base::declare_double (prm, "Poisson's ratio", 0.2, 0., 0.499, "-",
+                          "Macroscopic Poisson's ratio nu, at most 1/alpha.");
+    base::declare_double (prm, "Micro-macro alpha", 3.9, 1e-3, 100., "-",
+                          "alpha of the Donze-Hentz relations (MODEL 2.2); default: thesis "
+                          "NETGEN value.");
+    base::declare_double (prm, "Micro-macro beta", 3.03125, 1e-3, 100., "-", "beta, idem.");
+    base::declare_double (prm, "Micro-macro gamma", 4.8115, 0., 100., "-", "gamma, idem.");
+    prm.leave_subsection ();
+
+    prm.enter_subsection ("DEM");
+    base::declare_string (prm, "Zone", "all",
+                          "The DEM zone: the part of the host mesh filled with DEs, as a "
+                          "region ('all', 'box ...', 'sphere ...', 'cylinder ...', "
+                          "'material ID').");
+    base::declare_double (prm, "Interaction coefficient", 1.1, 1., 3., "-",
+                          "lambda: DEs I, J are bonded at t = 0 when their distance is at "
+                          "most lambda (R_I + R_J).");
+    base::declare_double (prm, "Compactness", 1., 0.05, 1., "-",
+                          "Compactness c of the packing for the mass correction "
+                          "M = 4 rho pi R^3 / (3 c); 1 means no correction.");
+    base::declare_bool (prm, "Contacts", true,
+                        "Frictional contacts between non-bonded overlapping DEs.");
+    base::declare_double (prm, "Contact friction angle", 15., 0., 89., "deg",
+                          "phi_c of the contact Coulomb law.");
+    base::declare_double (prm, "Verlet skin", 0.2, 0.01, 10., "mean radii",
+                          "Skin of the contact candidate list; the list is rebuilt when a "
+                          "DE has moved by half of it.");
+    base::declare_bool (prm, "Write links", false, "Write the links as line cells (links_*.vtu).");
+    prm.enter_subsection ("Packing");
+    base::declare_choice (prm, "Type", "fcc", "simple cubic|fcc|random loose",
+                          "Test packings: regular lattices (6 or 12 neighbours) or random "
+                          "sequential addition (loose, polydisperse).");
+    base::declare_double (prm, "Radius", 0.01, 1e-6, 10., "m", "Mean DE radius.");
+    base::declare_double (prm, "Radius ratio", 3., 1., 10., "-",
+                          "R_max / R_min of the random packing (radii uniform in between).");
+    base::declare_integer (prm, "Maximum number of DEs", 100000, 1, 2000000000,
+                           "Random packing: stop after this many DEs.");
+    base::declare_integer (prm, "Seed", 1, 0, 2147483647, "Random packing: seed.");
+    prm.leave_subsection ();
+    prm.enter_subsection ("Initial velocity");
+    InitialVelocity::declare_parameters (prm);
+    prm.leave_subsection ();
+    prm.enter_subsection ("Gravity");
+    Gravity::declare_parameters (prm);
+    prm.leave_subsection ();
+    declare_instances<ImposedMotion> (prm, contents, "Imposed velocity");
+    declare_instances<PointLoad> (prm, contents, "Point load");
+    declare_instances<DemProbe> (prm, contents, "Probe");
+    prm.leave_subsection ();
+  }
+
+  DemPart::DemPart (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+                    const mesh::HostMesh &mesh, const std::string &scene_file,
+                    const bool writes_output)
+    : writes_output (writes_output)
+  {
+    prm.enter_subsection ("Concrete");
+    density = prm.get_double ("Density");
+    law.youngs_modulus = prm.get_double ("Young's modulus");
+    law.poisson_ratio = prm.get_double ("Poisson's ratio");
+    law.alpha = prm.get_double ("Micro-macro alpha");
+    law.beta = prm.get_double ("Micro-macro beta");
+    law.gamma = prm.get_double ("Micro-macro gamma");
+    prm.leave_subsection ();
+    base::check_input (law.poisson_ratio * law.alpha <= 1.,
+                       scene_file + ": subsection 'Concrete': Poisson's ratio " +
+                         std::to_string (law.poisson_ratio) + " exceeds 1/alpha = " +
+                         std::to_string (1. / law.alpha) +
+                         ", the largest the bonded-sphere model can represent (MODEL 2.2)");
+
+    prm.enter_subsection ("DEM");
+    lambda = prm.get_double ("Interaction coefficient");
+    compactness = prm.get_double ("Compactness");
+    write_links = prm.get_bool ("Write links");
+    pack (prm, mesh, scene_file);
+
+    for (const auto &name : contents.instances ("DEM", "Imposed velocity"))
+      {
+        prm.enter_subsection (name);
+        imposed.emplace_back ();
+        imposed.back ().name = name;
+        imposed.back ().parse_parameters (prm, scene_file + ", subsection 'DEM/" + name + "'");
+        imposed.back ().select (particles, mesh, static_cast<int> (imposed.size () - 1));
+        prm.leave_subsection ();
+      }
+    particles.set_material (density, compactness);
+    cohesive.create (particles, lambda, law);
+    bonded_keys = cohesive.bonded_pair_keys (particles);
+    if (prm.get_bool ("Contacts"))
+      contacts = std::make_unique<ContactLinks> (
+        law, prm.get_double ("Contact friction angle") * M_PI / 180.,
+        prm.get_double ("Verlet skin") * particles.mean_radius ());
+
+    if (contents.has ("DEM/Initial velocity"))
+      {
+        prm.enter_subsection ("Initial velocity");
+        InitialVelocity initial;
+        initial.parse_parameters (prm, scene_file + ", subsection 'DEM/Initial velocity'", mesh);
+        initial.apply (particles);
+        prm.leave_subsection ();
+      }
+    if (contents.has ("DEM/Gravity"))
+      {
+        prm.enter_subsection ("Gravity");
+        gravity.emplace ();
+        gravity->parse_parameters (prm);
+        prm.leave_subsection ();
+      }
+    for (const auto &name : contents.instances ("DEM", "Point load"))
+      {
+        prm.enter_subsection (name);
+        point_loads.emplace_back ();
+        point_loads.back ().name = name;
+        point_loads.back ().parse_parameters (prm, scene_file + ", subsection 'DEM/" + name + "'");
+        point_loads.back ().select (particles, mesh);
+        prm.leave_subsection ();
+      }
+    for (const auto &name : contents.instances ("DEM", "Probe"))
+      {
+        prm.enter_subsection (name);
+        probes.emplace_back ();
+        probes.back ().parse_parameters (prm, scene_file + ", subsection 'DEM/" + name + "'", name);
+        probes.back ().select (particles, mesh);
+        prm.leave_subsection ();
+      }
+    prm.leave_subsection ();
+  }
+
+  void
+  DemPart::pack (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh,
+                 const std::string &scene_file)
+  {
+    const std::string where = scene_file + ", subsection 'DEM'";
+    const mesh::Region zone = mesh::Region::parse (prm.get ("Zone"), where + ", entry 'Zone'", mesh);
+    prm.enter_subsection ("Packing");
+    const std::string type = prm.get ("Type");
+    const double radius = prm.get_double ("Radius");
+    const SphereFilter keep = [&] (const Vec3 &x, const double r) {
+      return zone.contains (x) && mesh.contains_sphere (x, r);
+    };
+    std::vector<Sphere> spheres;
+    if (type == "random loose")
+      spheres = random_loose_packing (radius, prm.get_double ("Radius ratio"), mesh.lower_corner (),
+                                      mesh.upper_corner (), keep,
+                                      static_cast<std::size_t> (prm.get_integer ("Maximum number of DEs")),
+                                      static_cast<std::uint64_t> (prm.get_integer ("Seed")));
+    else
+      spheres = lattice_packing (type == "fcc" ? LatticeType::face_centred : LatticeType::simple_cubic,
+                                 radius, mesh.lower_corner (), mesh.upper_corner (), keep);
+    prm.leave_subsection ();
+    base::check_input (!spheres.empty (),
+                       where + ": the DEM zone '" + zone.description () +
+                         "' holds no DE of radius " + std::to_string (radius) +
+                         " m; check 'Zone', the mesh and 'Packing/Radius'");
+    for (std::size_t s = 0; s < spheres.size (); ++s)
+      particles.add (s, spheres[s].centre, spheres[s].radius);
+  }
+
+  double
+  DemPart::critical_time_step () const
+  {
+    double dt = cohesive.critical_time_step (particles);
+    if (contacts)
+      dt = std::min (dt, contacts->critical_time_step (particles));
+    return dt;
+  }
+
+  void
+  DemPart::predict_positions (const double dt)
+  {
+    for (std::size_t i = 0; i < particles.n_owned; ++i)
+      particles.position[i] += dt * particles.velocity[i];
+  }
+
+  void
+  DemPart::zero_forces ()
+  {
+    std::fill (particles.force.begin (), particles.force.end (), Vec3{});
+    std::fill (particles.moment.begin (), particles.moment.end (), Vec3{});
+  }
+
+  void
+  DemPart::add_internal_forces (const double, const double dt_increment)
+  {
+    cohesive.add_forces (particles, dt_increment);
+    if (contacts)
+      {
+        contacts->update_candidates (particles, bonded_keys);
+        contacts->add_forces (particles, dt_increment);
+      }
+  }
+
+  void
+  DemPart::add_external_forces (const double time, const double dt_work)
+  {
+    if (gravity)
+      gravity->add_forces (particles, dt_work);
+    for (auto &load : point_loads)
+      load.add_forces (particles, time, dt_work);
+    for (auto &motion : imposed)
+      motion.add_reactions (particles, time, dt_work);
+  }
+
+  void
+  DemPart::start_half_step (const double dt)
+  {
+    for (std::size_t i = 0; i < particles.n_owned; ++i)
+      {
+        particles.velocity[i] -= (0.5 * dt * particles.inv_mass[i]) * particles.force[i];
+        particles.angular_velocity[i] -= (0.5 * dt * particles.inv_inertia[i]) * particles.moment[i];
+      }
+  }
+
+  void
+  DemPart::update_velocities (const double time_mid, const double dt)
+  {
+    ParticleStore &p = particles;
+    double ke_t = 0., ke_r = 0.;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        Vec3 v = p.velocity[i] + (dt * p.inv_mass[i]) * p.force[i];
+        Vec3 w = p.angular_velocity[i] + (dt * p.inv_inertia[i]) * p.moment[i];
+        if (p.motion_group[i] >= 0)
+          {
+            v = imposed[p.motion_group[i]].velocity_at (time_mid);
+            w = Vec3{};
+          }
+        // ½ m v^{n-1/2}·v^{n+1/2}: the kinetic energy that central differences conserve.
+        ke_t += p.mass[i] * dot (p.velocity[i], v);
+        ke_r += p.inertia[i] * dot (p.angular_velocity[i], w);
+        p.velocity[i] = v;
+        p.angular_velocity[i] = w;
+      }
+    kinetic_translational = 0.5 * ke_t;
+    kinetic_rotational = 0.5 * ke_r;
+  }
+
+  void
+  DemPart::add_energies (time::EnergyLedger &ledger) const
+  {
+    ledger.kinetic_translational += kinetic_translational;
+    ledger.kinetic_rotational += kinetic_rotational;
+    ledger.elastic += cohesive.elastic_energy ();
+    if (contacts)
+      {
+        ledger.elastic += contacts->elastic_energy ();
+        ledger.dissipated += contacts->dissipated_energy ();
+      }
+    if (gravity)
+      ledger.external_work += gravity->work;
+    for (const auto &load : point_loads)
+      ledger.external_work += load.work;
+    for (const auto &motion : imposed)
+      ledger.external_work += motion.work;
+  }
+
+  bool
+  DemPart::state_is_finite () const
+  {
+    for (std::size_t i = 0; i < particles.n_owned; ++i)
+      if (!std::isfinite (norm_square (particles.position[i]) + norm_square (particles.velocity[i]) +
+                          norm_square (particles.angular_velocity[i])))
+        return false;
+    return true;
+  }
+
+  void
+  DemPart::apply_scaled_stiffness (const std::vector<double> &x, std::vector<double> &y) const
+  {
+    const std::size_t n = particles.n_owned;
+    std::vector<Vec3> du (particles.size ()), dtheta (particles.size ()), f (particles.size ()),
+      m (particles.size ());
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double sm = std::sqrt (particles.inv_mass[i]), si = std::sqrt (particles.inv_inertia[i]);
+        du[i] = sm * Vec3{x[6 * i], x[6 * i + 1], x[6 * i + 2]};
+        dtheta[i] = si * Vec3{x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]};
+      }
+    cohesive.add_stiffness_action (particles, du, dtheta, f, m);
+    if (contacts)
+      contacts->add_stiffness_action (particles, du, dtheta, f, m);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double sm = std::sqrt (particles.inv_mass[i]), si = std::sqrt (particles.inv_inertia[i]);
+        for (unsigned int d = 0; d < 3; ++d)
+          {
+            // The stiffness action adds -K u; the operator is +K.
+            y[6 * i + d] = -sm * f[i][d];
+            y[6 * i + 3 + d] = -si * m[i][d];
+          }
+      }
+  }
+
+  io::PointsAndLines
+  DemPart::particle_grid () const
+  {
+    const ParticleStore &p = particles;
+    io::PointsAndLines grid;
+    grid.points.assign (p.position.begin (), p.position.begin () + p.n_owned);
+    io::DataArray radius{"radius", 1, {}}, id{"id", 1, {}}, links{"link count", 1, {}},
+      damage{"damage ratio", 1, {}}, displacement{"displacement", 3, {}}, velocity{"velocity", 3, {}},
+      spin{"angular velocity", 3, {}};
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        radius.values.push_back (p.radius[i]);
+        id.values.push_back (static_cast<double> (p.global_id[i]));
+        links.values.push_back (p.n_intact_links[i]);
+        damage.values.push_back (p.n_initial_links[i] > 0
+                                   ? 1. - double (p.n_intact_links[i]) / p.n_initial_links[i]
+                                   : 0.);
+        for (unsigned int d = 0; d < 3; ++d)
+          {
+            displacement.values.push_back (p.position[i][d] - p.initial_position[i][d]);
+            velocity.values.push_back (p.velocity[i][d]);
+            spin.values.push_back (p.angular_velocity[i][d]);
+          }
+      }
+    grid.point_data = {radius, id, links, damage, displacement, velocity, spin};
+    return grid;
+  }
+
+  io::PointsAndLines
+  DemPart::link_grid () const
+  {
+    io::PointsAndLines grid;
+    grid.points.assign (particles.position.begin (), particles.position.begin () + particles.n_owned);
+    grid.with_vertex_cells = false;
+    io::DataArray normal{"normal force", 1, {}}, shear{"shear force", 3, {}}, state{"state", 1, {}};
+    for (std::size_t l = 0; l < cohesive.size (); ++l)
+      {
+        grid.lines.emplace_back (cohesive.first[l], cohesive.second[l]);
+        normal.values.push_back (cohesive.normal_force[l]);
+        for (unsigned int d = 0; d < 3; ++d)
+          shear.values.push_back (cohesive.shear_force[l][d]);
+        state.values.push_back (static_cast<double> (cohesive.state[l]));
+      }
+    grid.cell_data = {normal, shear, state};
+    return grid;
+  }
+
+  void
+  DemPart::write_output (const std::string &directory, const unsigned int index, const double time)
+  {
+    if (!writes_output)
+      return;
+    auto write = [&] (const std::string &stem, const io::PointsAndLines &grid,
+                      std::unique_ptr<io::PvdRecord> &pvd) {
+      const std::string frame = frame_name (stem, index);
+      io::write_vtu (directory + "/" + frame + ".0.vtu", grid);
+      io::write_pvtu (directory + "/" + frame + ".pvtu", {frame + ".0.vtu"}, grid);
+      if (!pvd)
+        pvd = std::make_unique<io::PvdRecord> (directory + "/" + stem + ".pvd");
+      pvd->add (time, frame + ".pvtu");
+    };
+    write ("particles", particle_grid (), particles_pvd);
+    if (write_links)
+      write ("links", link_grid (), links_pvd);
+  }
+
+  std::vector<std::string>
+  DemPart::history_columns () const
+  {
+    std::vector<std::string> names = {"intact links", "max link force", "max link strain",
+                                      "momentum x", "momentum y", "momentum z",
+                                      "angular momentum x", "angular momentum y",
+                                      "angular momentum z"};
+    for (const auto &probe : probes)
+      names.push_back (probe.name);
+    for (const auto &motion : imposed)
+      for (const char *c : {" reaction x", " reaction y", " reaction z"})
+        names.push_back (motion.name + c);
+    return names;
+  }
+
+  void
+  DemPart::add_history_values (std::vector<double> &values) const
+  {
+    const ParticleStore &p = particles;
+    double strain = 0.;
+    std::size_t intact = 0;
+    for (std::size_t l = 0; l < cohesive.size (); ++l)
+      {
+        const double d = norm (p.position[cohesive.second[l]] - p.position[cohesive.first[l]]);
+        strain = std::max (strain, std::abs (d - cohesive.initial_distance[l]) /
+                                     cohesive.initial_distance[l]);
+        intact += cohesive.state[l] == LinkState::intact;
+      }
+    // Momenta at the half step, about the origin, orbital plus spin: central differences
+    // conserve them exactly when the forces are balanced.
+    Vec3 momentum, angular;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        momentum += p.mass[i] * p.velocity[i];
+        angular += p.mass[i] * cross (p.position[i], p.velocity[i]) + p.inertia[i] * p.angular_velocity[i];
+      }
+    values.insert (values.end (), {static_cast<double> (intact), cohesive.max_force_norm (), strain,
+                                   momentum.x, momentum.y, momentum.z, angular.x, angular.y,
+                                   angular.z});
+    for (const auto &probe : probes)
+      values.push_back (probe.value (particles));
+    for (const auto &motion : imposed)
+      for (unsigned int d = 0; d < 3; ++d)
+        values.push_back (motion.total_reaction[d]);
+  }
+
+  void
+  DemPart::add_summary (io::JsonObject &summary) const
+  {
+    io::JsonObject &s = summary.child ("dem");
+    s.set ("DEs", static_cast<double> (particles.n_owned));
+    s.set ("cohesive links", static_cast<double> (cohesive.size ()));
+    s.set ("mean coordination", particles.n_owned > 0 ? 2. * cohesive.size () / particles.n_owned : 0.);
+    s.set ("mean radius", particles.mean_radius ());
+    s.set ("max link force", cohesive.max_force_norm ());
+    if (contacts)
+      {
+        s.set ("contact candidates", static_cast<double> (contacts->n_candidates ()));
+        s.set ("active contacts", static_cast<double> (contacts->n_active ()));
+        s.set ("contact list rebuilds", static_cast<double> (contacts->n_rebuilds ()));
+      }
+  }
+
+  void
+  DemPart::describe (std::ostream &out) const
+  {
+    out << "dem: " << particles.n_owned << " DEs, " << cohesive.size () << " cohesive links (mean "
+        << "coordination " << (particles.n_owned > 0 ? 2. * cohesive.size () / particles.n_owned : 0.)
+        << "), mean radius " << particles.mean_radius () << " m, K_S/K_N = " << law.stiffness_ratio ()
+        << (contacts ? ", contacts on" : ", contacts off") << "\n";
+  }
+
+  double
+  DemPart::link_updates_per_step () const
+  {
+    return static_cast<double> (cohesive.size () + (contacts ? contacts->n_candidates () : 0));
+  }
+} // namespace spall::dem

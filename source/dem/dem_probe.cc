@@ -1,0 +1,64 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <spall/base/exceptions.h>
+#include <spall/base/parameters.h>
+#include <spall/dem/dem_probe.h>
+#include <spall/mesh/region.h>
+
+namespace spall::dem
+{
+  void
+  DemProbe::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_string (prm, "Name", "", "Column name in history.csv (default: the "
+                                           "subsection name).");
+    base::declare_string (prm, "Region", "all", "DEs whose centre lies in this region (see "
+                                                "'Initial velocity/Region').");
+    base::declare_choice (prm, "Quantity", "displacement", "displacement|velocity|force",
+                          "Mean displacement [m], mean velocity [m/s] or resultant force [N] "
+                          "of the group.");
+    base::declare_choice (prm, "Component", "x", "x|y|z|norm", "Which component.");
+  }
+
+  void
+  DemProbe::parse_parameters (dealii::ParameterHandler &prm, const std::string &place,
+                              const std::string &default_name)
+  {
+    where = place;
+    name = prm.get ("Name").empty () ? default_name : prm.get ("Name");
+    for (char &c : name)
+      if (c == ',' || c == '\n')
+        c = '_';
+    region_spec = prm.get ("Region");
+    quantity = prm.get ("Quantity");
+    component = prm.get ("Component");
+  }
+
+  void
+  DemProbe::select (const ParticleStore &p, const mesh::HostMesh &mesh)
+  {
+    group = DeGroup::select (p, mesh::Region::parse (region_spec, where + ", entry 'Region'", mesh));
+    base::check_input (!group.members.empty (),
+                       where + ": region '" + region_spec + "' holds no DE to probe");
+  }
+
+  double
+  DemProbe::value (const ParticleStore &p) const
+  {
+    Vec3 sum;
+    for (const std::uint32_t i : group.members)
+      {
+        if (quantity == "displacement")
+          sum += p.position[i] - p.initial_position[i];
+        else if (quantity == "velocity")
+          sum += p.velocity[i];
+        else
+          sum += p.force[i];
+      }
+    if (quantity != "force")
+      sum *= 1. / static_cast<double> (group.members.size ());
+    if (component == "norm")
+      return norm (sum);
+    return sum[component == "x" ? 0 : (component == "y" ? 1 : 2)];
+  }
+} // namespace spall::dem

@@ -1,0 +1,223 @@
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/manifold_lib.h>
+
+#include <spall/base/exceptions.h>
+#include <spall/base/parameters.h>
+#include <spall/mesh/host_mesh.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace spall::mesh
+{
+  namespace
+  {
+    dealii::Point<3>
+    to_point (const base::Vec3 &x)
+    {
+      return {x.x, x.y, x.z};
+    }
+  } // namespace
+
+  HostMesh::HostMesh () : tria (MPI_COMM_WORLD) {}
+
+  void
+  HostMesh::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection ("Mesh");
+    base::declare_choice (prm, "Shape", "box", "box|cylinder|gmsh",
+                          "Host mesh: a generated box or cylinder, or a gmsh .msh file.");
+    base::declare_vec3 (prm, "Lower corner", {0., 0., 0.}, -1e4, 1e4, "m", "Box: lower corner.");
+    base::declare_vec3 (prm, "Upper corner", {1., 1., 1.}, -1e4, 1e4, "m", "Box: upper corner.");
+    prm.declare_entry ("Subdivisions", "1, 1, 1",
+                       dealii::Patterns::List (dealii::Patterns::Integer (1, 10000), 3, 3, ","),
+                       "Box: cells per direction (x, y, z).");
+    base::declare_vec3 (prm, "Cylinder centre", {0., 0., 0.}, -1e4, 1e4, "m",
+                        "Cylinder: centre of the axis.");
+    base::declare_choice (prm, "Cylinder axis", "z", "x|y|z", "Cylinder: direction of the axis.");
+    base::declare_double (prm, "Cylinder radius", 0.5, 1e-6, 1e4, "m", "Cylinder: radius.");
+    base::declare_double (prm, "Cylinder length", 1., 1e-6, 1e4, "m", "Cylinder: length.");
+    base::declare_string (prm, "Gmsh file", "",
+                          "gmsh: path of the .msh file (relative to the scene file); its "
+                          "physical volume tags become material ids.");
+    base::declare_integer (prm, "Global refinements", 0, 0, 8,
+                           "Uniform refinements of the generated or imported coarse mesh.");
+    prm.leave_subsection ();
+  }
+
+  void
+  HostMesh::parse_parameters (dealii::ParameterHandler &prm, const std::string &scene_file)
+  {
+    prm.enter_subsection ("Mesh");
+    const std::string shape = prm.get ("Shape");
+    const unsigned int refinements = static_cast<unsigned int> (prm.get_integer ("Global refinements"));
+    if (shape == "box")
+      {
+        const auto parts = dealii::Utilities::split_string_list (prm.get ("Subdivisions"), ',');
+        const unsigned int n[3] = {static_cast<unsigned int> (std::stoi (parts[0])),
+                                   static_cast<unsigned int> (std::stoi (parts[1])),
+                                   static_cast<unsigned int> (std::stoi (parts[2]))};
+        const base::Vec3 lo = base::get_vec3 (prm, "Lower corner");
+        const base::Vec3 hi = base::get_vec3 (prm, "Upper corner");
+        for (unsigned int d = 0; d < 3; ++d)
+          base::check_input (hi[d] > lo[d], scene_file + ": subsection 'Mesh': 'Upper corner' must "
+                                            "exceed 'Lower corner' in every direction");
+        create_box (lo, hi, n);
+        for (unsigned int r = 0; r < refinements; ++r)
+          tria.refine_global (1);
+      }
+    else if (shape == "cylinder")
+      {
+        const std::string axis = prm.get ("Cylinder axis");
+        create_cylinder (base::get_vec3 (prm, "Cylinder centre"),
+                         axis == "x" ? 0 : (axis == "y" ? 1 : 2), prm.get_double ("Cylinder radius"),
+                         prm.get_double ("Cylinder length"), refinements);
+      }
+    else
+      {
+        std::string file = prm.get ("Gmsh file");
+        base::check_input (!file.empty (), scene_file + ": subsection 'Mesh': 'Shape = gmsh' needs "
+                                           "'Gmsh file' (path of a .msh file)");
+        const std::filesystem::path path =
+          std::filesystem::path (file).is_absolute ()
+            ? std::filesystem::path (file)
+            : std::filesystem::path (scene_file).parent_path () / file;
+        read_gmsh (path.string (), refinements);
+      }
+    prm.leave_subsection ();
+  }
+
+  void
+  HostMesh::create_box (const base::Vec3 &lo, const base::Vec3 &hi, const unsigned int n[3])
+  {
+    kind = Shape::box;
+    dealii::GridGenerator::subdivided_hyper_rectangle (tria, {n[0], n[1], n[2]}, to_point (lo),
+                                                       to_point (hi));
+    finish_creation ();
+  }
+
+  void
+  HostMesh::create_cylinder (const base::Vec3 &centre, const unsigned int axis, const double radius,
+                             const double length, const unsigned int refinements)
+  {
+    kind = Shape::cylinder;
+    cylinder_centre = centre;
+    cylinder_axis = axis;
+    cylinder_radius = radius;
+    cylinder_length = length;
+    // deal.II's cylinder lies along x around the origin: rotate it onto the axis, move
+    // it to the centre, and attach the manifold of the moved hull.
+    dealii::Triangulation<3> coarse;
+    dealii::GridGenerator::cylinder (coarse, radius, 0.5 * length);
+    if (axis == 1)
+      dealii::GridTools::rotate (dealii::Tensor<1, 3> ({0., 0., 1.}), 0.5 * M_PI, coarse);
+    else if (axis == 2)
+      dealii::GridTools::rotate (dealii::Tensor<1, 3> ({0., 1., 0.}), -0.5 * M_PI, coarse);
+    dealii::GridTools::shift (dealii::Tensor<1, 3> ({centre.x, centre.y, centre.z}), coarse);
+    tria.copy_triangulation (coarse);
+    dealii::Tensor<1, 3> direction;
+    direction[axis] = 1.;
+    tria.set_manifold (0, dealii::CylindricalManifold<3> (direction, to_point (centre)));
+    tria.refine_global (refinements);
+    finish_creation ();
+  }
+
+  void
+  HostMesh::read_gmsh (const std::string &filename, const unsigned int refinements)
+  {
+    kind = Shape::gmsh;
+    std::ifstream in (filename);
+    base::check_input (static_cast<bool> (in), "cannot open the gmsh file '" + filename +
+                                                 "' (entry 'Gmsh file' of subsection 'Mesh')");
+    dealii::GridIn<3> grid_in;
+    grid_in.attach_triangulation (tria);
+    try
+      {
+        grid_in.read_msh (in);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        std::ostringstream info;
+        e.print_info (info);
+        throw base::InputError ("cannot read the gmsh file '" + filename + "': " + info.str ());
+      }
+    tria.refine_global (refinements);
+    finish_creation ();
+  }
+
+  void
+  HostMesh::finish_creation ()
+  {
+    // The vertices of the coarse mesh and its refinements are known on every rank, so
+    // this box does not depend on the partition.
+    lower = {1e300, 1e300, 1e300};
+    upper = {-1e300, -1e300, -1e300};
+    for (const auto &v : tria.get_vertices ())
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          lower[d] = std::min (lower[d], v[d]);
+          upper[d] = std::max (upper[d], v[d]);
+        }
+  }
+
+  int
+  HostMesh::material_id_at (const base::Vec3 &x) const
+  {
+    // Walk the coarse cells, which every rank holds, then descend: the answer does not
+    // depend on the partition.
+    const dealii::Point<3> p = to_point (x);
+    const dealii::MappingQ1<3> mapping;
+    for (auto cell = tria.begin (0); cell != tria.end (0); ++cell)
+      {
+        auto c = cell;
+        bool inside = false;
+        try
+          {
+            inside = dealii::GeometryInfo<3>::is_inside_unit_cell (
+              mapping.transform_real_to_unit_cell (c, p), 1e-10);
+          }
+        catch (const dealii::Mapping<3>::ExcTransformationFailed &)
+          {
+            inside = false;
+          }
+        if (inside)
+          return static_cast<int> (c->material_id ());
+      }
+    return -1;
+  }
+
+  bool
+  HostMesh::contains (const base::Vec3 &x) const
+  {
+    return contains_sphere (x, 0.);
+  }
+
+  bool
+  HostMesh::contains_sphere (const base::Vec3 &x, const double r) const
+  {
+    switch (kind)
+      {
+        case Shape::box:
+          for (unsigned int d = 0; d < 3; ++d)
+            if (x[d] - r < lower[d] || x[d] + r > upper[d])
+              return false;
+          return true;
+        case Shape::cylinder:
+          {
+            const base::Vec3 d = x - cylinder_centre;
+            const double along = d[cylinder_axis];
+            const double across = std::sqrt (base::norm_square (d) - along * along);
+            return std::abs (along) + r <= 0.5 * cylinder_length && across + r <= cylinder_radius;
+          }
+        case Shape::gmsh:
+          return material_id_at (x) >= 0;
+      }
+    return false;
+  }
+} // namespace spall::mesh

@@ -1,0 +1,117 @@
+#include <spall/base/exceptions.h>
+#include <spall/mesh/host_mesh.h>
+#include <spall/mesh/region.h>
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace spall::mesh
+{
+  std::string
+  Region::syntax ()
+  {
+    return "'all', 'box X0 Y0 Z0 X1 Y1 Z1', 'sphere X Y Z R', 'cylinder X0 Y0 Z0 X1 Y1 Z1 R' "
+           "or 'material ID' (lengths in m)";
+  }
+
+  Region
+  Region::parse (const std::string &spec, const std::string &where, const HostMesh &host)
+  {
+    std::istringstream in (spec);
+    std::string word;
+    in >> word;
+    std::vector<double> numbers;
+    std::string token;
+    while (in >> token)
+      {
+        std::size_t used = 0;
+        double value = 0.;
+        try
+          {
+            value = std::stod (token, &used);
+          }
+        catch (...)
+          {
+            used = 0;
+          }
+        base::check_input (used == token.size (), where + ": '" + token + "' in region '" + spec +
+                                                    "' is not a number. Expected " + syntax ());
+        numbers.push_back (value);
+      }
+    Region r;
+    r.text = spec;
+    r.mesh = &host;
+    auto expect = [&] (std::size_t n) {
+      base::check_input (numbers.size () == n, where + ": region '" + spec + "' needs " +
+                                                 std::to_string (n) + " numbers after '" +
+                                                 word + "'. Expected " + syntax ());
+    };
+    if (word == "all")
+      expect (0);
+    else if (word == "box")
+      {
+        expect (6);
+        r.kind = Kind::box;
+        r.a = {numbers[0], numbers[1], numbers[2]};
+        r.b = {numbers[3], numbers[4], numbers[5]};
+        for (unsigned int d = 0; d < 3; ++d)
+          base::check_input (r.b[d] >= r.a[d], where + ": box region '" + spec +
+                                                 "': the second corner must not be below the first");
+      }
+    else if (word == "sphere")
+      {
+        expect (4);
+        r.kind = Kind::sphere;
+        r.a = {numbers[0], numbers[1], numbers[2]};
+        r.radius = numbers[3];
+      }
+    else if (word == "cylinder")
+      {
+        expect (7);
+        r.kind = Kind::cylinder;
+        r.a = {numbers[0], numbers[1], numbers[2]};
+        r.b = {numbers[3], numbers[4], numbers[5]};
+        r.radius = numbers[6];
+        base::check_input (base::norm (r.b - r.a) > 0., where + ": cylinder region '" + spec +
+                                                          "' has a zero-length axis");
+      }
+    else if (word == "material")
+      {
+        expect (1);
+        r.kind = Kind::material;
+        r.material = static_cast<int> (numbers[0]);
+      }
+    else
+      throw base::InputError (where + ": unknown region '" + spec + "'. Expected " + syntax ());
+    return r;
+  }
+
+  bool
+  Region::contains (const base::Vec3 &x) const
+  {
+    switch (kind)
+      {
+        case Kind::all:
+          return true;
+        case Kind::box:
+          for (unsigned int d = 0; d < 3; ++d)
+            if (x[d] < a[d] || x[d] > b[d])
+              return false;
+          return true;
+        case Kind::sphere:
+          return base::norm_square (x - a) <= radius * radius;
+        case Kind::cylinder:
+          {
+            const base::Vec3 axis = b - a;
+            const double t = base::dot (x - a, axis) / base::norm_square (axis);
+            if (t < 0. || t > 1.)
+              return false;
+            return base::norm_square (x - a - t * axis) <= radius * radius;
+          }
+        case Kind::material:
+          return mesh->material_id_at (x) == material;
+      }
+    return false;
+  }
+} // namespace spall::mesh

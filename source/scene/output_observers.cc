@@ -1,0 +1,58 @@
+#include <spall/scene/output_observers.h>
+
+namespace spall::scene
+{
+  namespace
+  {
+    const std::vector<std::string> energy_columns = {
+      "time", "step", "kinetic translational", "kinetic rotational", "elastic",
+      "external work", "dissipated", "energy balance error"};
+  }
+
+  HistoryObserver::HistoryObserver (const std::string &filename, const double interval,
+                                    const std::vector<std::unique_ptr<time::Part>> &parts,
+                                    const bool active)
+    : clock (interval), parts (parts)
+  {
+    std::vector<std::string> columns = energy_columns;
+    for (const auto &part : parts)
+      for (const auto &c : part->history_columns ())
+        columns.push_back (part->name () + ": " + c);
+    if (active)
+      writer = std::make_unique<io::HistoryWriter> (filename, columns);
+  }
+
+  void
+  HistoryObserver::observe (const time::StepState &s, const time::EnergyLedger &e)
+  {
+    clock.advance (s);
+    if (s.step == 0)
+      initial_mechanical = e.mechanical ();
+    row = {s.time, static_cast<double> (s.step), e.kinetic_translational, e.kinetic_rotational,
+           e.elastic, e.external_work, e.dissipated, e.balance_error (initial_mechanical)};
+    for (const auto &part : parts)
+      part->add_history_values (row);
+    if (writer)
+      writer->write_row (row);
+  }
+
+  FrameObserver::FrameObserver (std::string directory, const double interval,
+                                const std::vector<std::unique_ptr<time::Part>> &parts)
+    : directory (std::move (directory)), interval (interval), clock (interval), parts (parts)
+  {}
+
+  bool
+  FrameObserver::wants (const time::StepState &s) const
+  {
+    return interval <= 0. ? (s.step == 0 || s.last) : clock.due (s);
+  }
+
+  void
+  FrameObserver::observe (const time::StepState &s, const time::EnergyLedger &)
+  {
+    clock.advance (s);
+    for (const auto &part : parts)
+      part->write_output (directory, frames, s.time);
+    ++frames;
+  }
+} // namespace spall::scene

@@ -1,0 +1,142 @@
+#include <deal.II/base/mpi.h>
+
+#include <spall/base/exceptions.h>
+#include <spall/base/version.h>
+#include <spall/dem/dem_part.h>
+#include <spall/io/json_writer.h>
+#include <spall/io/vtu_writer.h>
+#include <spall/scene/output_observers.h>
+#include <spall/scene/scene.h>
+
+#include <chrono>
+#include <filesystem>
+
+namespace spall::scene
+{
+  void
+  Scene::declare_parameters (dealii::ParameterHandler &prm, const base::SceneContents &contents)
+  {
+    time::IntegratorSettings::declare_parameters (prm);
+    OutputSettings::declare_parameters (prm);
+    mesh::HostMesh::declare_parameters (prm);
+    dem::DemPart::declare_parameters (prm, contents);
+  }
+
+  Scene::Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log)
+    : scene_file (file.path ()), log (log),
+      is_root (dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0)
+  {
+    dealii::ParameterHandler prm;
+    declare_parameters (prm, file.contents ());
+    file.parse_into (prm);
+    simulation.parse_parameters (prm, scene_file.c_str ());
+    settings.parse_parameters (prm);
+    if (!output_directory.empty ())
+      settings.directory = output_directory;
+    if (settings.directory.empty ())
+      settings.directory = "output/" + std::filesystem::path (scene_file).stem ().string ();
+
+    host = std::make_unique<mesh::HostMesh> ();
+    host->parse_parameters (prm, scene_file);
+    // Model only what the scene requires: a part exists only if its subsection does.
+    if (file.contents ().has ("DEM"))
+      all_parts.push_back (std::make_unique<dem::DemPart> (prm, file.contents (), *host,
+                                                           scene_file, is_root));
+    base::check_input (!all_parts.empty (),
+                       scene_file + ": the scene has no part; add a subsection 'DEM'");
+    stepper = std::make_unique<time::ExplicitIntegrator> (simulation, all_parts, all_interactions,
+                                                          log, is_root);
+  }
+
+  Scene::~Scene () = default;
+
+  void
+  Scene::run ()
+  {
+    const auto start = std::chrono::steady_clock::now ();
+    if (is_root)
+      {
+        std::filesystem::create_directories (settings.directory);
+        log << "spall " << SPALL_VERSION << ": " << scene_file << " -> " << settings.directory << "\n";
+        for (const auto &part : all_parts)
+          part->describe (log);
+      }
+    auto history = std::make_unique<HistoryObserver> (settings.directory + "/history.csv",
+                                                      settings.history_interval, all_parts, is_root);
+    auto frames = std::make_unique<FrameObserver> (settings.directory, settings.frame_interval, all_parts);
+    stepper->add_observer (*history);
+    stepper->add_observer (*frames);
+    observers.push_back (std::move (history));
+    observers.push_back (std::move (frames));
+    try
+      {
+        stepper->initialize ();
+        stepper->run ();
+      }
+    catch (const base::UnstableRun &e)
+      {
+        wall_seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+        write_summary ("unstable", e.what ());
+        throw;
+      }
+    wall_seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+    write_summary ("completed", "");
+  }
+
+  void
+  Scene::write_summary (const std::string &status, const std::string &message) const
+  {
+    const time::EnergyLedger e = stepper->ledger ();
+    const double steps = static_cast<double> (stepper->n_steps_done ());
+    double link_updates = 0.;
+    for (const auto &part : all_parts)
+      link_updates += part->link_updates_per_step ();
+    const double loop_seconds = std::max (1e-12, stepper->timer ().total () -
+                                                   stepper->timer ().seconds ().count ("initialize"));
+    if (is_root)
+      {
+        log << "done: " << status << ", " << steps << " steps in " << wall_seconds << " s wall; "
+            << link_updates * steps / loop_seconds << " link updates per second\n";
+        for (const auto &[phase, seconds] : stepper->timer ().seconds ())
+          log << "  " << phase << ": " << seconds << " s\n";
+      }
+    if (!is_root)
+      return;
+    io::JsonObject summary;
+    summary.set ("spall version", SPALL_VERSION);
+    summary.set ("scene", scene_file);
+    summary.set ("status", status);
+    if (!message.empty ())
+      summary.set ("message", message);
+    summary.set ("ranks", static_cast<double> (dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD)));
+    summary.set ("steps", steps);
+    summary.set ("time", stepper->time ());
+    summary.set ("dt", stepper->time_step ());
+    summary.set ("smallest critical dt", stepper->smallest_critical_time_step ());
+    summary.set ("time step factor", simulation.time_step_factor);
+    if (stepper->eigenfrequency ().omega_max > 0.)
+      {
+        io::JsonObject &eigen = summary.child ("power iteration");
+        eigen.set ("omega max", stepper->eigenfrequency ().omega_max);
+        eigen.set ("true critical dt", 2. / stepper->eigenfrequency ().omega_max);
+        eigen.set ("dt over true critical dt",
+                   stepper->time_step () * stepper->eigenfrequency ().omega_max / 2.);
+        eigen.set ("iterations", static_cast<double> (stepper->eigenfrequency ().iterations));
+      }
+    summary.set ("wall time", wall_seconds);
+    io::JsonObject &phases = summary.child ("wall time per phase");
+    for (const auto &[phase, seconds] : stepper->timer ().seconds ())
+      phases.set (phase, seconds);
+    summary.set ("link updates per second", link_updates * steps / loop_seconds);
+    io::JsonObject &energy = summary.child ("energy");
+    energy.set ("kinetic", e.kinetic ());
+    energy.set ("elastic", e.elastic);
+    energy.set ("external work", e.external_work);
+    energy.set ("dissipated", e.dissipated);
+    energy.set ("balance error", e.balance_error (stepper->watchdog ().initial_mechanical ()));
+    energy.set ("worst relative balance error", stepper->watchdog ().worst_relative_error ());
+    for (const auto &part : all_parts)
+      part->add_summary (summary);
+    io::write_file_atomically (settings.directory + "/summary.json", summary.to_string () + "\n");
+  }
+} // namespace spall::scene

@@ -1,0 +1,130 @@
+#include <spall/base/exceptions.h>
+#include <spall/base/progress_line.h>
+#include <spall/time/explicit_integrator.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace spall::time
+{
+  ExplicitIntegrator::ExplicitIntegrator (const IntegratorSettings &settings,
+                                          std::vector<std::unique_ptr<Part>> &parts,
+                                          std::vector<std::unique_ptr<Interaction>> &interactions,
+                                          std::ostream &log, const bool log_active)
+    : settings (settings), parts (parts), interactions (interactions), log (log),
+      log_active (log_active), guard (settings.watchdog_tolerance, settings.time_step_factor)
+  {}
+
+  EnergyLedger
+  ExplicitIntegrator::ledger () const
+  {
+    EnergyLedger sum;
+    for (const auto &part : parts)
+      part->add_energies (sum);
+    for (const auto &interaction : interactions)
+      interaction->add_energies (sum);
+    return sum;
+  }
+
+  void
+  ExplicitIntegrator::compute_forces (const double t, const double dt_increment)
+  {
+    {
+      base::ScopedPhase phase (phases, "forces: internal");
+      for (auto &part : parts)
+        {
+          part->zero_forces ();
+          part->add_internal_forces (t, dt_increment);
+        }
+    }
+    {
+      base::ScopedPhase phase (phases, "forces: interactions");
+      for (auto &interaction : interactions)
+        interaction->add_forces (t, dt_increment);
+    }
+    base::ScopedPhase phase (phases, "forces: external");
+    for (auto &part : parts)
+      part->add_external_forces (t, dt_increment);
+  }
+
+  void
+  ExplicitIntegrator::initialize ()
+  {
+    base::ScopedPhase phase (phases, "initialize");
+    dt_crit = 1e300;
+    for (const auto &part : parts)
+      dt_crit = std::min (dt_crit, part->critical_time_step ());
+    for (const auto &interaction : interactions)
+      dt_crit = std::min (dt_crit, interaction->critical_time_step ());
+    base::check_input (dt_crit < 1e299,
+                       "the scene has no link or element that sets a time step: nothing "
+                       "to integrate (is the DEM zone empty?)");
+    dt = settings.time_step_factor * dt_crit;
+    n_steps = static_cast<unsigned long> (std::ceil (settings.end_time / dt - 1e-9));
+    if (log_active)
+      log << "time step: dt = " << dt << " s = " << settings.time_step_factor
+          << " x smallest critical step " << dt_crit << " s; " << n_steps << " steps\n";
+    if (settings.estimate_eigenfrequency)
+      {
+        eigen = estimate_largest_eigenfrequency (parts, settings.power_iterations);
+        if (log_active && eigen.omega_max > 0.)
+          log << "power iteration (" << eigen.iterations
+              << " iterations): omega_max = " << eigen.omega_max
+              << " rad/s, true critical step " << 2. / eigen.omega_max
+              << " s; dt is " << dt * eigen.omega_max / 2.
+              << " of it (stable below 1)\n";
+      }
+    step = 0;
+    compute_forces (0., 0.);
+    for (auto &part : parts)
+      {
+        part->start_half_step (dt);
+        part->update_velocities (0.5 * dt, dt);
+      }
+    guard.set_initial (ledger ());
+    notify_observers ({0, 0., dt, n_steps == 0});
+  }
+
+  void
+  ExplicitIntegrator::notify_observers (const StepState &state)
+  {
+    base::ScopedPhase phase (phases, "observers");
+    bool ledger_needed = state.step % settings.watchdog_interval == 0 || state.last;
+    for (const StepObserver *o : observers)
+      ledger_needed = ledger_needed || o->wants (state);
+    if (!ledger_needed)
+      return;
+    const EnergyLedger energies = ledger ();
+    bool finite = true;
+    for (const auto &part : parts)
+      finite = finite && part->state_is_finite ();
+    for (StepObserver *o : observers)
+      if (o->wants (state))
+        o->observe (state, energies);
+    guard.check (energies, finite, state.step, state.time);
+  }
+
+  void
+  ExplicitIntegrator::run ()
+  {
+    base::ProgressLine progress (log, log_active, settings.progress_interval);
+    while (step < n_steps)
+      {
+        {
+          base::ScopedPhase phase (phases, "predict");
+          for (auto &part : parts)
+            part->predict_positions (dt);
+        }
+        ++step;
+        const double t = time ();
+        compute_forces (t, dt);
+        {
+          base::ScopedPhase phase (phases, "update velocities");
+          for (auto &part : parts)
+            part->update_velocities (t + 0.5 * dt, dt);
+        }
+        notify_observers ({step, t, dt, step == n_steps});
+        progress.update (t, settings.end_time, step, dt, step == n_steps);
+      }
+  }
+} // namespace spall::time

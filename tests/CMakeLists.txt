@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests (GoogleTest), one executable for the module tests.
+file(GLOB SPALL_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cc)
+add_executable(unit_tests ${SPALL_UNIT_TESTS} test_main.cc)
+target_link_libraries(unit_tests spall_lib GTest::gtest)
+deal_ii_setup_target(unit_tests)
+gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Verification tests: small scenes run through the library, asserting numbers.
+file(GLOB SPALL_VERIFICATION_TESTS CONFIGURE_DEPENDS verification/*.cc)
+add_executable(verification_tests ${SPALL_VERIFICATION_TESTS} test_main.cc)
+target_link_libraries(verification_tests spall_lib GTest::gtest)
+target_compile_definitions(verification_tests PRIVATE
+  SPALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/verification"
+  SPALL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/verification_output")
+deal_ii_setup_target(verification_tests)
+gtest_discover_tests(verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
+
+# Every shipped scene must parse and build.
+file(GLOB_RECURSE SPALL_SCENES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/prm/*.prm ${PROJECT_SOURCE_DIR}/examples/*.prm)
+foreach(scene ${SPALL_SCENES})
+  file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${scene})
+  add_test(NAME "parses/${name}" COMMAND spall check ${scene})
+  set_tests_properties("parses/${name}" PROPERTIES LABELS unit)
+endforeach()
