@@ -71,7 +71,7 @@ namespace spall::dem
             const double twist =
               0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
             f_s = rotate_shear_force (f_s, previous_normal[l], g.normal, twist) -
-                  (shear_stiffness[l] * dt) * tangential_velocity (p, i, j, g);
+                  (shear_stiffness[l] * dt) * tangential_velocity (p, i, j, g, dt);
             shear_force[l] = f_s;
             previous_normal[l] = g.normal;
           }

@@ -117,7 +117,7 @@ namespace spall::dem
                   0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
                 f_s = rotate_shear_force (f_s, previous_normal[c], g.normal, twist);
               }
-            f_s -= (k_s * dt) * tangential_velocity (p, i, j, g);
+            f_s -= (k_s * dt) * tangential_velocity (p, i, j, g, dt);
             const double f_max = tan_friction * f_n;
             const double f_trial = norm (f_s);
             if (f_trial > f_max)

@@ -140,6 +140,9 @@ namespace spall::dem
       contacts = std::make_unique<ContactLinks> (
         law, prm.get_double ("Contact friction angle") * M_PI / 180.,
         prm.get_double ("Verlet skin") * particles.mean_radius ());
+    // Build the candidate list now, so that its pairs enter the critical time step.
+    if (contacts)
+      contacts->update_candidates (particles, bonded_keys);
 
     if (contents.has ("DEM/Initial velocity"))
       {
@@ -202,8 +205,17 @@ namespace spall::dem
                        where + ": the DEM zone '" + zone.description () +
                          "' holds no DE of radius " + std::to_string (radius) +
                          " m; check 'Zone', the mesh and 'Packing/Radius'");
+    // A DE without any cohesive link would be a loose grain inside the concrete (and
+    // flies off under any motion): such packing defects are dropped.
+    ParticleStore trial;
     for (std::size_t s = 0; s < spheres.size (); ++s)
-      particles.add (s, spheres[s].centre, spheres[s].radius);
+      trial.add (s, spheres[s].centre, spheres[s].radius);
+    CohesiveLinks trial_links;
+    trial_links.create (trial, lambda, law);
+    for (std::size_t s = 0; s < spheres.size (); ++s)
+      if (trial.n_initial_links[s] > 0 || spheres.size () == 1)
+        particles.add (particles.size (), spheres[s].centre, spheres[s].radius);
+    n_dropped = spheres.size () - particles.size ();
   }
 
   double
@@ -461,6 +473,7 @@ namespace spall::dem
     s.set ("cohesive links", static_cast<double> (cohesive.size ()));
     s.set ("mean coordination", particles.n_owned > 0 ? 2. * cohesive.size () / particles.n_owned : 0.);
     s.set ("mean radius", particles.mean_radius ());
+    s.set ("DEs dropped without link", static_cast<double> (n_dropped));
     s.set ("max link force", cohesive.max_force_norm ());
     if (contacts)
       {
@@ -476,7 +489,10 @@ namespace spall::dem
     out << "dem: " << particles.n_owned << " DEs, " << cohesive.size () << " cohesive links (mean "
         << "coordination " << (particles.n_owned > 0 ? 2. * cohesive.size () / particles.n_owned : 0.)
         << "), mean radius " << particles.mean_radius () << " m, K_S/K_N = " << law.stiffness_ratio ()
-        << (contacts ? ", contacts on" : ", contacts off") << "\n";
+        << (contacts ? ", contacts on" : ", contacts off");
+    if (n_dropped > 0)
+      out << "; " << n_dropped << " DEs without any link dropped from the packing";
+    out << "\n";
   }
 
   double

@@ -21,7 +21,7 @@ namespace spall::scene
   {
     try
       {
-        prm.parse_input_from_string (text, file);
+        prm.parse_input (file);
       }
     catch (const dealii::ExceptionBase &e)
       {

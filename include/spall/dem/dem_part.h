@@ -79,6 +79,7 @@ namespace spall::dem
     std::vector<std::uint64_t> bonded_keys;
     MicroMacro law;
     double density = 2400., compactness = 1., lambda = 1.;
+    std::size_t n_dropped = 0;
     std::optional<Gravity> gravity;
     std::vector<ImposedMotion> imposed;
     std::vector<PointLoad> point_loads;

@@ -33,14 +33,29 @@ namespace spall::dem
     return g;
   }
 
-  /** Tangential part of the velocity of J relative to I at the contact point. */
+  /**
+   * Tangential velocity of J relative to I at the contact point over the last step,
+   * evaluated on the mid-step geometry and returned in the plane of the current normal.
+   *
+   * The velocities v^{n-1/2} moved the DEs from x^{n-1} to x^n, so they belong to the
+   * middle of that step: measured against the geometry at x^n, a rigid rotation shows
+   * a spurious tangential velocity ½ dt (w·d) w_perp whose shear increments add up in
+   * the rotating frame and pump energy into the links. On the mid-step chord
+   * d_mid = ½ (d^n + d^{n-1}) the spurious part is O((w dt)^2) smaller.
+   */
   inline Vec3
   tangential_velocity (const ParticleStore &p, const std::size_t i, const std::size_t j,
-                       const LinkGeometry &g)
+                       const LinkGeometry &g, const double dt)
   {
-    const Vec3 v_c = (p.velocity[j] + cross (p.angular_velocity[j], g.arm_j)) -
-                     (p.velocity[i] + cross (p.angular_velocity[i], g.arm_i));
-    return v_c - dot (v_c, g.normal) * g.normal;
+    const Vec3 dv = p.velocity[j] - p.velocity[i];
+    const Vec3 d_mid = g.distance * g.normal - (0.5 * dt) * dv;
+    const double distance_mid = norm (d_mid);
+    const Vec3 n_mid = (1. / distance_mid) * d_mid;
+    const Vec3 arm_i = (p.radius[i] + 0.5 * (distance_mid - p.radius[i] - p.radius[j])) * n_mid;
+    const Vec3 arm_j = arm_i - d_mid;
+    const Vec3 v_c = dv + cross (p.angular_velocity[j], arm_j) - cross (p.angular_velocity[i], arm_i);
+    const Vec3 v_t = v_c - dot (v_c, n_mid) * n_mid;
+    return v_t - dot (v_t, g.normal) * g.normal;
   }
 
   /** Adds the link force @p f (acting on J at C, -f on I) and its moments. */

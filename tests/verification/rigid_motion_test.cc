@@ -1,0 +1,134 @@
+// Rigid motions of a bonded random assembly (MODEL §2.1 invariants, thesis §3.2.2):
+// translation gives no link force; ten revolutions about an oblique axis conserve
+// momenta and energy and stretch links only by the centripetal load.
+#include <spall/dem/dem_part.h>
+
+#include <gtest/gtest.h>
+
+#include "scene_runner.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+  using spall::testing::read_scene;
+  using spall::testing::SceneRun;
+  using spall::testing::with_entry;
+
+  const spall::dem::DemPart &
+  dem_of (const SceneRun &run)
+  {
+    return dynamic_cast<const spall::dem::DemPart &> (*run.scene->parts ()[0]);
+  }
+
+  double
+  max_abs_change (const std::vector<double> &v)
+  {
+    double m = 0.;
+    for (const double x : v)
+      m = std::max (m, std::abs (x - v.front ()));
+    return m;
+  }
+
+  TEST (RigidMotion, TranslationGivesNoLinkForce)
+  {
+    SceneRun run ("rigid_translation",
+                  with_entry (read_scene ("bonded_block.prm"), "Velocity", "13.1, -7.3, 4.9"));
+    run.run ();
+    const auto &dem = dem_of (run);
+    ASSERT_GE (dem.store ().n_owned, 500u);
+    const auto &k_n = dem.links ().normal_stiffness;
+    const double scale = *std::max_element (k_n.begin (), k_n.end ()) * dem.store ().mean_radius ();
+    const auto force = run.column ("dem: max link force");
+    EXPECT_GT (run.history.rows.size (), 100u);
+    EXPECT_LT (*std::max_element (force.begin (), force.end ()), 1e-9 * scale);
+  }
+
+  TEST (RigidMotion, TenRevolutionsAboutAnObliqueAxis)
+  {
+    // omega = 4000 rad/s about (1, 2, 3)/sqrt(14) through the centre of the cube.
+    const double omega = 4000., s = std::sqrt (14.);
+    const double wx = omega / s, wy = 2. * omega / s, wz = 3. * omega / s;
+    const double end_time = 10. * 2. * M_PI / omega;
+    std::ostringstream w;
+    w.precision (17);
+    w << wx << ", " << wy << ", " << wz;
+    std::string text = with_entry (read_scene ("bonded_block.prm"), "Angular velocity", w.str ());
+    text = with_entry (text, "End time", std::to_string (end_time));
+    text = with_entry (text, "History interval", "1e-5");
+    // The test is about the cohesive links; a loosely held boundary DE may swing into a
+    // neighbour and its frictional contact would dissipate energy.
+    text = with_entry (text, "Contacts", "false");
+    SceneRun run ("rigid_rotation", text);
+    run.run ();
+    const auto &dem = dem_of (run);
+    const auto &p = dem.store ();
+
+    // No link changes state.
+    const auto intact = run.column ("dem: intact links");
+    EXPECT_EQ (max_abs_change (intact), 0.);
+    EXPECT_EQ (intact.front (), static_cast<double> (dem.links ().size ()));
+
+    // Linear momentum (zero) against the momentum scale sum m |v|; angular momentum
+    // (orbital + spin) relative to its own norm.
+    double momentum_scale = 0., arm = 0.;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        const spall::base::Vec3 r = p.initial_position[i] - spall::base::Vec3{0.027, 0.027, 0.027};
+        const spall::base::Vec3 axis{1. / s, 2. / s, 3. / s};
+        const double off_axis = norm (r - dot (r, axis) * axis);
+        momentum_scale += p.mass[i] * omega * off_axis;
+        arm = std::max (arm, off_axis);
+      }
+    for (const char *c : {"x", "y", "z"})
+      EXPECT_LT (max_abs_change (run.column (std::string ("dem: momentum ") + c)), 1e-10 * momentum_scale);
+    const double l0 = std::sqrt (std::pow (run.column ("dem: angular momentum x")[0], 2) +
+                                 std::pow (run.column ("dem: angular momentum y")[0], 2) +
+                                 std::pow (run.column ("dem: angular momentum z")[0], 2));
+    for (const char *c : {"x", "y", "z"})
+      EXPECT_LT (max_abs_change (run.column (std::string ("dem: angular momentum ") + c)), 1e-10 * l0);
+
+    // Total energy constant.
+    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
+               el = run.column ("elastic");
+    const double e0 = kt[0] + kr[0] + el[0];
+    double drift = 0.;
+    for (std::size_t n = 0; n < kt.size (); ++n)
+      drift = std::max (drift, std::abs (kt[n] + kr[n] + el[n] - e0));
+    EXPECT_LT (drift, 1e-6 * e0);
+
+    // Distances change only by the centripetal elastic stretch, of the order of
+    // rho_eff omega^2 L^2 / E (rho_eff = rho / compactness, L the largest distance to
+    // the axis): the largest link strain lies between 1 % and 100 % of that scale.
+    const double stretch_scale = 2500. / 0.3 * omega * omega * arm * arm / 30e9;
+    const auto strain = run.column ("dem: max link strain");
+    const double max_strain = *std::max_element (strain.begin (), strain.end ());
+    EXPECT_LT (max_strain, stretch_scale);
+    EXPECT_GT (max_strain, 0.01 * stretch_scale);
+    RecordProperty ("max_link_strain_over_scale", std::to_string (max_strain / stretch_scale));
+    std::cout << "rotation: max link strain " << max_strain << " = " << max_strain / stretch_scale
+              << " rho omega^2 L^2 / E; energy drift " << drift / e0 << "\n";
+  }
+
+  TEST (ElasticBlock, EnergyDriftWithRandomVelocities)
+  {
+    std::string text = with_entry (read_scene ("bonded_block.prm"), "Random amplitude", "1.0");
+    text = with_entry (text, "History interval", "1e-6");
+    SceneRun probe ("energy_drift_probe", text);
+    // 10^4 steps at c_stab = 0.2.
+    const double dt = 0.2 * dem_of (probe).critical_time_step ();
+    SceneRun run ("energy_drift", with_entry (text, "End time", std::to_string (1.0001e4 * dt)));
+    run.run ();
+    ASSERT_GE (run.scene->integrator ().n_steps_done (), 10000u);
+    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
+               el = run.column ("elastic");
+    const double e0 = kt[0] + kr[0] + el[0];
+    double drift = 0.;
+    for (std::size_t n = 0; n < kt.size (); ++n)
+      drift = std::max (drift, std::abs (kt[n] + kr[n] + el[n] - e0));
+    std::cout << "energy drift over " << run.scene->integrator ().n_steps_done ()
+              << " steps: " << drift / e0 << " of the initial energy\n";
+    EXPECT_LT (drift, 1e-3 * e0);
+  }
+} // namespace
