@@ -26,3 +26,12 @@ foreach(scene ${SPALL_SCENES})
   add_test(NAME "parses/${name}" COMMAND spall check ${scene})
   set_tests_properties("parses/${name}" PROPERTIES LABELS unit)
 endforeach()
+
+# np = 2 against np = 1 (label mpi).
+foreach(scene prm/quickstart.prm tests/verification/chain.prm)
+  get_filename_component(stem ${scene} NAME_WE)
+  add_test(NAME "mpi/same_history/${stem}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_history.sh $<TARGET_FILE:spall>
+                   ${PROJECT_SOURCE_DIR}/${scene} ${CMAKE_CURRENT_BINARY_DIR}/mpi_output/${stem})
+  set_tests_properties("mpi/same_history/${stem}" PROPERTIES LABELS mpi)
+endforeach()

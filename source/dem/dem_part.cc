@@ -270,6 +270,13 @@ namespace spall::dem
       {
         particles.velocity[i] -= (0.5 * dt * particles.inv_mass[i]) * particles.force[i];
         particles.angular_velocity[i] -= (0.5 * dt * particles.inv_inertia[i]) * particles.moment[i];
+        // Imposed motions are defined for t < 0 too (a time function is constant before
+        // its first point), so their kinetic energy is part of the initial state.
+        if (particles.motion_group[i] >= 0)
+          {
+            particles.velocity[i] = imposed[particles.motion_group[i]].velocity_at (-0.5 * dt);
+            particles.angular_velocity[i] = Vec3{};
+          }
       }
   }
 

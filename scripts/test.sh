@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs, builds and runs the test suite: labels unit and verification (and mpi once it
+# has tests). Under mpirun as root, Open MPI needs the two variables below.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-dependencies.sh
+scripts/build.sh
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+cd build
+ctest --output-on-failure -L "unit|verification|mpi" -j 2
