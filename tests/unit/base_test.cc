@@ -1,0 +1,54 @@
+// Time functions and the subsection scan of scene files.
+#include <spall/base/exceptions.h>
+#include <spall/base/scene_contents.h>
+#include <spall/base/time_function.h>
+
+#include <gtest/gtest.h>
+
+namespace
+{
+  using spall::base::TimeFunction;
+
+  TEST (TimeFunction, ConstantStepAndTable)
+  {
+    EXPECT_EQ (TimeFunction::parse ("constant", "x").value (-1.), 1.);
+    const TimeFunction step = TimeFunction::parse ("step 2e-3", "x");
+    EXPECT_EQ (step.value (1.9e-3), 0.);
+    EXPECT_EQ (step.value (2e-3), 1.);
+    const TimeFunction table = TimeFunction::parse ("table 0:0, 1e-3:2, 3e-3:-2", "x");
+    EXPECT_EQ (table.value (-1.), 0.);
+    EXPECT_DOUBLE_EQ (table.value (0.5e-3), 1.);
+    EXPECT_DOUBLE_EQ (table.value (2e-3), 0.);
+    EXPECT_EQ (table.value (1.), -2.);
+  }
+
+  TEST (TimeFunction, MalformedTextNamesTheEntry)
+  {
+    for (const char *bad : {"ramp", "table 0:0, 1e-3", "table 1:0, 0.5:1", "step abc", "table"})
+      try
+        {
+          TimeFunction::parse (bad, "scene.prm, entry 'Time function'");
+          FAIL () << bad << " was accepted";
+        }
+      catch (const spall::base::InputError &e)
+        {
+          EXPECT_NE (std::string (e.what ()).find ("scene.prm, entry 'Time function'"), std::string::npos);
+        }
+  }
+
+  TEST (SceneContents, FindsNestedAndNumberedSubsections)
+  {
+    const auto c = spall::base::SceneContents::scan ("subsection DEM  # comment\n"
+                                                     "  subsection Point load\n  end\n"
+                                                     "  subsection   Point load 2\n  end\n"
+                                                     "  subsection Point loads\n  end\n"
+                                                     "end\nsubsection Output\nend\n");
+    EXPECT_TRUE (c.has ("DEM"));
+    EXPECT_TRUE (c.has ("DEM/Point load 2"));
+    EXPECT_TRUE (c.has ("Output"));
+    EXPECT_FALSE (c.has ("Point load"));
+    const auto loads = c.instances ("DEM", "Point load");
+    ASSERT_EQ (loads.size (), 2u);
+    EXPECT_EQ (loads[1], "Point load 2");
+  }
+} // namespace

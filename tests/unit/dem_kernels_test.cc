@@ -1,0 +1,118 @@
+// Neighbour grid, micro–macro relations, per-link critical step and stiffness action.
+#include <spall/dem/cell_grid.h>
+#include <spall/dem/cohesive_links.h>
+#include <spall/dem/link_kinematics.h>
+#include <spall/dem/micro_macro.h>
+#include <spall/dem/test_packings.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+namespace
+{
+  using namespace spall::dem;
+
+  TEST (CellGrid, FindsEveryPairWithinTheCellSize)
+  {
+    std::mt19937_64 random (1);
+    std::uniform_real_distribution<double> unit (0., 1.);
+    std::vector<Vec3> x (800);
+    for (auto &p : x)
+      p = {unit (random), unit (random), 0.3 * unit (random)};
+    const double h = 0.07;
+    CellGrid grid;
+    grid.build (x, x.size (), h);
+    std::set<std::pair<std::size_t, std::size_t>> found;
+    grid.for_each_candidate_pair ([&] (std::size_t i, std::size_t j) {
+      EXPECT_LT (i, j);
+      if (norm (x[i] - x[j]) <= h)
+        found.insert ({i, j});
+    });
+    std::size_t expected = 0;
+    for (std::size_t i = 0; i < x.size (); ++i)
+      for (std::size_t j = i + 1; j < x.size (); ++j)
+        if (norm (x[i] - x[j]) <= h)
+          {
+            ++expected;
+            EXPECT_TRUE (found.count ({i, j})) << i << " " << j;
+          }
+    EXPECT_EQ (found.size (), expected);
+  }
+
+  TEST (MicroMacro, InversionReproducesPoissonRatioAndModulus)
+  {
+    MicroMacro law;
+    law.youngs_modulus = 25e9;
+    law.poisson_ratio = 0.16;
+    const double r = law.stiffness_ratio ();
+    // nu = (1 - r) / (alpha + r) and E = D0/S K_N (beta + gamma r)/(alpha + r).
+    EXPECT_NEAR ((1. - r) / (law.alpha + r), 0.16, 1e-15);
+    const double r_i = 0.01, r_j = 0.007, d0 = 0.018;
+    const double k_n = law.normal_stiffness (r_i, r_j, d0);
+    const double s = M_PI * r_j * r_j;
+    EXPECT_NEAR (d0 / s * k_n * (law.beta + law.gamma * r) / (law.alpha + r), 25e9, 25e9 * 1e-14);
+  }
+
+  ParticleStore
+  two_spheres (const double m_ratio)
+  {
+    ParticleStore p;
+    p.add (0, {0., 0., 0.}, 0.01);
+    p.add (1, {0.02, 0., 0.}, 0.01);
+    p.set_material (2500., 1.);
+    p.inv_mass[1] *= m_ratio;
+    p.inv_inertia[1] *= m_ratio;
+    return p;
+  }
+
+  TEST (LinkKinematics, CriticalStepOfOneLink)
+  {
+    ParticleStore p = two_spheres (0.); // J fixed
+    const LinkGeometry g = link_geometry (p, 0, 1);
+    EXPECT_NEAR (norm (g.arm_i), 0.01, 1e-15);
+    const double k = 1e8;
+    // Normal spring: omega^2 = k / m; shear spring with rotation: k_s (1/m + R^2/J).
+    EXPECT_NEAR (link_critical_time_step (p, 0, 1, g, k, 0.), 2. * std::sqrt (p.mass[0] / k), 1e-15);
+    const double inv = 1. / p.mass[0] + 0.01 * 0.01 / p.inertia[0];
+    EXPECT_NEAR (link_critical_time_step (p, 0, 1, g, 0., k), 2. / std::sqrt (k * inv), 1e-15);
+  }
+
+  TEST (CohesiveLinks, StiffnessActionIsTheDerivativeOfTheForces)
+  {
+    std::vector<Sphere> spheres = random_loose_packing (
+      0.01, 3., {0, 0, 0}, {0.1, 0.1, 0.1}, [] (const Vec3 &, double) { return true; }, 60, 5);
+    ParticleStore p;
+    for (std::size_t s = 0; s < spheres.size (); ++s)
+      p.add (s, spheres[s].centre, spheres[s].radius);
+    p.set_material (2500., 1.);
+    CohesiveLinks links;
+    links.create (p, 2.0, MicroMacro ());
+    ASSERT_GT (links.size (), 20u);
+    // Small displacement increments applied as velocities over one step dt = 1: the
+    // forces after the step equal the linear stiffness action (to first order).
+    std::mt19937_64 random (2);
+    std::normal_distribution<double> gauss;
+    const double eps = 1e-9;
+    std::vector<Vec3> du (p.size ()), dtheta (p.size ()), f (p.size ()), m (p.size ());
+    for (std::size_t i = 0; i < p.size (); ++i)
+      {
+        du[i] = eps * Vec3{gauss (random), gauss (random), gauss (random)};
+        dtheta[i] = (eps / 0.01) * Vec3{gauss (random), gauss (random), gauss (random)};
+        p.position[i] += du[i];
+        p.velocity[i] = du[i];
+        p.angular_velocity[i] = dtheta[i];
+      }
+    links.add_stiffness_action (p, du, dtheta, f, m);
+    links.add_forces (p, 1.);
+    double worst = 0., scale = 0.;
+    for (std::size_t i = 0; i < p.size (); ++i)
+      {
+        worst = std::max ({worst, norm (p.force[i] - f[i]), norm (p.moment[i] - m[i]) / 0.01});
+        scale = std::max (scale, norm (f[i]));
+      }
+    EXPECT_LT (worst, 1e-5 * scale);
+  }
+} // namespace

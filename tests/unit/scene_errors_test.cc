@@ -1,0 +1,83 @@
+// Bad scene input is rejected with a message naming the file, the entry and what is allowed.
+#include <spall/base/exceptions.h>
+#include <spall/scene/scene.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace
+{
+  std::string
+  error_of (const std::string &text)
+  {
+    const auto dir = std::filesystem::temp_directory_path () / "spall_scene_errors";
+    std::filesystem::create_directories (dir);
+    const std::string path = (dir / "bad.prm").string ();
+    std::ofstream (path) << text;
+    std::ostringstream log;
+    try
+      {
+        spall::scene::SceneFile file (path);
+        spall::scene::Scene scene (file, (dir / "out").string (), log);
+      }
+    catch (const spall::base::InputError &e)
+      {
+        return e.what ();
+      }
+    return "";
+  }
+
+  const std::string dem = "subsection DEM\n subsection Packing\n  set Radius = 0.1\n end\nend\n";
+
+  TEST (SceneErrors, UnknownEntryNamesFileAndEntry)
+  {
+    const std::string m = error_of ("subsection Simulation\n  set End tme = 1\nend\n" + dem);
+    EXPECT_NE (m.find ("bad.prm"), std::string::npos) << m;
+    EXPECT_NE (m.find ("End tme"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, OutOfRangeValueNamesTheRange)
+  {
+    const std::string m = error_of ("subsection Concrete\n  set Poisson's ratio = 0.7\nend\n" + dem);
+    EXPECT_NE (m.find ("bad.prm"), std::string::npos) << m;
+    EXPECT_NE (m.find ("Poisson's ratio"), std::string::npos) << m;
+    EXPECT_NE (m.find ("0.499"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, MissingFilesAreNamed)
+  {
+    const std::string m = error_of ("subsection Mesh\n  set Shape = gmsh\n  set Gmsh file = nowhere.msh\nend\n" + dem);
+    EXPECT_NE (m.find ("nowhere.msh"), std::string::npos) << m;
+    EXPECT_NE (m.find ("Gmsh file"), std::string::npos) << m;
+    std::ostringstream log;
+    try
+      {
+        spall::scene::SceneFile file ("/nonexistent/scene.prm");
+        FAIL ();
+      }
+    catch (const spall::base::InputError &e)
+      {
+        EXPECT_NE (std::string (e.what ()).find ("/nonexistent/scene.prm"), std::string::npos);
+      }
+  }
+
+  TEST (SceneErrors, EmptyZoneAndBadRegion)
+  {
+    std::string m = error_of ("subsection DEM\n set Zone = box 5 5 5 6 6 6\n"
+                              " subsection Packing\n  set Radius = 0.1\n end\nend\n");
+    EXPECT_NE (m.find ("holds no DE"), std::string::npos) << m;
+    m = error_of ("subsection DEM\n subsection Packing\n  set Radius = 0.1\n end\n"
+                  " subsection Point load\n  set Region = bx 0 0 0 1 1 1\n end\nend\n");
+    EXPECT_NE (m.find ("DEM/Point load"), std::string::npos) << m;
+    EXPECT_NE (m.find ("unknown region 'bx"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, SceneWithoutPartIsRefused)
+  {
+    const std::string m = error_of ("subsection Simulation\n  set End time = 1\nend\n");
+    EXPECT_NE (m.find ("no part"), std::string::npos) << m;
+  }
+} // namespace
