@@ -93,6 +93,9 @@ namespace
     // Period error measured on the simulated signal over all the periods.
     const double measured_omega_s = std::acos (measured_cos_omega_dt (w)) / dt;
     const double error_percent = 100. * (osc.omega () / measured_omega_s - 1.);
+    std::cout << "oscillator N = " << n_steps << ": period error " << error_percent
+              << " %, worst |u_n - discrete solution| = " << worst / static_u << " F/k over "
+              << periods << " periods\n";
     EXPECT_NEAR (error_percent, expected_percent, 0.05)
       << "N = " << n_steps << ", measured over " << periods << " periods";
   }
