@@ -33,7 +33,3 @@ deal_ii_setup_target(spall)
 
 enable_testing()
 add_subdirectory(tests)
-option(SPALL_BUILD_BENCH "Build the benchmarks in bench/" OFF)
-if(SPALL_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()

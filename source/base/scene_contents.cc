@@ -1,3 +1,4 @@
+#include <spall/base/text.h>
 #include <spall/base/scene_contents.h>
 
 #include <algorithm>
@@ -8,14 +9,6 @@ namespace spall::base
 {
   namespace
   {
-    std::string
-    trim (const std::string &s)
-    {
-      const auto b = s.find_first_not_of (" \t\r");
-      const auto e = s.find_last_not_of (" \t\r");
-      return b == std::string::npos ? std::string () : s.substr (b, e - b + 1);
-    }
-
     /** "a   b" -> "a b", as ParameterHandler treats runs of spaces in names. */
     std::string
     collapse_spaces (const std::string &s)

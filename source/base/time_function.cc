@@ -1,3 +1,4 @@
+#include <spall/base/text.h>
 #include <spall/base/exceptions.h>
 #include <spall/base/time_function.h>
 
@@ -8,14 +9,6 @@ namespace spall::base
 {
   namespace
   {
-    std::string
-    trim (const std::string &s)
-    {
-      const auto b = s.find_first_not_of (" \t");
-      const auto e = s.find_last_not_of (" \t");
-      return b == std::string::npos ? std::string () : s.substr (b, e - b + 1);
-    }
-
     double
     parse_number (const std::string &text, const std::string &where)
     {

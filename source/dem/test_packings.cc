@@ -1,4 +1,3 @@
-#include <spall/dem/cell_grid.h>
 #include <spall/dem/test_packings.h>
 
 #include <algorithm>

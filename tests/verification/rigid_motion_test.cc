@@ -31,6 +31,19 @@ namespace
     return m;
   }
 
+  /** Largest |E(t) - E(0)| of the mechanical energy over the history, and E(0). */
+  std::pair<double, double>
+  energy_drift (const SceneRun &run)
+  {
+    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
+               el = run.column ("elastic");
+    const double e0 = kt[0] + kr[0] + el[0];
+    double drift = 0.;
+    for (std::size_t n = 0; n < kt.size (); ++n)
+      drift = std::max (drift, std::abs (kt[n] + kr[n] + el[n] - e0));
+    return {drift, e0};
+  }
+
   TEST (RigidMotion, TranslationGivesNoLinkForce)
   {
     SceneRun run ("rigid_translation",
@@ -90,12 +103,7 @@ namespace
       EXPECT_LT (max_abs_change (run.column (std::string ("dem: angular momentum ") + c)), 1e-10 * l0);
 
     // Total energy constant.
-    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
-               el = run.column ("elastic");
-    const double e0 = kt[0] + kr[0] + el[0];
-    double drift = 0.;
-    for (std::size_t n = 0; n < kt.size (); ++n)
-      drift = std::max (drift, std::abs (kt[n] + kr[n] + el[n] - e0));
+    const auto [drift, e0] = energy_drift (run);
     EXPECT_LT (drift, 1e-6 * e0);
 
     // Distances change only by the centripetal elastic stretch, of the order of
@@ -121,12 +129,7 @@ namespace
     SceneRun run ("energy_drift", with_entry (text, "End time", std::to_string (1.0001e4 * dt)));
     run.run ();
     ASSERT_GE (run.scene->integrator ().n_steps_done (), 10000u);
-    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
-               el = run.column ("elastic");
-    const double e0 = kt[0] + kr[0] + el[0];
-    double drift = 0.;
-    for (std::size_t n = 0; n < kt.size (); ++n)
-      drift = std::max (drift, std::abs (kt[n] + kr[n] + el[n] - e0));
+    const auto [drift, e0] = energy_drift (run);
     std::cout << "energy drift over " << run.scene->integrator ().n_steps_done ()
               << " steps: " << drift / e0 << " of the initial energy\n";
     EXPECT_LT (drift, 1e-3 * e0);
