@@ -30,8 +30,11 @@ namespace spall::dem
       if (c == ',' || c == '\n')
         c = '_';
     region_spec = prm.get ("Region");
-    quantity = prm.get ("Quantity");
-    component = prm.get ("Component");
+    // Parsed once here so that value(), called at every history line, compares no strings.
+    const std::string q = prm.get ("Quantity"), c = prm.get ("Component");
+    quantity = q == "displacement" ? Quantity::displacement
+                                   : (q == "velocity" ? Quantity::velocity : Quantity::force);
+    component = c == "x" ? 0 : (c == "y" ? 1 : (c == "z" ? 2 : 3));
   }
 
   void
@@ -48,17 +51,15 @@ namespace spall::dem
     Vec3 sum;
     for (const std::uint32_t i : group.members)
       {
-        if (quantity == "displacement")
+        if (quantity == Quantity::displacement)
           sum += p.position[i] - p.initial_position[i];
-        else if (quantity == "velocity")
+        else if (quantity == Quantity::velocity)
           sum += p.velocity[i];
         else
           sum += p.force[i];
       }
-    if (quantity != "force")
+    if (quantity != Quantity::force)
       sum *= 1. / static_cast<double> (group.members.size ());
-    if (component == "norm")
-      return norm (sum);
-    return sum[component == "x" ? 0 : (component == "y" ? 1 : 2)];
+    return component == 3 ? norm (sum) : sum[component];
   }
 } // namespace spall::dem

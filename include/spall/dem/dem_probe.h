@@ -31,7 +31,17 @@ namespace spall::dem
     void select (const ParticleStore &particles, const mesh::HostMesh &mesh);
     double value (const ParticleStore &particles) const;
 
-    std::string name, quantity, component, region_spec, where;
+    enum class Quantity
+    {
+      displacement,
+      velocity,
+      force
+    };
+
+    std::string name, region_spec, where;
+    Quantity quantity = Quantity::displacement;
+    /** 0, 1, 2 for x, y, z; 3 for the norm. */
+    unsigned int component = 0;
     DeGroup group;
   };
 } // namespace spall::dem
