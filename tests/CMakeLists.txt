@@ -27,11 +27,16 @@ foreach(scene ${SPALL_SCENES})
   set_tests_properties("parses/${name}" PROPERTIES LABELS unit)
 endforeach()
 
-# np = 2 against np = 1 (label mpi).
-foreach(scene prm/quickstart.prm tests/verification/chain.prm)
-  get_filename_component(stem ${scene} NAME_WE)
-  add_test(NAME "mpi/same_history/${stem}"
+# np = 2 against np = 1 (label mpi): same history to 1e-10, same counts (compare_runs.py).
+function(add_mpi_comparison name scene)
+  add_test(NAME "mpi/same_result/${name}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_history.sh $<TARGET_FILE:spall>
-                   ${PROJECT_SOURCE_DIR}/${scene} ${CMAKE_CURRENT_BINARY_DIR}/mpi_output/${stem})
-  set_tests_properties("mpi/same_history/${stem}" PROPERTIES LABELS mpi)
-endforeach()
+                   ${PROJECT_SOURCE_DIR}/${scene} ${CMAKE_CURRENT_BINARY_DIR}/mpi_output/${name} ${ARGN})
+  set_tests_properties("mpi/same_result/${name}" PROPERTIES LABELS mpi)
+endfunction()
+add_mpi_comparison(quickstart prm/quickstart.prm)
+add_mpi_comparison(chain tests/verification/chain.prm)
+add_mpi_comparison(oscillator tests/verification/oscillator.prm)
+add_mpi_comparison(bonded_block tests/verification/bonded_block.prm)
+add_mpi_comparison(spinning_block tests/mpi/spinning_block.prm --min-redistributions 50)
+add_mpi_comparison(repartition tests/mpi/repartition.prm --min-repartitions 3)

@@ -59,6 +59,7 @@ main (int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi (argc, argv, 1);
   const bool root = dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0;
+  const bool parallel_run = dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD) > 1;
   const std::vector<std::string> args (argv + 1, argv + argc);
   try
     {
@@ -89,8 +90,12 @@ main (int argc, char **argv)
     }
   catch (const spall::base::InputError &e)
     {
-      if (root)
+      // A check that failed on some ranks only would leave the others waiting in a
+      // collective call: under mpirun the first rank to fail stops them all.
+      if (root || parallel_run)
         std::cerr << "spall: error: " << e.what () << std::endl;
+      if (parallel_run)
+        MPI_Abort (MPI_COMM_WORLD, 2);
       return 2;
     }
   catch (const spall::base::UnstableRun &e)
@@ -102,6 +107,8 @@ main (int argc, char **argv)
   catch (const std::exception &e)
     {
       std::cerr << "spall: internal error: " << e.what () << std::endl;
+      if (parallel_run)
+        MPI_Abort (MPI_COMM_WORLD, 1);
       return 1;
     }
 }

@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
 
 namespace spall::dem
 {
@@ -12,48 +15,99 @@ namespace spall::dem
   CohesiveLinks::create (ParticleStore &p, const double lambda, const MicroMacro &law)
   {
     const double r_ratio = law.stiffness_ratio ();
+    std::vector<Record> found;
+    if (p.size () == 0)
+      return; // a rank whose cells hold no DE
     CellGrid grid;
-    grid.build (p.position, p.n_owned, 2. * lambda * p.max_radius ());
+    grid.build (p.position, p.size (), 2. * lambda * p.max_radius ());
     grid.for_each_candidate_pair ([&] (const std::size_t i, const std::size_t j) {
+      if (i >= p.n_owned && j >= p.n_owned)
+        return;
       const double d0 = norm (p.position[j] - p.position[i]);
       if (d0 > lambda * (p.radius[i] + p.radius[j]))
         return;
       const double k_n = law.normal_stiffness (p.radius[i], p.radius[j], d0);
-      first.push_back (static_cast<std::uint32_t> (i));
-      second.push_back (static_cast<std::uint32_t> (j));
-      initial_distance.push_back (d0);
-      normal_stiffness.push_back (k_n);
-      shear_stiffness.push_back (r_ratio * k_n);
+      found.push_back ({pair_key (p.global_id[i], p.global_id[j]), d0, k_n, r_ratio * k_n, 0., Vec3{},
+                        Vec3{}, LinkState::intact});
     });
-    // The grid visits pairs by first DE already; sort by (first, second) so the order
-    // is a property of the packing alone.
-    std::vector<std::size_t> order (size ());
-    for (std::size_t l = 0; l < order.size (); ++l)
-      order[l] = l;
-    std::sort (order.begin (), order.end (), [&] (std::size_t a, std::size_t b) {
-      return first[a] != first[b] ? first[a] < first[b] : second[a] < second[b];
-    });
-    auto permute = [&order] (auto &v) {
-      auto copy = v;
-      for (std::size_t l = 0; l < order.size (); ++l)
-        v[l] = copy[order[l]];
-    };
-    permute (first);
-    permute (second);
-    permute (initial_distance);
-    permute (normal_stiffness);
-    permute (shear_stiffness);
-    normal_force.assign (size (), 0.);
-    shear_force.assign (size (), Vec3{});
-    state.assign (size (), LinkState::intact);
-    previous_normal.resize (size ());
+    append (found);
+    localize (p);
     for (std::size_t l = 0; l < size (); ++l)
       {
         previous_normal[l] = link_geometry (p, first[l], second[l]).normal;
-        ++p.n_initial_links[first[l]];
-        ++p.n_initial_links[second[l]];
+        for (const std::uint32_t i : {first[l], second[l]})
+          if (i < p.n_owned)
+            ++p.n_initial_links[i];
       }
     p.n_intact_links = p.n_initial_links;
+  }
+
+  CohesiveLinks::Record
+  CohesiveLinks::record (const std::size_t l) const
+  {
+    return {key[l],         initial_distance[l], normal_stiffness[l], shear_stiffness[l],
+            normal_force[l], shear_force[l],     previous_normal[l],  state[l]};
+  }
+
+  void
+  CohesiveLinks::append (const std::vector<Record> &records)
+  {
+    for (const Record &r : records)
+      {
+        key.push_back (r.key);
+        initial_distance.push_back (r.initial_distance);
+        normal_stiffness.push_back (r.normal_stiffness);
+        shear_stiffness.push_back (r.shear_stiffness);
+        normal_force.push_back (r.normal_force);
+        shear_force.push_back (r.shear_force);
+        previous_normal.push_back (r.previous_normal);
+        state.push_back (r.state);
+      }
+  }
+
+  void
+  CohesiveLinks::localize (const ParticleStore &p)
+  {
+    std::unordered_map<std::uint64_t, std::uint32_t> local;
+    local.reserve (2 * p.size ());
+    for (std::size_t i = 0; i < p.size (); ++i)
+      local.emplace (p.global_id[i], static_cast<std::uint32_t> (i));
+    std::vector<Record> all (key.size ());
+    for (std::size_t l = 0; l < key.size (); ++l)
+      all[l] = record (l);
+    std::stable_sort (all.begin (), all.end (),
+                      [] (const Record &a, const Record &b) { return a.key < b.key; });
+    all.erase (std::unique (all.begin (), all.end (),
+                            [] (const Record &a, const Record &b) { return a.key == b.key; }),
+               all.end ());
+    std::vector<Record> kept;
+    std::vector<std::uint32_t> new_first, new_second;
+    for (const Record &r : all)
+      {
+        const auto a = local.find (r.key >> 32), b = local.find (r.key & 0xffffffffULL);
+        const bool a_owned = a != local.end () && a->second < p.n_owned;
+        const bool b_owned = b != local.end () && b->second < p.n_owned;
+        if (!a_owned && !b_owned)
+          continue;
+        if (a == local.end () || b == local.end ())
+          throw std::runtime_error ("cohesive link between DEs " + std::to_string (r.key >> 32) + " and " +
+                                    std::to_string (r.key & 0xffffffffULL) +
+                                    " lost an end: the ghost layer is thinner than the link");
+        kept.push_back (r);
+        new_first.push_back (a->second);
+        new_second.push_back (b->second);
+      }
+    key.clear ();
+    initial_distance.clear ();
+    normal_stiffness.clear ();
+    shear_stiffness.clear ();
+    normal_force.clear ();
+    shear_force.clear ();
+    previous_normal.clear ();
+    state.clear ();
+    append (kept);
+    first.swap (new_first);
+    second.swap (new_second);
   }
 
   void
@@ -81,13 +135,32 @@ namespace spall::dem
   }
 
   double
-  CohesiveLinks::elastic_energy () const
+  CohesiveLinks::elastic_energy (const ParticleStore &p) const
   {
     double energy = 0.;
     for (std::size_t l = 0; l < size (); ++l)
-      energy += 0.5 * normal_force[l] * normal_force[l] / normal_stiffness[l] +
-                0.5 * norm_square (shear_force[l]) / shear_stiffness[l];
+      if (first[l] < p.n_owned)
+        energy += 0.5 * normal_force[l] * normal_force[l] / normal_stiffness[l] +
+                  0.5 * norm_square (shear_force[l]) / shear_stiffness[l];
     return energy;
+  }
+
+  std::size_t
+  CohesiveLinks::n_counted (const ParticleStore &p) const
+  {
+    std::size_t n = 0;
+    for (std::size_t l = 0; l < size (); ++l)
+      n += first[l] < p.n_owned && state[l] == LinkState::intact;
+    return n;
+  }
+
+  double
+  CohesiveLinks::max_length (const ParticleStore &p) const
+  {
+    double length = 0.;
+    for (std::size_t l = 0; l < size (); ++l)
+      length = std::max (length, norm (p.position[second[l]] - p.position[first[l]]));
+    return length;
   }
 
   double
@@ -132,14 +205,13 @@ namespace spall::dem
   }
 
   std::vector<std::uint64_t>
-  CohesiveLinks::bonded_pair_keys (const ParticleStore &p) const
+  CohesiveLinks::bonded_pair_keys () const
   {
     std::vector<std::uint64_t> keys;
     keys.reserve (size ());
     for (std::size_t l = 0; l < size (); ++l)
       if (state[l] == LinkState::intact)
-        keys.push_back (pair_key (p.global_id[first[l]], p.global_id[second[l]]));
-    std::sort (keys.begin (), keys.end ());
-    return keys;
+        keys.push_back (key[l]);
+    return keys; // sorted, as the links are
   }
 } // namespace spall::dem

@@ -21,19 +21,8 @@ namespace spall::dem
   }
 
   void
-  ContactLinks::update_candidates (const ParticleStore &p,
-                                   const std::vector<std::uint64_t> &bonded_keys)
-  {
-    bool moved = positions_at_build.size () != p.size ();
-    const double limit = 0.25 * skin * skin;
-    for (std::size_t i = 0; !moved && i < p.size (); ++i)
-      moved = norm_square (p.position[i] - positions_at_build[i]) > limit;
-    if (moved)
-      rebuild (p, bonded_keys);
-  }
-
-  void
-  ContactLinks::rebuild (const ParticleStore &p, const std::vector<std::uint64_t> &bonded_keys)
+  ContactLinks::rebuild (const ParticleStore &p, const std::vector<std::uint64_t> &bonded_keys,
+                         const std::vector<State> &carried)
   {
     struct Candidate
     {
@@ -42,32 +31,38 @@ namespace spall::dem
     };
     std::vector<Candidate> found;
     CellGrid grid;
-    grid.build (p.position, p.size (), 2. * p.max_radius () + skin);
-    grid.for_each_candidate_pair ([&] (const std::size_t i, const std::size_t j) {
+    if (p.size () > 0) // a rank whose cells hold no DE has no candidate
+      grid.build (p.position, p.size (), 2. * p.max_radius () + skin);
+    grid.for_each_candidate_pair ([&] (std::size_t i, std::size_t j) {
+      if (i >= p.n_owned && j >= p.n_owned)
+        return;
       const double reach = p.radius[i] + p.radius[j] + skin;
       if (norm_square (p.position[j] - p.position[i]) > reach * reach)
         return;
       const std::uint64_t k = pair_key (p.global_id[i], p.global_id[j]);
-      if (!std::binary_search (bonded_keys.begin (), bonded_keys.end (), k))
-        found.push_back ({k, static_cast<std::uint32_t> (i), static_cast<std::uint32_t> (j)});
+      if (std::binary_search (bonded_keys.begin (), bonded_keys.end (), k))
+        return;
+      if (p.global_id[j] < p.global_id[i])
+        std::swap (i, j);
+      found.push_back ({k, static_cast<std::uint32_t> (i), static_cast<std::uint32_t> (j)});
     });
     std::sort (found.begin (), found.end (),
                [] (const Candidate &a, const Candidate &b) { return a.key < b.key; });
 
-    // Carry the state of active contacts over to the new list (both sorted by key).
+    // Carry the states of pairs in contact over to the new list (both sorted by key).
     std::vector<double> new_normal (found.size (), 0.);
     std::vector<Vec3> new_shear (found.size ()), new_previous (found.size ());
     std::vector<std::uint8_t> new_active (found.size (), 0);
     std::size_t old = 0;
     for (std::size_t c = 0; c < found.size (); ++c)
       {
-        while (old < key.size () && key[old] < found[c].key)
+        while (old < carried.size () && carried[old].key < found[c].key)
           ++old;
-        if (old < key.size () && key[old] == found[c].key && active[old])
+        if (old < carried.size () && carried[old].key == found[c].key)
           {
-            new_normal[c] = normal_force[old];
-            new_shear[c] = shear_force[old];
-            new_previous[c] = previous_normal[old];
+            new_normal[c] = carried[old].normal_force;
+            new_shear[c] = carried[old].shear_force;
+            new_previous[c] = carried[old].previous_normal;
             new_active[c] = 1;
           }
       }
@@ -86,8 +81,15 @@ namespace spall::dem
     shear_force.swap (new_shear);
     previous_normal.swap (new_previous);
     active.swap (new_active);
-    positions_at_build = p.position;
     ++rebuilds;
+  }
+
+  std::vector<ContactLinks::State>
+  ContactLinks::active_states () const
+  {
+    std::vector<State> states;
+    for_each_active ([&states] (std::size_t, std::size_t, const State &s) { states.push_back (s); });
+    return states;
   }
 
   void
@@ -124,7 +126,8 @@ namespace spall::dem
               {
                 // Radial return; the work of the slip (f_trial - f_max)/K_S at the force
                 // f_max is dissipated by friction.
-                friction_work += f_max * (f_trial - f_max) / k_s;
+                if (i < p.n_owned)
+                  friction_work += f_max * (f_trial - f_max) / k_s;
                 f_s *= f_max / f_trial;
               }
             shear_force[c] = f_s;
@@ -137,21 +140,33 @@ namespace spall::dem
   }
 
   double
-  ContactLinks::elastic_energy () const
+  ContactLinks::elastic_energy (const ParticleStore &p) const
   {
     const double r = law.stiffness_ratio ();
     double energy = 0.;
     for (std::size_t c = 0; c < first.size (); ++c)
-      if (active[c])
+      if (active[c] && first[c] < p.n_owned)
         energy += 0.5 * (normal_force[c] * normal_force[c] +
                          norm_square (shear_force[c]) / r) / normal_stiffness[c];
     return energy;
   }
 
   std::size_t
-  ContactLinks::n_active () const
+  ContactLinks::n_active (const ParticleStore &p) const
   {
-    return static_cast<std::size_t> (std::count (active.begin (), active.end (), 1));
+    std::size_t n = 0;
+    for (std::size_t c = 0; c < first.size (); ++c)
+      n += active[c] && first[c] < p.n_owned;
+    return n;
+  }
+
+  std::size_t
+  ContactLinks::n_counted_candidates (const ParticleStore &p) const
+  {
+    std::size_t n = 0;
+    for (std::size_t c = 0; c < first.size (); ++c)
+      n += first[c] < p.n_owned;
+    return n;
   }
 
   double

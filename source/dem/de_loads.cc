@@ -25,7 +25,7 @@ namespace spall::dem
     void
     check_not_empty (const DeGroup &group, const std::string &where)
     {
-      base::check_input (!group.members.empty (), where + ": region '" + group.region +
+      base::check_input (group.size () > 0, where + ": region '" + group.region +
                                                     "' holds no DE; widen it or move it");
     }
   } // namespace
@@ -138,28 +138,25 @@ namespace spall::dem
                            "imposed velocities must not overlap");
     for (const std::uint32_t i : group.members)
       p.motion_group[i] = group_index;
-    reaction.assign (group.members.size (), Vec3{});
-    reaction_moment.assign (group.members.size (), Vec3{});
   }
 
   void
-  ImposedMotion::add_reactions (const ParticleStore &p, const double time, const double dt)
+  ImposedMotion::add_reactions (ParticleStore &p, const double time, const double dt)
   {
     const Vec3 v_new = velocity_at (time + 0.5 * dt);
     double power = 0.;
     total_reaction = Vec3{};
-    for (std::size_t k = 0; k < group.members.size (); ++k)
+    for (const std::uint32_t i : group.members)
       {
-        const std::uint32_t i = group.members[k];
         // Reaction = what must be added to the computed force to produce the imposed
         // acceleration: m dv/dt - f (and I dw/dt - M with w = 0).
         const Vec3 r = dt > 0. ? (p.mass[i] / dt) * (v_new - p.velocity[i]) - p.force[i]
                                : -p.force[i];
         const Vec3 m = dt > 0. ? (-p.inertia[i] / dt) * p.angular_velocity[i] - p.moment[i]
                                : -p.moment[i];
-        power += dot (reaction[k] + r, p.velocity[i]) + dot (reaction_moment[k] + m, p.angular_velocity[i]);
-        reaction[k] = r;
-        reaction_moment[k] = m;
+        power += dot (p.reaction[i] + r, p.velocity[i]) + dot (p.reaction_moment[i] + m, p.angular_velocity[i]);
+        p.reaction[i] = r;
+        p.reaction_moment[i] = m;
         total_reaction += r;
       }
     work += 0.5 * dt * power;
@@ -194,7 +191,7 @@ namespace spall::dem
   void
   PointLoad::add_forces (ParticleStore &p, const double time, const double dt)
   {
-    const Vec3 per_de = (function.value (time) / static_cast<double> (group.members.size ())) * force;
+    const Vec3 per_de = (function.value (time) / static_cast<double> (group.size ())) * force;
     double power = 0.;
     for (const std::uint32_t i : group.members)
       {

@@ -3,10 +3,13 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
 #include <spall/dem/dem_part.h>
+#include <spall/dem/fragments.h>
 #include <spall/dem/test_packings.h>
 #include <spall/io/json_writer.h>
 #include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
+#include <spall/parallel/exchange.h>
+#include <spall/parallel/reductions.h>
 
 #include <algorithm>
 #include <cmath>
@@ -100,9 +103,9 @@ namespace spall::dem
   }
 
   DemPart::DemPart (dealii::ParameterHandler &prm, const base::SceneContents &contents,
-                    const mesh::HostMesh &mesh, const std::string &scene_file,
-                    const bool writes_output)
-    : writes_output (writes_output)
+                    mesh::HostMesh &mesh, const std::string &scene_file,
+                    const parallel::LoadBalanceSettings &balance)
+    : host (&mesh), balance (balance), is_root (parallel::this_rank () == 0)
   {
     prm.enter_subsection ("Concrete");
     density = prm.get_double ("Density");
@@ -122,7 +125,8 @@ namespace spall::dem
     lambda = prm.get_double ("Interaction coefficient");
     compactness = prm.get_double ("Compactness");
     write_links = prm.get_bool ("Write links");
-    pack (prm, mesh, scene_file);
+    const std::vector<Sphere> spheres = pack (prm, mesh, scene_file);
+    take_owned (spheres);
 
     for (const auto &name : contents.instances ("DEM", "Imposed velocity"))
       {
@@ -134,15 +138,18 @@ namespace spall::dem
         prm.leave_subsection ();
       }
     particles.set_material (density, compactness);
+    skin = prm.get_double ("Verlet skin") * mean_radius;
+    ghosts.build (particles, ghost_reach ());
     cohesive.create (particles, lambda, law);
-    bonded_keys = cohesive.bonded_pair_keys (particles);
+    bonded_keys = cohesive.bonded_pair_keys ();
     if (prm.get_bool ("Contacts"))
       contacts = std::make_unique<ContactLinks> (
-        law, prm.get_double ("Contact friction angle") * M_PI / 180.,
-        prm.get_double ("Verlet skin") * particles.mean_radius ());
+        law, prm.get_double ("Contact friction angle") * M_PI / 180., skin);
     // Build the candidate list now, so that its pairs enter the critical time step.
     if (contacts)
-      contacts->update_candidates (particles, bonded_keys);
+      contacts->rebuild (particles, bonded_keys, {});
+    positions_at_build.assign (particles.position.begin (), particles.position.begin () + particles.n_owned);
+    balance_load ();
 
     if (contents.has ("DEM/Initial velocity"))
       {
@@ -179,7 +186,7 @@ namespace spall::dem
     prm.leave_subsection ();
   }
 
-  void
+  std::vector<Sphere>
   DemPart::pack (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh,
                  const std::string &scene_file)
   {
@@ -206,16 +213,19 @@ namespace spall::dem
                          "' holds no DE of radius " + std::to_string (radius) +
                          " m; check 'Zone', the mesh and 'Packing/Radius'");
     // A DE without any cohesive link would be a loose grain inside the concrete (and
-    // flies off under any motion): such packing defects are dropped.
+    // flies off under any motion): such packing defects are dropped. Every rank packs
+    // and checks the whole zone, so the global ids do not depend on the ranks.
     ParticleStore trial;
     for (std::size_t s = 0; s < spheres.size (); ++s)
       trial.add (s, spheres[s].centre, spheres[s].radius);
     CohesiveLinks trial_links;
     trial_links.create (trial, lambda, law);
+    std::vector<Sphere> kept;
     for (std::size_t s = 0; s < spheres.size (); ++s)
       if (trial.n_initial_links[s] > 0 || spheres.size () == 1)
-        particles.add (particles.size (), spheres[s].centre, spheres[s].radius);
-    n_dropped = spheres.size () - particles.size ();
+        kept.push_back (spheres[s]);
+    n_dropped = spheres.size () - kept.size ();
+    return kept;
   }
 
   double
@@ -244,12 +254,10 @@ namespace spall::dem
   void
   DemPart::add_internal_forces (const double, const double dt_increment)
   {
+    update_distribution ();
     cohesive.add_forces (particles, dt_increment);
     if (contacts)
-      {
-        contacts->update_candidates (particles, bonded_keys);
-        contacts->add_forces (particles, dt_increment);
-      }
+      contacts->add_forces (particles, dt_increment);
   }
 
   void
@@ -309,10 +317,10 @@ namespace spall::dem
   {
     ledger.kinetic_translational += kinetic_translational;
     ledger.kinetic_rotational += kinetic_rotational;
-    ledger.elastic += cohesive.elastic_energy ();
+    ledger.elastic += cohesive.elastic_energy (particles);
     if (contacts)
       {
-        ledger.elastic += contacts->elastic_energy ();
+        ledger.elastic += contacts->elastic_energy (particles);
         ledger.dissipated += contacts->dissipated_energy ();
       }
     if (gravity)
@@ -345,6 +353,8 @@ namespace spall::dem
         du[i] = sm * Vec3{x[6 * i], x[6 * i + 1], x[6 * i + 2]};
         dtheta[i] = si * Vec3{x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]};
       }
+    ghosts.update (du);
+    ghosts.update (dtheta);
     cohesive.add_stiffness_action (particles, du, dtheta, f, m);
     if (contacts)
       contacts->add_stiffness_action (particles, du, dtheta, f, m);
@@ -361,18 +371,19 @@ namespace spall::dem
   }
 
   io::PointsAndLines
-  DemPart::particle_grid () const
+  DemPart::particle_grid (const std::vector<std::uint64_t> &fragment) const
   {
     const ParticleStore &p = particles;
     io::PointsAndLines grid;
     grid.points.assign (p.position.begin (), p.position.begin () + p.n_owned);
     io::DataArray radius{"radius", 1, {}}, id{"id", 1, {}}, links{"link count", 1, {}},
       damage{"damage ratio", 1, {}}, displacement{"displacement", 3, {}}, velocity{"velocity", 3, {}},
-      spin{"angular velocity", 3, {}};
+      spin{"angular velocity", 3, {}}, fragment_id{"fragment", 1, {}};
     for (std::size_t i = 0; i < p.n_owned; ++i)
       {
         radius.values.push_back (p.radius[i]);
         id.values.push_back (static_cast<double> (p.global_id[i]));
+        fragment_id.values.push_back (static_cast<double> (fragment[i]));
         links.values.push_back (p.n_intact_links[i]);
         damage.values.push_back (p.n_initial_links[i] > 0
                                    ? 1. - double (p.n_intact_links[i]) / p.n_initial_links[i]
@@ -384,19 +395,23 @@ namespace spall::dem
             spin.values.push_back (p.angular_velocity[i][d]);
           }
       }
-    grid.point_data = {radius, id, links, damage, displacement, velocity, spin};
+    grid.point_data = {radius, id, links, damage, displacement, velocity, spin, fragment_id};
     return grid;
   }
 
   io::PointsAndLines
   DemPart::link_grid () const
   {
+    // Each link is written once, by the rank owning its first DE; its points are this
+    // rank's owned DEs and ghosts.
     io::PointsAndLines grid;
-    grid.points.assign (particles.position.begin (), particles.position.begin () + particles.n_owned);
+    grid.points = particles.position;
     grid.with_vertex_cells = false;
     io::DataArray normal{"normal force", 1, {}}, shear{"shear force", 3, {}}, state{"state", 1, {}};
     for (std::size_t l = 0; l < cohesive.size (); ++l)
       {
+        if (cohesive.first[l] >= particles.n_owned)
+          continue;
         grid.lines.emplace_back (cohesive.first[l], cohesive.second[l]);
         normal.values.push_back (cohesive.normal_force[l]);
         for (unsigned int d = 0; d < 3; ++d)
@@ -410,18 +425,22 @@ namespace spall::dem
   void
   DemPart::write_output (const std::string &directory, const unsigned int index, const double time)
   {
-    if (!writes_output)
-      return;
+    const unsigned int n_ranks = parallel::n_ranks ();
     auto write = [&] (const std::string &stem, const io::PointsAndLines &grid,
                       std::unique_ptr<io::PvdRecord> &pvd) {
       const std::string frame = frame_name (stem, index);
-      io::write_vtu (directory + "/" + frame + ".0.vtu", grid);
-      io::write_pvtu (directory + "/" + frame + ".pvtu", {frame + ".0.vtu"}, grid);
+      io::write_vtu (directory + "/" + frame + "." + std::to_string (parallel::this_rank ()) + ".vtu", grid);
+      if (!is_root)
+        return;
+      std::vector<std::string> pieces;
+      for (unsigned int r = 0; r < n_ranks; ++r)
+        pieces.push_back (frame + "." + std::to_string (r) + ".vtu");
+      io::write_pvtu (directory + "/" + frame + ".pvtu", pieces, grid);
       if (!pvd)
         pvd = std::make_unique<io::PvdRecord> (directory + "/" + stem + ".pvd");
       pvd->add (time, frame + ".pvtu");
     };
-    write ("particles", particle_grid (), particles_pvd);
+    write ("particles", particle_grid (fragment_labels (particles, cohesive, ghosts)), particles_pvd);
     if (write_links)
       write ("links", link_grid (), links_pvd);
   }
@@ -446,13 +465,11 @@ namespace spall::dem
   {
     const ParticleStore &p = particles;
     double strain = 0.;
-    std::size_t intact = 0;
     for (std::size_t l = 0; l < cohesive.size (); ++l)
       {
         const double d = norm (p.position[cohesive.second[l]] - p.position[cohesive.first[l]]);
         strain = std::max (strain, std::abs (d - cohesive.initial_distance[l]) /
                                      cohesive.initial_distance[l]);
-        intact += cohesive.state[l] == LinkState::intact;
       }
     // Momenta at the half step, about the origin, orbital plus spin: central differences
     // conserve them exactly when the forces are balanced.
@@ -462,49 +479,92 @@ namespace spall::dem
         momentum += p.mass[i] * p.velocity[i];
         angular += p.mass[i] * cross (p.position[i], p.velocity[i]) + p.inertia[i] * p.angular_velocity[i];
       }
-    values.insert (values.end (), {static_cast<double> (intact), cohesive.max_force_norm (), strain,
-                                   momentum.x, momentum.y, momentum.z, angular.x, angular.y,
-                                   angular.z});
-    for (const auto &probe : probes)
-      values.push_back (probe.value (particles));
+    // Sums first, in one reduction; the probes reduce themselves.
+    std::vector<double> sums = {static_cast<double> (cohesive.n_counted (p)), momentum.x, momentum.y,
+                                momentum.z, angular.x, angular.y, angular.z};
     for (const auto &motion : imposed)
       for (unsigned int d = 0; d < 3; ++d)
-        values.push_back (motion.total_reaction[d]);
+        sums.push_back (motion.total_reaction[d]);
+    parallel::sum_in_place (sums);
+    values.insert (values.end (), {sums[0], parallel::max (cohesive.max_force_norm ()),
+                                   parallel::max (strain)});
+    values.insert (values.end (), sums.begin () + 1, sums.begin () + 7);
+    for (const auto &probe : probes)
+      values.push_back (probe.value (particles));
+    values.insert (values.end (), sums.begin () + 7, sums.end ());
   }
 
   void
   DemPart::add_summary (io::JsonObject &summary) const
   {
+    const double n_links = static_cast<double> (parallel::sum (cohesive.n_counted (particles)));
+    const std::vector<Fragment> fragments =
+      collect_fragments (particles, fragment_labels (particles, cohesive, ghosts));
     io::JsonObject &s = summary.child ("dem");
-    s.set ("DEs", static_cast<double> (particles.n_owned));
-    s.set ("cohesive links", static_cast<double> (cohesive.size ()));
-    s.set ("mean coordination", particles.n_owned > 0 ? 2. * cohesive.size () / particles.n_owned : 0.);
-    s.set ("mean radius", particles.mean_radius ());
+    s.set ("DEs", static_cast<double> (n_global));
+    s.set ("cohesive links", n_links);
+    s.set ("mean coordination", 2. * n_links / static_cast<double> (n_global));
+    s.set ("mean radius", mean_radius);
     s.set ("DEs dropped without link", static_cast<double> (n_dropped));
-    s.set ("max link force", cohesive.max_force_norm ());
+    s.set ("max link force", parallel::max (cohesive.max_force_norm ()));
     if (contacts)
       {
-        s.set ("contact candidates", static_cast<double> (contacts->n_candidates ()));
-        s.set ("active contacts", static_cast<double> (contacts->n_active ()));
+        s.set ("contact candidates",
+               static_cast<double> (parallel::sum (contacts->n_counted_candidates (particles))));
+        s.set ("active contacts", static_cast<double> (parallel::sum (contacts->n_active (particles))));
         s.set ("contact list rebuilds", static_cast<double> (contacts->n_rebuilds ()));
       }
+    io::JsonObject &f = s.child ("fragments");
+    f.set ("count", static_cast<double> (fragments.size ()));
+    // The largest ones, by mass: a full list can hold one entry per DE.
+    for (std::size_t k = 0; k < std::min<std::size_t> (fragments.size (), 10); ++k)
+      {
+        io::JsonObject &one = f.child ("largest " + std::to_string (k + 1));
+        one.set ("DEs", static_cast<double> (fragments[k].n_des));
+        one.set ("mass", fragments[k].mass);
+        const Vec3 v = (1. / fragments[k].mass) * fragments[k].momentum;
+        one.set ("velocity x", v.x);
+        one.set ("velocity y", v.y);
+        one.set ("velocity z", v.z);
+      }
+    io::JsonObject &par = s.child ("parallel");
+    par.set ("ranks", static_cast<double> (parallel::n_ranks ()));
+    par.set ("redistributions", static_cast<double> (redistributions));
+    par.set ("repartitions", static_cast<double> (repartitions));
+    par.set ("ghost DEs", static_cast<double> (parallel::sum (particles.n_ghosts ())));
+    // Checksums of which links and DEs exist, exact in a double: a link lost or counted
+    // twice across ranks changes them.
+    std::size_t links_sum = 0, ids_sum = 0;
+    for (std::size_t l = 0; l < cohesive.size (); ++l)
+      if (cohesive.first[l] < particles.n_owned && cohesive.state[l] == LinkState::intact)
+        links_sum += (cohesive.key[l] * 0x9E3779B97F4A7C15ULL) >> 12;
+    for (std::size_t i = 0; i < particles.n_owned; ++i)
+      ids_sum += particles.global_id[i];
+    par.set ("link checksum", static_cast<double> (parallel::sum (links_sum) & ((1ULL << 52) - 1)));
+    par.set ("DE id checksum", static_cast<double> (parallel::sum (ids_sum)));
   }
 
   void
   DemPart::describe (std::ostream &out) const
   {
-    out << "dem: " << particles.n_owned << " DEs, " << cohesive.size () << " cohesive links (mean "
-        << "coordination " << (particles.n_owned > 0 ? 2. * cohesive.size () / particles.n_owned : 0.)
-        << "), mean radius " << particles.mean_radius () << " m, K_S/K_N = " << law.stiffness_ratio ()
-        << (contacts ? ", contacts on" : ", contacts off");
+    const double n_links = static_cast<double> (parallel::sum (cohesive.n_counted (particles)));
+    const std::size_t n_ghosts = parallel::sum (particles.n_ghosts ());
+    if (!is_root)
+      return;
+    out << "dem: " << n_global << " DEs, " << n_links << " cohesive links (mean coordination "
+        << 2. * n_links / static_cast<double> (n_global) << "), mean radius " << mean_radius
+        << " m, K_S/K_N = " << law.stiffness_ratio () << (contacts ? ", contacts on" : ", contacts off");
     if (n_dropped > 0)
       out << "; " << n_dropped << " DEs without any link dropped from the packing";
+    if (parallel::n_ranks () > 1)
+      out << "; " << parallel::n_ranks () << " ranks, " << n_ghosts << " ghost DEs";
     out << "\n";
   }
 
   double
   DemPart::link_updates_per_step () const
   {
-    return static_cast<double> (cohesive.size () + (contacts ? contacts->n_candidates () : 0));
+    return static_cast<double> (parallel::sum (
+      cohesive.n_counted (particles) + (contacts ? contacts->n_counted_candidates (particles) : 0)));
   }
 } // namespace spall::dem

@@ -3,6 +3,7 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
 #include <spall/dem/dem_probe.h>
+#include <spall/parallel/reductions.h>
 #include <spall/mesh/region.h>
 
 namespace spall::dem
@@ -41,7 +42,7 @@ namespace spall::dem
   DemProbe::select (const ParticleStore &p, const mesh::HostMesh &mesh)
   {
     group = DeGroup::select (p, mesh::Region::parse (region_spec, where + ", entry 'Region'", mesh));
-    base::check_input (!group.members.empty (),
+    base::check_input (group.size () > 0,
                        where + ": region '" + region_spec + "' holds no DE to probe");
   }
 
@@ -58,8 +59,9 @@ namespace spall::dem
         else
           sum += p.force[i];
       }
+    sum = parallel::sum (sum);
     if (quantity != Quantity::force)
-      sum *= 1. / static_cast<double> (group.members.size ());
+      sum *= 1. / static_cast<double> (group.size ());
     return component == 3 ? norm (sum) : sum[component];
   }
 } // namespace spall::dem

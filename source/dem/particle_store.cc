@@ -23,7 +23,80 @@ namespace spall::dem
     motion_group.push_back (-1);
     n_initial_links.push_back (0);
     n_intact_links.push_back (0);
+    reaction.emplace_back ();
+    reaction_moment.emplace_back ();
     n_owned = size ();
+  }
+
+  ParticleStore::Record
+  ParticleStore::record (const std::size_t i) const
+  {
+    return {global_id[i],        radius[i],          mass[i],
+            inertia[i],          inv_mass[i],        inv_inertia[i],
+            position[i],         initial_position[i], velocity[i],
+            angular_velocity[i], reaction[i],        reaction_moment[i],
+            motion_group[i],     n_initial_links[i], n_intact_links[i]};
+  }
+
+  void
+  ParticleStore::append (const Record &r)
+  {
+    const std::size_t i = size ();
+    resize_all (i + 1);
+    global_id[i] = r.global_id;
+    radius[i] = r.radius;
+    mass[i] = r.mass;
+    inertia[i] = r.inertia;
+    inv_mass[i] = r.inv_mass;
+    inv_inertia[i] = r.inv_inertia;
+    position[i] = r.position;
+    initial_position[i] = r.initial_position;
+    velocity[i] = r.velocity;
+    angular_velocity[i] = r.angular_velocity;
+    reaction[i] = r.reaction;
+    reaction_moment[i] = r.reaction_moment;
+    motion_group[i] = r.motion_group;
+    n_initial_links[i] = r.n_initial_links;
+    n_intact_links[i] = r.n_intact_links;
+  }
+
+  void
+  ParticleStore::drop_ghosts ()
+  {
+    resize_all (n_owned);
+  }
+
+  void
+  ParticleStore::assign_owned (std::vector<Record> records)
+  {
+    std::sort (records.begin (), records.end (),
+               [] (const Record &a, const Record &b) { return a.global_id < b.global_id; });
+    resize_all (0);
+    for (const Record &r : records)
+      append (r);
+    n_owned = size ();
+  }
+
+  void
+  ParticleStore::resize_all (const std::size_t n)
+  {
+    global_id.resize (n);
+    radius.resize (n);
+    mass.resize (n);
+    inertia.resize (n);
+    inv_mass.resize (n);
+    inv_inertia.resize (n);
+    position.resize (n);
+    initial_position.resize (n);
+    velocity.resize (n);
+    angular_velocity.resize (n);
+    force.resize (n);
+    moment.resize (n);
+    motion_group.resize (n);
+    n_initial_links.resize (n);
+    n_intact_links.resize (n);
+    reaction.resize (n);
+    reaction_moment.resize (n);
   }
 
   void

@@ -4,6 +4,8 @@
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/grid_tools_cache.h>
+#include <deal.II/numerics/rtree.h>
 #include <deal.II/grid/manifold_lib.h>
 
 #include <spall/base/exceptions.h>
@@ -25,7 +27,59 @@ namespace spall::mesh
     }
   } // namespace
 
-  HostMesh::HostMesh () : tria (MPI_COMM_WORLD) {}
+  // The coarse vertices go to p4est so that the owner of any point can be found on every
+  // rank (find_point_owner_rank); partitioning is done by spall, at the start and when
+  // the DEs' load moves, not by refinement.
+  HostMesh::HostMesh ()
+    : tria (MPI_COMM_WORLD, dealii::Triangulation<3>::none,
+            dealii::parallel::distributed::Triangulation<3>::Settings (
+              dealii::parallel::distributed::Triangulation<3>::communicate_vertices_to_p4est |
+              dealii::parallel::distributed::Triangulation<3>::no_automatic_repartitioning))
+  {}
+
+  std::vector<unsigned int>
+  HostMesh::owner_ranks (const std::vector<base::Vec3> &points) const
+  {
+    std::vector<dealii::Point<3>> p (points.size ());
+    for (std::size_t k = 0; k < points.size (); ++k)
+      p[k] = to_point (points[k]);
+    // find_point_owner_rank is not const in deal.II 9.4, though it changes nothing.
+    const auto ranks =
+      const_cast<dealii::parallel::distributed::Triangulation<3> &> (tria).find_point_owner_rank (p);
+    std::vector<unsigned int> owners (ranks.size ());
+    for (std::size_t k = 0; k < ranks.size (); ++k)
+      owners[k] = ranks[k] == dealii::numbers::invalid_subdomain_id ? outside : ranks[k];
+    return owners;
+  }
+
+  void
+  HostMesh::repartition (const std::vector<base::Vec3> &points, const std::vector<unsigned int> &cost,
+                         const unsigned int cell_cost)
+  {
+    std::vector<unsigned int> weight (tria.n_active_cells (), cell_cost);
+    {
+      namespace bgi = boost::geometry::index;
+      const dealii::GridTools::Cache<3> cache (tria);
+      const auto &tree = cache.get_locally_owned_cell_bounding_boxes_rtree ();
+      for (std::size_t k = 0; k < points.size (); ++k)
+        {
+          const dealii::Point<3> p = to_point (points[k]);
+          for (auto hit = tree.qbegin (bgi::intersects (p)); hit != tree.qend (); ++hit)
+            if (hit->second->point_inside (p))
+              {
+                weight[hit->second->active_cell_index ()] += cost[k];
+                break;
+              }
+        }
+    }
+    const auto connection = tria.signals.weight.connect (
+      [&weight] (const dealii::Triangulation<3>::cell_iterator &cell,
+                 const dealii::Triangulation<3>::CellStatus) -> unsigned int {
+        return cell->is_active () ? weight[cell->active_cell_index ()] : 0;
+      });
+    tria.repartition ();
+    connection.disconnect ();
+  }
 
   void
   HostMesh::declare_parameters (dealii::ParameterHandler &prm)
@@ -71,6 +125,7 @@ namespace spall::mesh
         create_box (lo, hi, n);
         for (unsigned int r = 0; r < refinements; ++r)
           tria.refine_global (1);
+        tria.repartition ();
       }
     else if (shape == "cylinder")
       {
@@ -154,6 +209,9 @@ namespace spall::mesh
   void
   HostMesh::finish_creation ()
   {
+    // Without automatic repartitioning the refinements stay where p4est first put the
+    // coarse cells: balance the cell counts once (DE weights come later).
+    tria.repartition ();
     // The vertices of the coarse mesh and its refinements are known on every rank, so
     // this box does not depend on the partition.
     lower = {1e300, 1e300, 1e300};

@@ -19,6 +19,7 @@ namespace spall::scene
     time::IntegratorSettings::declare_parameters (prm);
     OutputSettings::declare_parameters (prm);
     mesh::HostMesh::declare_parameters (prm);
+    parallel::LoadBalanceSettings::declare_parameters (prm);
     dem::DemPart::declare_parameters (prm, contents);
   }
 
@@ -38,10 +39,12 @@ namespace spall::scene
 
     host = std::make_unique<mesh::HostMesh> ();
     host->parse_parameters (prm, scene_file);
+    parallel::LoadBalanceSettings balance;
+    balance.parse_parameters (prm);
     // Model only what the scene requires: a part exists only if its subsection does.
     if (file.contents ().has ("DEM"))
       all_parts.push_back (std::make_unique<dem::DemPart> (prm, file.contents (), *host,
-                                                           scene_file, is_root));
+                                                           scene_file, balance));
     base::check_input (!all_parts.empty (),
                        scene_file + ": the scene has no part; add a subsection 'DEM'");
     stepper = std::make_unique<time::ExplicitIntegrator> (simulation, all_parts, all_interactions,
@@ -58,9 +61,9 @@ namespace spall::scene
       {
         std::filesystem::create_directories (settings.directory);
         log << "spall " << SPALL_VERSION << ": " << scene_file << " -> " << settings.directory << "\n";
-        for (const auto &part : all_parts)
-          part->describe (log);
       }
+    for (const auto &part : all_parts)
+      part->describe (log); // collective; rank 0 writes
     auto history = std::make_unique<HistoryObserver> (settings.directory + "/history.csv",
                                                       settings.history_interval, all_parts, is_root);
     auto frames = std::make_unique<FrameObserver> (settings.directory, settings.frame_interval, all_parts);
@@ -91,6 +94,10 @@ namespace spall::scene
     double link_updates = 0.;
     for (const auto &part : all_parts)
       link_updates += part->link_updates_per_step ();
+    // Collective: every rank contributes to the summary, rank 0 writes it.
+    io::JsonObject summary;
+    for (const auto &part : all_parts)
+      part->add_summary (summary);
     const auto &phase_seconds = stepper->timer ().seconds ();
     const auto init = phase_seconds.find ("initialize");
     const double loop_seconds =
@@ -104,7 +111,6 @@ namespace spall::scene
       }
     if (!is_root)
       return;
-    io::JsonObject summary;
     summary.set ("spall version", SPALL_VERSION);
     summary.set ("scene", scene_file);
     summary.set ("status", status);
@@ -137,8 +143,6 @@ namespace spall::scene
     energy.set ("dissipated", e.dissipated);
     energy.set ("balance error", e.balance_error (stepper->watchdog ().initial_mechanical ()));
     energy.set ("worst relative balance error", stepper->watchdog ().worst_relative_error ());
-    for (const auto &part : all_parts)
-      part->add_summary (summary);
     io::write_file_atomically (settings.directory + "/summary.json", summary.to_string () + "\n");
   }
 } // namespace spall::scene

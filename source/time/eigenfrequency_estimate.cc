@@ -1,3 +1,4 @@
+#include <spall/parallel/reductions.h>
 #include <spall/time/eigenfrequency_estimate.h>
 
 #include <cmath>
@@ -25,7 +26,7 @@ namespace spall::time
       for (std::size_t p = 0; p < a.size (); ++p)
         for (std::size_t k = 0; k < a[p].size (); ++k)
           s += a[p][k] * b[p][k];
-      return s;
+      return parallel::sum (s);
     };
     double lambda = 0.;
     for (unsigned int it = 0; it < max_iterations; ++it)

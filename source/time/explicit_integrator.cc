@@ -1,5 +1,6 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/progress_line.h>
+#include <spall/parallel/reductions.h>
 #include <spall/time/explicit_integrator.h>
 
 #include <algorithm>
@@ -23,7 +24,10 @@ namespace spall::time
       part->add_energies (sum);
     for (const auto &interaction : interactions)
       interaction->add_energies (sum);
-    return sum;
+    std::vector<double> v = {sum.kinetic_translational, sum.kinetic_rotational, sum.elastic,
+                             sum.external_work, sum.dissipated};
+    parallel::sum_in_place (v);
+    return {v[0], v[1], v[2], v[3], v[4]};
   }
 
   void
@@ -56,6 +60,7 @@ namespace spall::time
       dt_crit = std::min (dt_crit, part->critical_time_step ());
     for (const auto &interaction : interactions)
       dt_crit = std::min (dt_crit, interaction->critical_time_step ());
+    dt_crit = parallel::min (dt_crit);
     base::check_input (dt_crit < 1e299,
                        "the scene has no link or element that sets a time step: nothing "
                        "to integrate (is the DEM zone empty?)");
@@ -98,6 +103,7 @@ namespace spall::time
     bool finite = true;
     for (const auto &part : parts)
       finite = finite && part->state_is_finite ();
+    finite = parallel::all (finite);
     for (StepObserver *o : observers)
       if (o->wants (state))
         o->observe (state, energies);

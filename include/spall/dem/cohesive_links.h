@@ -16,7 +16,13 @@ namespace spall::dem
   };
 
   /**
-   * The cohesive links of an assembly, structure of arrays sorted by their first DE.
+   * The cohesive links of an assembly, structure of arrays sorted by the global ids of
+   * their DEs (first = the smaller id), so that each DE receives its link forces in an
+   * order that does not depend on the number of ranks.
+   *
+   * Under MPI a rank holds every link with at least one owned end; a link across two
+   * ranks is held and computed on both, identically, and counted (energy, intact
+   * links) by the rank owning its first DE.
    * Created once at t = 0 between DEs with D0 <= lambda (R_I + R_J) (MODEL §2); each
    * keeps its own stiffnesses (from the micro–macro relations), its stored shear force
    * and the normal of the previous step, so the shear force is carried exactly into
@@ -26,11 +32,29 @@ namespace spall::dem
   {
   public:
     /**
-     * Creates the links between owned DEs of @p particles with gap criterion
-     * D0 <= @p lambda (R_I + R_J), stiffnesses from @p law. Sets n_initial_links and
-     * n_intact_links of the DEs.
+     * Creates the links with gap criterion D0 <= @p lambda (R_I + R_J) between DEs of
+     * @p particles of which at least one is owned, stiffnesses from @p law. Sets
+     * n_initial_links and n_intact_links of the owned DEs.
      */
     void create (ParticleStore &particles, double lambda, const MicroMacro &law);
+
+    /** The state of one link as it travels with a migrating DE. */
+    struct Record
+    {
+      std::uint64_t key;
+      double initial_distance, normal_stiffness, shear_stiffness, normal_force;
+      Vec3 shear_force, previous_normal;
+      LinkState state;
+    };
+    Record record (std::size_t l) const;
+    /** Adds links (duplicates of held ones are ignored by localize()). */
+    void append (const std::vector<Record> &records);
+    /**
+     * After migration and ghost rebuild: sorts the links by key, drops duplicates and
+     * links without an owned end, and points first/second at the DEs' new local
+     * indices. Throws if a DE of a kept link is missing (ghost layer too thin).
+     */
+    void localize (const ParticleStore &particles);
 
     std::size_t size () const { return first.size (); }
 
@@ -42,8 +66,12 @@ namespace spall::dem
      */
     void add_forces (ParticleStore &particles, double dt_increment);
 
-    /** Elastic energy ½ F_N²/K_N + ½ |F_S|²/K_S of the current link forces. */
-    double elastic_energy () const;
+    /** Elastic energy ½ F_N²/K_N + ½ |F_S|²/K_S of the links counted here. */
+    double elastic_energy (const ParticleStore &particles) const;
+    /** Intact links counted here (first DE owned). */
+    std::size_t n_counted (const ParticleStore &particles) const;
+    /** Largest current distance between the DEs of a link. */
+    double max_length (const ParticleStore &particles) const;
 
     /** Smallest critical step over the links (MODEL §1). */
     double critical_time_step (const ParticleStore &particles) const;
@@ -61,9 +89,10 @@ namespace spall::dem
     double max_force_norm () const;
 
     /** Sorted keys (min gid << 32 | max gid) of the intact links, for contact exclusion. */
-    std::vector<std::uint64_t> bonded_pair_keys (const ParticleStore &particles) const;
+    std::vector<std::uint64_t> bonded_pair_keys () const;
 
-    /** Local indices of the two DEs of each link. */
+    /** Pair key of the global ids, and local indices of the two DEs of each link. */
+    std::vector<std::uint64_t> key;
     std::vector<std::uint32_t> first, second;
     std::vector<double> initial_distance, normal_stiffness, shear_stiffness;
     std::vector<double> normal_force;

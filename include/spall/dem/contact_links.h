@@ -15,26 +15,47 @@ namespace spall::dem
    * D0 = R_I + R_J.
    *
    * Candidates come from a cell grid with a Verlet skin: every non-bonded pair closer
-   * than R_I + R_J + skin. The list is rebuilt only when a DE has moved more than half
-   * the skin since the last build, and the stored shear forces of pairs in contact are
-   * carried over to the new list by their global-id keys.
+   * than R_I + R_J + skin, with at least one owned DE, oriented and sorted by global
+   * ids like the cohesive links. The owner of the assembly rebuilds the list when a DE
+   * has moved more than half the skin since the last build; the stored forces of pairs
+   * in contact are carried over to the new list by their global-id keys (also from
+   * other ranks when DEs migrate). Energies and friction work are counted by the rank
+   * owning the first DE of a pair.
    */
   class ContactLinks
   {
   public:
     ContactLinks (const MicroMacro &law, double friction_angle, double skin);
 
+    /** The state of a pair in contact, as it is carried across rebuilds and ranks. */
+    struct State
+    {
+      std::uint64_t key;
+      double normal_force;
+      Vec3 shear_force, previous_normal;
+    };
+
     /**
-     * Rebuilds the candidate list if needed. @p bonded_keys: sorted pair keys of the
-     * intact cohesive links (excluded).
+     * Rebuilds the candidate list. @p bonded_keys: sorted pair keys of the intact
+     * cohesive links (excluded); @p carried: states of pairs in contact, sorted by key.
      */
-    void update_candidates (const ParticleStore &particles,
-                            const std::vector<std::uint64_t> &bonded_keys);
+    void rebuild (const ParticleStore &particles, const std::vector<std::uint64_t> &bonded_keys,
+                  const std::vector<State> &carried);
+    /** The pairs in contact now, sorted by key. */
+    std::vector<State> active_states () const;
+    /** For migration: calls visit(i, j, state) for every pair in contact (local indices). */
+    template <typename Visitor>
+    void for_each_active (Visitor &&visit) const
+    {
+      for (std::size_t c = 0; c < first.size (); ++c)
+        if (active[c])
+          visit (first[c], second[c], State{key[c], normal_force[c], shear_force[c], previous_normal[c]});
+    }
 
     /** Adds contact forces; see CohesiveLinks::add_forces for @p dt_increment. */
     void add_forces (ParticleStore &particles, double dt_increment);
 
-    double elastic_energy () const;
+    double elastic_energy (const ParticleStore &particles) const;
     /** Energy dissipated by friction since the start. */
     double dissipated_energy () const { return friction_work; }
     double critical_time_step (const ParticleStore &particles) const;
@@ -43,16 +64,16 @@ namespace spall::dem
                                std::vector<Vec3> &m) const;
 
     std::size_t n_candidates () const { return first.size (); }
-    std::size_t n_active () const;
+    /** Candidates and pairs in contact counted here (first DE owned). */
+    std::size_t n_counted_candidates (const ParticleStore &particles) const;
+    std::size_t n_active (const ParticleStore &particles) const;
     std::size_t n_rebuilds () const { return rebuilds; }
 
   private:
-    void rebuild (const ParticleStore &particles, const std::vector<std::uint64_t> &bonded_keys);
     double stiffness (const ParticleStore &p, std::size_t i, std::size_t j) const;
 
     MicroMacro law;
     double tan_friction, skin;
-    std::vector<Vec3> positions_at_build;
     std::vector<std::uint32_t> first, second;
     std::vector<std::uint64_t> key;
     std::vector<double> normal_stiffness, normal_force;

@@ -62,15 +62,17 @@ namespace spall::dem
     static void declare_parameters (dealii::ParameterHandler &prm);
     void parse_parameters (dealii::ParameterHandler &prm, const std::string &where);
     void select (ParticleStore &particles, const mesh::HostMesh &mesh, int group_index);
-    /** Records the reactions at the current forces; adds their work if dt_work > 0. */
-    void add_reactions (const ParticleStore &particles, double time, double dt_work);
+    /**
+     * Records the reactions at the current forces in particles.reaction; adds their
+     * work if dt_work > 0. total_reaction is this rank's share.
+     */
+    void add_reactions (ParticleStore &particles, double time, double dt_work);
     Vec3 velocity_at (double time) const { return function.value (time) * velocity; }
 
     std::string name, region_spec, where;
     Vec3 velocity;
     base::TimeFunction function;
     DeGroup group;
-    std::vector<Vec3> reaction, reaction_moment;
     Vec3 total_reaction;
     double work = 0.;
   };

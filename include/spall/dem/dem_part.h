@@ -5,9 +5,12 @@
 #include <spall/dem/contact_links.h>
 #include <spall/dem/de_loads.h>
 #include <spall/dem/dem_probe.h>
+#include <spall/dem/ghost_layer.h>
 #include <spall/dem/micro_macro.h>
 #include <spall/dem/particle_store.h>
+#include <spall/dem/test_packings.h>
 #include <spall/io/vtu_writer.h>
+#include <spall/parallel/load_balance_settings.h>
 #include <spall/time/part.h>
 
 #include <memory>
@@ -31,6 +34,13 @@ namespace spall::dem
    * The bonded discrete-element assembly of a scene (MODEL §2): the DEs packed in the
    * DEM zone of the host mesh, their cohesive links, frictional contacts, initial
    * conditions, loads, imposed motions and probes. Subsections `Concrete` and `DEM`.
+   *
+   * Under MPI each rank owns the DEs whose centre lies in its cells of the host mesh and
+   * holds ghost copies of the DEs within reach of them (GhostLayer); DEs migrate to the
+   * owner of their cell whenever one has moved by half the Verlet skin. Every
+   * computation is arranged so that the result does not depend on the number of ranks:
+   * the functions of the Part contract that return figures (history, summary) are
+   * collective and return global values.
    */
   class DemPart : public time::Part
   {
@@ -41,7 +51,8 @@ namespace spall::dem
 
     /** Reads the parameters, packs the DEM zone and creates the links. */
     DemPart (dealii::ParameterHandler &prm, const base::SceneContents &contents,
-             const mesh::HostMesh &mesh, const std::string &scene_file, bool writes_output);
+             mesh::HostMesh &mesh, const std::string &scene_file,
+             const parallel::LoadBalanceSettings &balance);
 
     std::string name () const override { return "dem"; }
     double critical_time_step () const override;
@@ -68,12 +79,32 @@ namespace spall::dem
     const MicroMacro &elastic_law () const { return law; }
 
   private:
-    void pack (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh,
-               const std::string &scene_file);
-    io::PointsAndLines particle_grid () const;
+    /** The packing of the DEM zone, every DE on every rank, global id = index. */
+    std::vector<Sphere> pack (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh,
+                              const std::string &scene_file);
+    /** Keeps the spheres whose centre lies in this rank's cells. */
+    void take_owned (const std::vector<Sphere> &spheres);
+
+    // Distribution among ranks (dem_part_distribution.cc).
+    /** Refreshes the ghosts and redistributes if a DE has moved by half the skin. */
+    void update_distribution ();
+    /** Migrates DEs to the owners of their cells, rebuilds ghosts and lists. Collective. */
+    void redistribute ();
+    /** Repartitions the host mesh if the load is too uneven. Collective. */
+    void balance_load ();
+    double ghost_reach () const;
+    void localize_groups ();
+
+    io::PointsAndLines particle_grid (const std::vector<std::uint64_t> &fragment) const;
     io::PointsAndLines link_grid () const;
 
+    mesh::HostMesh *host;
+    parallel::LoadBalanceSettings balance;
     ParticleStore particles;
+    GhostLayer ghosts;
+    std::vector<Vec3> positions_at_build;
+    double skin = 0., max_radius = 0., mean_radius = 0.;
+    std::size_t n_global = 0, redistributions = 0, repartitions = 0;
     CohesiveLinks cohesive;
     std::unique_ptr<ContactLinks> contacts;
     std::vector<std::uint64_t> bonded_keys;
@@ -85,7 +116,7 @@ namespace spall::dem
     std::vector<PointLoad> point_loads;
     std::vector<DemProbe> probes;
     double kinetic_translational = 0., kinetic_rotational = 0.;
-    bool writes_output, write_links = false;
+    bool is_root, write_links = false;
     std::unique_ptr<io::PvdRecord> particles_pvd, links_pvd;
   };
 } // namespace spall::dem

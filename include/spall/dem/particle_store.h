@@ -21,6 +21,7 @@ namespace spall::dem
    */
   struct ParticleStore
   {
+    // Every per-DE array is listed in record(), append() and resize_all().
     std::vector<std::uint64_t> global_id;
     std::vector<double> radius;
     std::vector<double> mass, inertia;
@@ -34,6 +35,12 @@ namespace spall::dem
     std::vector<int> motion_group;
     /** Links at t = 0 and currently intact, for the damage ratio. */
     std::vector<std::uint32_t> n_initial_links, n_intact_links;
+    /**
+     * Reaction force and moment of the last step on a DE whose motion is imposed (zero
+     * for free DEs); kept per DE because the work of a reaction is integrated over two
+     * steps and the DE may change rank in between.
+     */
+    std::vector<Vec3> reaction, reaction_moment;
 
     std::size_t n_owned = 0;
 
@@ -42,6 +49,23 @@ namespace spall::dem
 
     /** Appends an owned DE at rest; mass and inertia are set by set_material(). */
     void add (std::uint64_t id, const Vec3 &x, double r);
+
+    /** Everything a DE carries when it moves to another rank (forces excepted). */
+    struct Record
+    {
+      std::uint64_t global_id;
+      double radius, mass, inertia, inv_mass, inv_inertia;
+      Vec3 position, initial_position, velocity, angular_velocity, reaction, reaction_moment;
+      int motion_group;
+      std::uint32_t n_initial_links, n_intact_links;
+    };
+    Record record (std::size_t i) const;
+    /** Appends @p r after the current DEs (call drop_ghosts() first for an owned one). */
+    void append (const Record &r);
+    /** Removes the ghosts, keeping the owned DEs. */
+    void drop_ghosts ();
+    /** Replaces all DEs by the owned @p records, sorted by global id. */
+    void assign_owned (std::vector<Record> records);
 
     /**
      * Masses with the compactness correction of MODEL §2: M = 4 rho pi R^3 / (3 c),
@@ -52,5 +76,8 @@ namespace spall::dem
     /** Mean radius of the owned DEs. */
     double mean_radius () const;
     double max_radius () const;
+
+  private:
+    void resize_all (std::size_t n);
   };
 } // namespace spall::dem

@@ -5,6 +5,7 @@
 #include <spall/base/vec3.h>
 
 #include <string>
+#include <vector>
 
 namespace dealii
 {
@@ -50,6 +51,22 @@ namespace spall::mesh
     int material_id_at (const base::Vec3 &x) const;
     /** True if the sphere (centre, radius) lies inside (exact for box and cylinder). */
     bool contains_sphere (const base::Vec3 &centre, double radius) const;
+
+    /**
+     * The rank owning the active cell that contains each point (p4est's search of the
+     * partition, the same answer on every rank, not collective), or `outside` for a
+     * point outside the coarse mesh's trilinear cells.
+     */
+    std::vector<unsigned int> owner_ranks (const std::vector<base::Vec3> &points) const;
+    static constexpr unsigned int outside = static_cast<unsigned int> (-1);
+
+    /**
+     * Repartitions the cells among the ranks so that each gets the same total cost,
+     * where a cell costs the sum of @p cost over the @p points (this rank's) inside
+     * it, plus @p cell_cost. Collective.
+     */
+    void repartition (const std::vector<base::Vec3> &points, const std::vector<unsigned int> &cost,
+                      unsigned int cell_cost);
 
     base::Vec3 lower_corner () const { return lower; }
     base::Vec3 upper_corner () const { return upper; }

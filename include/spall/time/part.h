@@ -26,6 +26,11 @@ namespace spall::time
    *   [interactions add their forces]
    *   add_external_forces(t, dt)             loads, gravity, reactions of imposed motion
    *   update_velocities(t + dt/2, dt)        v^{n+3/2} = v^{n+1/2} + dt M^{-1} f
+   *
+   * Under MPI every rank holds its share of each part. critical_time_step,
+   * add_energies, state_is_finite, n_dofs and apply_scaled_stiffness are local (the
+   * integrator reduces them); write_output, the history values, the summary, describe
+   * and link_updates_per_step are collective and give global figures.
    */
   class Part
   {

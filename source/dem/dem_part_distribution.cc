@@ -1,0 +1,147 @@
+// The distribution of the DE assembly among MPI ranks: who owns which DE, when DEs
+// migrate, and when the host mesh is repartitioned (DemPart, see dem_part.h).
+#include <spall/dem/de_migration.h>
+#include <spall/dem/dem_part.h>
+#include <spall/mesh/host_mesh.h>
+#include <spall/parallel/exchange.h>
+#include <spall/parallel/reductions.h>
+
+#include <algorithm>
+
+namespace spall::dem
+{
+  namespace
+  {
+    /**
+     * The rank owning the cell of each centre. A centre outside the coarse mesh's
+     * trilinear cells (a DE near a curved boundary) is moved towards the middle of the
+     * mesh until a cell holds it; the answer is the same on every rank.
+     */
+    std::vector<unsigned int>
+    initial_owners (const mesh::HostMesh &mesh, std::vector<Vec3> centres)
+    {
+      const Vec3 middle = 0.5 * (mesh.lower_corner () + mesh.upper_corner ());
+      std::vector<unsigned int> owner = mesh.owner_ranks (centres);
+      for (int attempt = 0; attempt < 30; ++attempt)
+        {
+          std::vector<std::size_t> lost;
+          for (std::size_t s = 0; s < owner.size (); ++s)
+            if (owner[s] == mesh::HostMesh::outside)
+              lost.push_back (s);
+          if (lost.empty ())
+            break;
+          std::vector<Vec3> moved;
+          for (const std::size_t s : lost)
+            moved.push_back (middle + 0.9 * (centres[s] - middle));
+          const std::vector<unsigned int> found = mesh.owner_ranks (moved);
+          for (std::size_t k = 0; k < lost.size (); ++k)
+            {
+              centres[lost[k]] = moved[k];
+              owner[lost[k]] = found[k];
+            }
+        }
+      for (unsigned int &o : owner)
+        if (o == mesh::HostMesh::outside)
+          o = 0;
+      return owner;
+    }
+  } // namespace
+
+  void
+  DemPart::take_owned (const std::vector<Sphere> &spheres)
+  {
+    std::vector<Vec3> centres (spheres.size ());
+    double sum = 0.;
+    for (std::size_t s = 0; s < spheres.size (); ++s)
+      {
+        centres[s] = spheres[s].centre;
+        sum += spheres[s].radius;
+        max_radius = std::max (max_radius, spheres[s].radius);
+      }
+    mean_radius = sum / static_cast<double> (spheres.size ());
+    n_global = spheres.size ();
+    const std::vector<unsigned int> owner = initial_owners (*host, centres);
+    const unsigned int me = parallel::this_rank ();
+    for (std::size_t s = 0; s < spheres.size (); ++s)
+      if (owner[s] == me)
+        particles.add (s, spheres[s].centre, spheres[s].radius);
+  }
+
+  double
+  DemPart::ghost_reach () const
+  {
+    // Every link and every contact candidate of an owned DE must find its other DE
+    // here until the next redistribution, while the ownership stays as it is.
+    const double longest_link = parallel::max (cohesive.max_length (particles));
+    return std::max (2. * lambda * max_radius, longest_link) + skin;
+  }
+
+  void
+  DemPart::update_distribution ()
+  {
+    ghosts.refresh (particles);
+    if (!contacts && parallel::n_ranks () == 1)
+      return; // nothing depends on the positions at the last build
+    double moved = 0.;
+    for (std::size_t i = 0; i < particles.n_owned; ++i)
+      moved = std::max (moved, norm_square (particles.position[i] - positions_at_build[i]));
+    if (parallel::max (moved) > 0.25 * skin * skin)
+      {
+        redistribute ();
+        balance_load ();
+      }
+  }
+
+  void
+  DemPart::redistribute ()
+  {
+    const std::vector<Vec3> owned (particles.position.begin (),
+                                   particles.position.begin () + particles.n_owned);
+    std::vector<unsigned int> destination = host->owner_ranks (owned);
+    const double reach = ghost_reach ();
+    std::vector<ContactLinks::State> contact_states;
+    migrate (particles, destination, cohesive, contacts.get (), contact_states);
+    ghosts.build (particles, reach);
+    cohesive.localize (particles);
+    bonded_keys = cohesive.bonded_pair_keys ();
+    localize_groups ();
+    if (contacts)
+      contacts->rebuild (particles, bonded_keys, contact_states);
+    positions_at_build.assign (particles.position.begin (), particles.position.begin () + particles.n_owned);
+    ++redistributions;
+  }
+
+  void
+  DemPart::balance_load ()
+  {
+    const unsigned int n_ranks = parallel::n_ranks ();
+    if (n_ranks == 1)
+      return;
+    // Work per step: a DE update, and a link or contact evaluation (several times
+    // the cost of a DE update) for each held link and candidate.
+    const double load = static_cast<double> (particles.n_owned) +
+                        4. * static_cast<double> (cohesive.size () + (contacts ? contacts->n_candidates () : 0));
+    const double most = parallel::max (load), mean = parallel::sum (load) / n_ranks;
+    if (mean <= 0. || most <= balance.imbalance_threshold * mean)
+      return;
+    std::vector<unsigned int> cost (particles.n_owned);
+    for (std::size_t i = 0; i < particles.n_owned; ++i)
+      cost[i] = 1 + 2 * particles.n_intact_links[i];
+    const std::vector<Vec3> owned (particles.position.begin (),
+                                   particles.position.begin () + particles.n_owned);
+    host->repartition (owned, cost, 1);
+    ++repartitions;
+    redistribute ();
+  }
+
+  void
+  DemPart::localize_groups ()
+  {
+    for (auto &motion : imposed)
+      motion.group.localize (particles);
+    for (auto &load : point_loads)
+      load.group.localize (particles);
+    for (auto &probe : probes)
+      probe.group.localize (particles);
+  }
+} // namespace spall::dem

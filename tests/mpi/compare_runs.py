@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Compares two runs of one scene (e.g. np = 1 and np = 2): their history.csv must
+agree to a relative tolerance (1e-10 of each column's largest magnitude, by default;
+for the energy balance error, of the largest energy term)
+and the counts of their summary.json (DEs, links, fragments, checksums) exactly.
+Optional bounds on the second run's redistributions and repartitions make sure the
+parallel machinery was exercised. Exit status 0 when they agree, 1 otherwise."""
+import argparse
+import csv
+import json
+import sys
+
+ENERGY_TERMS = ("kinetic translational", "kinetic rotational", "elastic", "external work",
+                "dissipated")
+
+
+def read_history(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return rows[0], [[float(v) for v in row] for row in rows[1:]]
+
+
+def compare_histories(a, b, tolerance):
+    head_a, rows_a = read_history(a)
+    head_b, rows_b = read_history(b)
+    problems = []
+    if head_a != head_b:
+        return ["columns differ: %s vs %s" % (head_a, head_b)]
+    if len(rows_a) != len(rows_b):
+        return ["%d rows vs %d rows" % (len(rows_a), len(rows_b))]
+    worst = 0.
+    energy = [head_a.index(n) for n in ENERGY_TERMS if n in head_a]
+    for c, name in enumerate(head_a):
+        scale = max(max(abs(r[c]) for r in rows_a), 1e-300)
+        if name == "energy balance error":
+            # A difference of the energy terms: its round-off is relative to them.
+            scale = max([scale] + [abs(r[e]) for r in rows_a for e in energy])
+        for k, (ra, rb) in enumerate(zip(rows_a, rows_b)):
+            error = abs(ra[c] - rb[c]) / scale
+            worst = max(worst, error)
+            if error > tolerance:
+                problems.append("row %d, column '%s': %r vs %r (relative %.3g)"
+                                % (k + 1, name, ra[c], rb[c], error))
+                break
+    print("histories: %d rows x %d columns, largest relative difference %.3g"
+          % (len(rows_a), len(head_a), worst))
+    return problems
+
+
+def exact_counts(summary):
+    dem = summary.get("dem", {})
+    counts = {k: dem.get(k) for k in ("DEs", "cohesive links", "active contacts")}
+    parallel = dem.get("parallel", {})
+    for k in ("link checksum", "DE id checksum"):
+        counts[k] = parallel.get(k)
+    fragments = dem.get("fragments", {})
+    counts["fragments"] = fragments.get("count")
+    for name, f in sorted(fragments.items()):
+        if isinstance(f, dict):
+            counts["fragment " + name + " DEs"] = f.get("DEs")
+    return counts
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("first")
+    parser.add_argument("second")
+    parser.add_argument("--tolerance", type=float, default=1e-10)
+    parser.add_argument("--min-redistributions", type=int, default=0)
+    parser.add_argument("--min-repartitions", type=int, default=0)
+    args = parser.parse_args()
+    problems = compare_histories(args.first + "/history.csv", args.second + "/history.csv",
+                                 args.tolerance)
+    with open(args.first + "/summary.json") as f:
+        first = json.load(f)
+    with open(args.second + "/summary.json") as f:
+        second = json.load(f)
+    ca, cb = exact_counts(first), exact_counts(second)
+    for key in ca:
+        if ca[key] != cb[key]:
+            problems.append("summary '%s': %r vs %r" % (key, ca[key], cb[key]))
+    print("summary counts: %s" % ", ".join("%s %s" % (k, v) for k, v in cb.items() if v is not None))
+    parallel = second.get("dem", {}).get("parallel", {})
+    for key, bound in (("redistributions", args.min_redistributions),
+                       ("repartitions", args.min_repartitions)):
+        value = parallel.get(key, 0)
+        print("second run: %s = %s" % (key, value))
+        if value < bound:
+            problems.append("second run: %s = %s, expected at least %d" % (key, value, bound))
+    for p in problems:
+        print("MISMATCH: " + p, file=sys.stderr)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
