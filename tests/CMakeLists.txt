@@ -27,6 +27,16 @@ foreach(scene ${SPALL_SCENES})
   set_tests_properties("parses/${name}" PROPERTIES LABELS unit)
 endforeach()
 
+# The distribution layer on two ranks (label mpi).
+file(GLOB SPALL_MPI_TESTS CONFIGURE_DEPENDS mpi/*.cc)
+add_executable(mpi_tests ${SPALL_MPI_TESTS} test_main.cc)
+target_link_libraries(mpi_tests spall_lib GTest::gtest)
+deal_ii_setup_target(mpi_tests)
+add_test(NAME mpi/distribution
+         COMMAND mpirun -np 2 --oversubscribe $<TARGET_FILE:mpi_tests>)
+set_tests_properties(mpi/distribution PROPERTIES LABELS mpi TIMEOUT 120
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # np = 2 against np = 1 (label mpi): same history to 1e-10, same counts (compare_runs.py).
 function(add_mpi_comparison name scene)
   add_test(NAME "mpi/same_result/${name}"
@@ -38,5 +48,5 @@ add_mpi_comparison(quickstart prm/quickstart.prm)
 add_mpi_comparison(chain tests/verification/chain.prm)
 add_mpi_comparison(oscillator tests/verification/oscillator.prm)
 add_mpi_comparison(bonded_block tests/verification/bonded_block.prm)
-add_mpi_comparison(spinning_block tests/mpi/spinning_block.prm --min-redistributions 50)
+add_mpi_comparison(spinning_block tests/mpi/spinning_block.prm --min-redistributions 50 --min-migrations 500)
 add_mpi_comparison(repartition tests/mpi/repartition.prm --min-repartitions 3)

@@ -44,7 +44,7 @@ namespace spall::dem
     }
   } // namespace
 
-  void
+  std::size_t
   migrate (ParticleStore &p, const std::vector<unsigned int> &destination, CohesiveLinks &links,
            const ContactLinks *contacts, std::vector<ContactLinks::State> &contact_states)
   {
@@ -59,6 +59,7 @@ namespace spall::dem
     std::vector<ParticleStore::Record> staying;
     for (std::size_t i = 0; i < p.n_owned; ++i)
       (leaves_to[i] == none ? staying : des[leaves_to[i]]).push_back (p.record (i));
+    const std::size_t n_leaving = p.n_owned - staying.size ();
     std::vector<std::vector<CohesiveLinks::Record>> link_records (n_ranks);
     for (std::size_t l = 0; l < links.size (); ++l)
       for_each_leaving_end (links.first[l], links.second[l], p.n_owned, leaves_to,
@@ -98,5 +99,6 @@ namespace spall::dem
     contact_states.erase (std::unique (contact_states.begin (), contact_states.end (),
                                        [] (const auto &a, const auto &b) { return a.key == b.key; }),
                           contact_states.end ());
+    return n_leaving;
   }
 } // namespace spall::dem

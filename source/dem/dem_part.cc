@@ -531,6 +531,7 @@ namespace spall::dem
     par.set ("ranks", static_cast<double> (parallel::n_ranks ()));
     par.set ("redistributions", static_cast<double> (redistributions));
     par.set ("repartitions", static_cast<double> (repartitions));
+    par.set ("DE migrations", static_cast<double> (parallel::sum (migrations)));
     par.set ("ghost DEs", static_cast<double> (parallel::sum (particles.n_ghosts ())));
     // Checksums of which links and DEs exist, exact in a double: a link lost or counted
     // twice across ranks changes them.
@@ -542,6 +543,16 @@ namespace spall::dem
       ids_sum += particles.global_id[i];
     par.set ("link checksum", static_cast<double> (parallel::sum (links_sum) & ((1ULL << 52) - 1)));
     par.set ("DE id checksum", static_cast<double> (parallel::sum (ids_sum)));
+    for (const char *phase : {"ghost refresh", "redistribution"})
+      {
+        const auto entry = distribution_time.seconds ().find (phase);
+        const double seconds = entry != distribution_time.seconds ().end () ? entry->second : 0.;
+        par.set (std::string ("seconds: ") + phase + " (slowest rank)", parallel::max (seconds));
+        par.set (std::string ("seconds: ") + phase + " (fastest rank)", parallel::min (seconds));
+      }
+    const double load = local_load ();
+    par.set ("load imbalance (max/mean)",
+             parallel::max (load) / std::max (1e-300, parallel::sum (load) / parallel::n_ranks ()));
   }
 
   void

@@ -7,6 +7,7 @@
 #include <spall/parallel/reductions.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace spall::dem
 {
@@ -79,7 +80,10 @@ namespace spall::dem
   void
   DemPart::update_distribution ()
   {
-    ghosts.refresh (particles);
+    {
+      base::ScopedPhase phase (distribution_time, "ghost refresh");
+      ghosts.refresh (particles);
+    }
     if (!contacts && parallel::n_ranks () == 1)
       return; // nothing depends on the positions at the last build
     double moved = 0.;
@@ -87,6 +91,7 @@ namespace spall::dem
       moved = std::max (moved, norm_square (particles.position[i] - positions_at_build[i]));
     if (parallel::max (moved) > 0.25 * skin * skin)
       {
+        base::ScopedPhase phase (distribution_time, "redistribution");
         redistribute ();
         balance_load ();
       }
@@ -100,7 +105,7 @@ namespace spall::dem
     std::vector<unsigned int> destination = host->owner_ranks (owned);
     const double reach = ghost_reach ();
     std::vector<ContactLinks::State> contact_states;
-    migrate (particles, destination, cohesive, contacts.get (), contact_states);
+    migrations += migrate (particles, destination, cohesive, contacts.get (), contact_states);
     ghosts.build (particles, reach);
     cohesive.localize (particles);
     bonded_keys = cohesive.bonded_pair_keys ();
@@ -111,18 +116,30 @@ namespace spall::dem
     ++redistributions;
   }
 
+  double
+  DemPart::local_load () const
+  {
+    // Work per step: a DE update, and a link or contact evaluation (several times the
+    // cost of a DE update) for each held link and candidate.
+    return static_cast<double> (particles.n_owned) +
+           4. * static_cast<double> (cohesive.size () + (contacts ? contacts->n_candidates () : 0));
+  }
+
   void
   DemPart::balance_load ()
   {
     const unsigned int n_ranks = parallel::n_ranks ();
     if (n_ranks == 1)
       return;
-    // Work per step: a DE update, and a link or contact evaluation (several times
-    // the cost of a DE update) for each held link and candidate.
-    const double load = static_cast<double> (particles.n_owned) +
-                        4. * static_cast<double> (cohesive.size () + (contacts ? contacts->n_candidates () : 0));
+    const double load = local_load ();
     const double most = parallel::max (load), mean = parallel::sum (load) / n_ranks;
-    if (mean <= 0. || most <= balance.imbalance_threshold * mean)
+    const double imbalance = mean > 0. ? most / mean : 1.;
+    // Cells are indivisible, so the best partition may stay above the threshold: try
+    // again only once some rank's load has moved by 5 % of the mean since the last
+    // repartition. A threshold of 1 repartitions at every check.
+    const double threshold = balance.imbalance_threshold;
+    const double moved = parallel::max (std::abs (load - load_after_repartition));
+    if (imbalance <= threshold || (threshold > 1. && moved <= 0.05 * mean))
       return;
     std::vector<unsigned int> cost (particles.n_owned);
     for (std::size_t i = 0; i < particles.n_owned; ++i)
@@ -132,6 +149,7 @@ namespace spall::dem
     host->repartition (owned, cost, 1);
     ++repartitions;
     redistribute ();
+    load_after_repartition = local_load ();
   }
 
   void

@@ -8,6 +8,8 @@ parallel machinery was exercised. Exit status 0 when they agree, 1 otherwise."""
 import argparse
 import csv
 import json
+import os
+import re
 import sys
 
 ENERGY_TERMS = ("kinetic translational", "kinetic rotational", "elastic", "external work",
@@ -61,6 +63,34 @@ def exact_counts(summary):
     return counts
 
 
+def pieces_count(directory, stem, attribute):
+    """Sum of @attribute over the pieces of the last frame of stem.pvd (None if absent)."""
+    pvd = os.path.join(directory, stem + ".pvd")
+    if not os.path.exists(pvd):
+        return None
+    last = re.findall(r'file="([^"]+)"', open(pvd).read())[-1]
+    pieces = re.findall(r'<Piece Source="([^"]+)"', open(os.path.join(directory, last)).read())
+    total = 0
+    for piece in pieces:
+        with open(os.path.join(directory, piece), "rb") as f:
+            head = f.read(4096).decode("latin-1")
+        total += int(re.search(attribute + r'="(\d+)"', head).group(1))
+    return total, len(pieces)
+
+
+def check_pieces(directory, summary, problems):
+    """The parallel VTU pieces together hold every DE once (and every link once)."""
+    dem = summary.get("dem", {})
+    for stem, attribute, expected in (("particles", "NumberOfPoints", dem.get("DEs")),
+                                      ("links", "NumberOfCells", dem.get("cohesive links"))):
+        found = pieces_count(directory, stem, attribute)
+        if found is None:
+            continue
+        print("%s: %d pieces, %s %d" % (stem, found[1], attribute, found[0]))
+        if found[0] != expected:
+            problems.append("%s pieces hold %d, summary says %s" % (stem, found[0], expected))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("first")
@@ -68,6 +98,7 @@ def main():
     parser.add_argument("--tolerance", type=float, default=1e-10)
     parser.add_argument("--min-redistributions", type=int, default=0)
     parser.add_argument("--min-repartitions", type=int, default=0)
+    parser.add_argument("--min-migrations", type=int, default=0)
     args = parser.parse_args()
     problems = compare_histories(args.first + "/history.csv", args.second + "/history.csv",
                                  args.tolerance)
@@ -79,10 +110,12 @@ def main():
     for key in ca:
         if ca[key] != cb[key]:
             problems.append("summary '%s': %r vs %r" % (key, ca[key], cb[key]))
+    check_pieces(args.second, second, problems)
     print("summary counts: %s" % ", ".join("%s %s" % (k, v) for k, v in cb.items() if v is not None))
     parallel = second.get("dem", {}).get("parallel", {})
     for key, bound in (("redistributions", args.min_redistributions),
-                       ("repartitions", args.min_repartitions)):
+                       ("repartitions", args.min_repartitions),
+                       ("DE migrations", args.min_migrations)):
         value = parallel.get(key, 0)
         print("second run: %s = %s" % (key, value))
         if value < bound:

@@ -16,9 +16,9 @@ namespace spall::dem
    * CohesiveLinks::localize() once the ghosts are rebuilt); @p contact_states holds
    * every state this rank may need for the next contact list, sorted by key.
    * A destination outside the ranks (a DE outside the mesh) keeps the DE here.
-   * Collective.
+   * Returns the number of DEs that left this rank. Collective.
    */
-  void migrate (ParticleStore &particles, const std::vector<unsigned int> &destination,
+  std::size_t migrate (ParticleStore &particles, const std::vector<unsigned int> &destination,
                 CohesiveLinks &links, const ContactLinks *contacts,
                 std::vector<ContactLinks::State> &contact_states);
 } // namespace spall::dem

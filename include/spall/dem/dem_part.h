@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/base/phase_timer.h>
 #include <spall/base/scene_contents.h>
 #include <spall/dem/cohesive_links.h>
 #include <spall/dem/contact_links.h>
@@ -92,6 +93,8 @@ namespace spall::dem
     void redistribute ();
     /** Repartitions the host mesh if the load is too uneven. Collective. */
     void balance_load ();
+    /** This rank's work per step, in DE updates. */
+    double local_load () const;
     double ghost_reach () const;
     void localize_groups ();
 
@@ -104,7 +107,10 @@ namespace spall::dem
     GhostLayer ghosts;
     std::vector<Vec3> positions_at_build;
     double skin = 0., max_radius = 0., mean_radius = 0.;
-    std::size_t n_global = 0, redistributions = 0, repartitions = 0;
+    std::size_t n_global = 0, redistributions = 0, repartitions = 0, migrations = 0;
+    /** This rank's load right after the last repartition (none yet: -1). */
+    double load_after_repartition = -1.;
+    base::PhaseTimer distribution_time;
     CohesiveLinks cohesive;
     std::unique_ptr<ContactLinks> contacts;
     std::vector<std::uint64_t> bonded_keys;

@@ -1,0 +1,155 @@
+// The distribution layer on two ranks (run under mpirun -np 2, label mpi): message
+// exchange, ghost layer, migration of DEs with their links, parallel fragments. Every
+// check is an EXPECT so that a failing rank still takes part in the collective calls.
+#include <spall/dem/cohesive_links.h>
+#include <spall/dem/de_migration.h>
+#include <spall/dem/fragments.h>
+#include <spall/dem/ghost_layer.h>
+#include <spall/parallel/exchange.h>
+#include <spall/parallel/reductions.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace
+{
+  using namespace spall;
+  using base::Vec3;
+
+  /**
+   * A chain of @p n DEs of radius 0.5 at x = 0, 1, 2, ... along x; rank r owns the DEs
+   * of the r-th contiguous block.
+   */
+  dem::ParticleStore
+  owned_chain (const std::size_t n)
+  {
+    const unsigned int ranks = parallel::n_ranks (), me = parallel::this_rank ();
+    dem::ParticleStore p;
+    for (std::size_t k = 0; k < n; ++k)
+      if (k * ranks / n == me)
+        p.add (k, Vec3{double (k), 0.1 * std::sin (double (k)), 0.}, 0.5);
+    p.set_material (1000., 1.);
+    return p;
+  }
+
+  TEST (Exchange, EveryRankReceivesWhatEachRankSentIt)
+  {
+    const unsigned int ranks = parallel::n_ranks (), me = parallel::this_rank ();
+    std::vector<parallel::ByteBuffer> out (ranks);
+    for (unsigned int r = 0; r < ranks; ++r)
+      for (unsigned int k = 0; k <= r + me; ++k)
+        out[r].put (1000. * me + 10. * r + k);
+    auto in = parallel::exchange_all_to_all (out);
+    for (unsigned int r = 0; r < ranks; ++r)
+      {
+        unsigned int k = 0;
+        for (; !in[r].exhausted (); ++k)
+          EXPECT_EQ (in[r].get<double> (), 1000. * r + 10. * me + k);
+        EXPECT_EQ (k, r + me + 1);
+      }
+  }
+
+  TEST (GhostLayer, HoldsEveryForeignDeWithinReachAndRefreshesIt)
+  {
+    dem::ParticleStore p = owned_chain (40);
+    const double reach = 2.5;
+    dem::GhostLayer ghosts;
+    ghosts.build (p, reach);
+    // Brute force: every DE of every rank, and which of them are within reach of mine.
+    std::vector<Vec3> mine (p.position.begin (), p.position.begin () + p.n_owned);
+    const auto all = parallel::all_gather (mine);
+    std::set<std::size_t> needed;
+    for (std::size_t k = 0; k < all.size (); ++k)
+      {
+        bool owned = false, near = false;
+        for (const Vec3 &x : mine)
+          {
+            owned = owned || norm (x - all[k]) == 0.;
+            near = near || norm (x - all[k]) <= reach;
+          }
+        if (near && !owned)
+          needed.insert (static_cast<std::size_t> (std::lround (all[k].x)));
+      }
+    std::set<std::size_t> held (p.global_id.begin () + p.n_owned, p.global_id.end ());
+    for (const std::size_t id : needed)
+      EXPECT_TRUE (held.count (id)) << "ghost " << id << " missing";
+    // Two ranks: DEs 20, 21 are within 2.5 of DE 19 on rank 0, and 18, 19 of DE 20.
+    EXPECT_EQ (parallel::sum (needed.size ()), parallel::n_ranks () == 2 ? 4u : 0u);
+    // Move the owned DEs; the ghosts follow after refresh(), bit for bit.
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        p.position[i].y += 1e-3 * double (p.global_id[i]);
+        p.velocity[i] = Vec3{1., 2., double (p.global_id[i])};
+      }
+    ghosts.refresh (p);
+    for (std::size_t g = p.n_owned; g < p.size (); ++g)
+      {
+        const double k = double (p.global_id[g]);
+        EXPECT_EQ (p.position[g].y, 0.1 * std::sin (k) + 1e-3 * k);
+        EXPECT_EQ (p.velocity[g].z, k);
+      }
+  }
+
+  TEST (Migration, CarriesLinksAcrossRanksWithoutLossOrDuplicate)
+  {
+    dem::ParticleStore p = owned_chain (40);
+    dem::GhostLayer ghosts;
+    ghosts.build (p, 2.5);
+    dem::CohesiveLinks links;
+    links.create (p, 1.05, dem::MicroMacro ());
+    // Give each link a state that names it, so that migration can be checked.
+    for (std::size_t l = 0; l < links.size (); ++l)
+      links.normal_force[l] = double (links.key[l] >> 32);
+    const std::size_t n_links = parallel::sum (links.n_counted (p));
+    EXPECT_EQ (n_links, 39u);
+    // Every DE goes to the next rank.
+    const unsigned int ranks = parallel::n_ranks (), me = parallel::this_rank ();
+    std::vector<unsigned int> destination (p.n_owned, (me + 1) % ranks);
+    std::vector<dem::ContactLinks::State> states;
+    dem::migrate (p, destination, links, nullptr, states);
+    ghosts.build (p, 2.5);
+    links.localize (p);
+    EXPECT_EQ (parallel::sum (p.n_owned), 40u);
+    EXPECT_EQ (parallel::sum (links.n_counted (p)), n_links);
+    for (std::size_t l = 0; l < links.size (); ++l)
+      {
+        EXPECT_EQ (links.normal_force[l], double (links.key[l] >> 32));
+        EXPECT_EQ (p.global_id[links.second[l]], p.global_id[links.first[l]] + 1);
+      }
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      EXPECT_EQ (p.global_id[i] * ranks / 40, (me + ranks - 1) % ranks);
+  }
+
+  TEST (Fragments, ConnectedComponentsSpanningRanksHaveOneLabel)
+  {
+    dem::ParticleStore p = owned_chain (40);
+    dem::GhostLayer ghosts;
+    ghosts.build (p, 2.5);
+    dem::CohesiveLinks links;
+    links.create (p, 1.05, dem::MicroMacro ());
+    // Cut the chain after DEs 9 and 24: fragments 0-9, 10-24 and 25-39, the middle one
+    // across the two ranks.
+    std::vector<dem::CohesiveLinks::Record> kept;
+    for (std::size_t l = 0; l < links.size (); ++l)
+      if ((links.key[l] >> 32) != 9 && (links.key[l] >> 32) != 24)
+        kept.push_back (links.record (l));
+    dem::CohesiveLinks cut;
+    cut.append (kept);
+    cut.localize (p);
+    const auto labels = dem::fragment_labels (p, cut, ghosts);
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        const std::uint64_t id = p.global_id[i];
+        EXPECT_EQ (labels[i], id < 10 ? 0u : (id < 25 ? 10u : 25u)) << "DE " << id;
+      }
+    const auto fragments = dem::collect_fragments (p, labels);
+    ASSERT_EQ (fragments.size (), 3u);
+    EXPECT_EQ (fragments[0].n_des, 15u);
+    EXPECT_EQ (fragments[0].label, 10u);
+    EXPECT_NEAR (fragments[0].mass, 15 * 4. / 3. * M_PI * 0.125 * 1000., 1e-9);
+    EXPECT_EQ (fragments[1].n_des + fragments[2].n_des, 25u);
+  }
+} // namespace
