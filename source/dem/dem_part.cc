@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 namespace spall::dem
 {
@@ -367,6 +368,18 @@ namespace spall::dem
             y[6 * i + d] = -sm * f[i][d];
             y[6 * i + 3 + d] = -si * m[i][d];
           }
+      }
+  }
+
+  void
+  DemPart::power_iteration_start (std::vector<double> &x) const
+  {
+    for (std::size_t i = 0; i < particles.n_owned; ++i)
+      {
+        std::mt19937_64 random (0x5DEECE66DULL + particles.global_id[i]);
+        std::uniform_real_distribution<double> unit (-1., 1.);
+        for (unsigned int c = 0; c < 6; ++c)
+          x[6 * i + c] = unit (random);
       }
   }
 

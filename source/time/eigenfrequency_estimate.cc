@@ -2,7 +2,6 @@
 #include <spall/time/eigenfrequency_estimate.h>
 
 #include <cmath>
-#include <random>
 
 namespace spall::time
 {
@@ -12,14 +11,11 @@ namespace spall::time
   {
     EigenfrequencyEstimate result;
     std::vector<std::vector<double>> x (parts.size ()), y (parts.size ());
-    std::mt19937_64 random (12345);
-    std::uniform_real_distribution<double> unit (-1., 1.);
     for (std::size_t p = 0; p < parts.size (); ++p)
       {
         x[p].resize (parts[p]->n_dofs ());
         y[p].resize (parts[p]->n_dofs ());
-        for (double &v : x[p])
-          v = unit (random);
+        parts[p]->power_iteration_start (x[p]);
       }
     auto dot_all = [&] (const auto &a, const auto &b) {
       double s = 0.;

@@ -110,6 +110,12 @@ def main():
     for key in ca:
         if ca[key] != cb[key]:
             problems.append("summary '%s': %r vs %r" % (key, ca[key], cb[key]))
+    eigen_a, eigen_b = first.get("power iteration"), second.get("power iteration")
+    if eigen_a or eigen_b:
+        a, b = (eigen_a or {}).get("omega max", 0.), (eigen_b or {}).get("omega max", 0.)
+        print("power iteration: omega max %r vs %r" % (a, b))
+        if abs(a - b) > 1e-8 * abs(a):
+            problems.append("power iteration: omega max %r vs %r" % (a, b))
     check_pieces(args.second, second, problems)
     print("summary counts: %s" % ", ".join("%s %s" % (k, v) for k, v in cb.items() if v is not None))
     parallel = second.get("dem", {}).get("parallel", {})

@@ -68,6 +68,7 @@ namespace spall::dem
     std::size_t n_dofs () const override { return 6 * particles.n_owned; }
     void apply_scaled_stiffness (const std::vector<double> &x,
                                  std::vector<double> &y) const override;
+    void power_iteration_start (std::vector<double> &x) const override;
     void write_output (const std::string &directory, unsigned int index, double time) override;
     std::vector<std::string> history_columns () const override;
     void add_history_values (std::vector<double> &values) const override;

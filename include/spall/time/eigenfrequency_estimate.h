@@ -21,8 +21,8 @@ namespace spall::time
    * Estimates the largest eigenfrequency of the assembled linearised operator of every
    * part by power iteration (MODEL §1): the per-link critical step is not a proof of
    * stability of the assembly, this is the check. Stops when the Rayleigh quotient
-   * changes by less than @p tolerance or after @p max_iterations. Deterministic (the
-   * start vector comes from a fixed seed).
+   * changes by less than @p tolerance or after @p max_iterations. Deterministic (each
+   * part draws the start vector from the global numbering of its degrees of freedom).
    */
   EigenfrequencyEstimate
   estimate_largest_eigenfrequency (const std::vector<std::unique_ptr<Part>> &parts,

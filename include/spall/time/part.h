@@ -72,6 +72,12 @@ namespace spall::time
     virtual std::size_t n_dofs () const = 0;
     virtual void apply_scaled_stiffness (const std::vector<double> &x,
                                          std::vector<double> &y) const = 0;
+    /**
+     * Fills @p x (n_dofs() values) with the start vector of the power iteration: uniform
+     * in [-1, 1], drawn per degree of freedom from its global numbering so that the
+     * estimate does not depend on the number of ranks.
+     */
+    virtual void power_iteration_start (std::vector<double> &x) const = 0;
 
     /** Writes the output files of this part for output index @p index at @p time. */
     virtual void write_output (const std::string &directory, unsigned int index,
