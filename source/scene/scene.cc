@@ -94,10 +94,6 @@ namespace spall::scene
     double link_updates = 0.;
     for (const auto &part : all_parts)
       link_updates += part->link_updates_per_step ();
-    // Collective: every rank contributes to the summary, rank 0 writes it.
-    io::JsonObject summary;
-    for (const auto &part : all_parts)
-      part->add_summary (summary);
     const auto &phase_seconds = stepper->timer ().seconds ();
     const auto init = phase_seconds.find ("initialize");
     const double loop_seconds =
@@ -109,8 +105,8 @@ namespace spall::scene
         for (const auto &[phase, seconds] : stepper->timer ().seconds ())
           log << "  " << phase << ": " << seconds << " s\n";
       }
-    if (!is_root)
-      return;
+    // Every rank builds the summary (the parts' entries are collective); rank 0 writes it.
+    io::JsonObject summary;
     summary.set ("spall version", SPALL_VERSION);
     summary.set ("scene", scene_file);
     summary.set ("status", status);
@@ -132,7 +128,7 @@ namespace spall::scene
         eigen.set ("iterations", static_cast<double> (stepper->eigenfrequency ().iterations));
       }
     summary.set ("wall time", wall_seconds);
-    io::JsonObject &phases = summary.child ("wall time per phase");
+    io::JsonObject &phases = summary.child ("wall time per phase"); // rank 0's
     for (const auto &[phase, seconds] : stepper->timer ().seconds ())
       phases.set (phase, seconds);
     summary.set ("link updates per second", link_updates * steps / loop_seconds);
@@ -143,6 +139,9 @@ namespace spall::scene
     energy.set ("dissipated", e.dissipated);
     energy.set ("balance error", e.balance_error (stepper->watchdog ().initial_mechanical ()));
     energy.set ("worst relative balance error", stepper->watchdog ().worst_relative_error ());
-    io::write_file_atomically (settings.directory + "/summary.json", summary.to_string () + "\n");
+    for (const auto &part : all_parts)
+      part->add_summary (summary);
+    if (is_root)
+      io::write_file_atomically (settings.directory + "/summary.json", summary.to_string () + "\n");
   }
 } // namespace spall::scene
