@@ -81,7 +81,6 @@ namespace spall::dem
     shear_force.swap (new_shear);
     previous_normal.swap (new_previous);
     active.swap (new_active);
-    ++rebuilds;
   }
 
   std::vector<ContactLinks::State>

@@ -525,7 +525,8 @@ namespace spall::dem
         s.set ("contact candidates",
                static_cast<double> (parallel::sum (contacts->n_counted_candidates (particles))));
         s.set ("active contacts", static_cast<double> (parallel::sum (contacts->n_active (particles))));
-        s.set ("contact list rebuilds", static_cast<double> (contacts->n_rebuilds ()));
+        // Those a serial run makes too: the list is also rebuilt after repartitions.
+        s.set ("contact list rebuilds", static_cast<double> (1 + skin_rebuilds));
       }
     io::JsonObject &f = s.child ("fragments");
     f.set ("count", static_cast<double> (fragments.size ()));

@@ -14,37 +14,42 @@ namespace spall::dem
   namespace
   {
     /**
-     * The rank owning the cell of each centre. A centre outside the coarse mesh's
-     * trilinear cells (a DE near a curved boundary) is moved towards the middle of the
-     * mesh until a cell holds it; the answer is the same on every rank.
+     * Where the DEs count for the partition: for each point, the point itself, or, when
+     * it lies outside the coarse mesh's trilinear cells (near a curved boundary that
+     * the cells cut, or flown off), the point moved towards the middle of the mesh
+     * until a cell holds it; with the rank owning that cell, or HostMesh::outside if
+     * none did. The same answer on every rank.
      */
     std::vector<unsigned int>
-    initial_owners (const mesh::HostMesh &mesh, std::vector<Vec3> centres)
+    place_in_cells (const mesh::HostMesh &mesh, std::vector<Vec3> &points)
     {
       const Vec3 middle = 0.5 * (mesh.lower_corner () + mesh.upper_corner ());
-      std::vector<unsigned int> owner = mesh.owner_ranks (centres);
+      std::vector<unsigned int> owner = mesh.owner_ranks (points);
       for (int attempt = 0; attempt < 30; ++attempt)
         {
           std::vector<std::size_t> lost;
           for (std::size_t s = 0; s < owner.size (); ++s)
             if (owner[s] == mesh::HostMesh::outside)
               lost.push_back (s);
-          if (lost.empty ())
+          if (parallel::max (lost.size ()) == 0)
             break;
           std::vector<Vec3> moved;
           for (const std::size_t s : lost)
-            moved.push_back (middle + 0.9 * (centres[s] - middle));
+            moved.push_back (middle + 0.9 * (points[s] - middle));
           const std::vector<unsigned int> found = mesh.owner_ranks (moved);
           for (std::size_t k = 0; k < lost.size (); ++k)
             {
-              centres[lost[k]] = moved[k];
+              points[lost[k]] = moved[k];
               owner[lost[k]] = found[k];
             }
         }
-      for (unsigned int &o : owner)
-        if (o == mesh::HostMesh::outside)
-          o = 0;
       return owner;
+    }
+
+    std::vector<Vec3>
+    owned_positions (const ParticleStore &p)
+    {
+      return {p.position.begin (), p.position.begin () + static_cast<long> (p.n_owned)};
     }
   } // namespace
 
@@ -61,10 +66,10 @@ namespace spall::dem
       }
     mean_radius = sum / static_cast<double> (spheres.size ());
     n_global = spheres.size ();
-    const std::vector<unsigned int> owner = initial_owners (*host, centres);
+    const std::vector<unsigned int> owner = place_in_cells (*host, centres);
     const unsigned int me = parallel::this_rank ();
     for (std::size_t s = 0; s < spheres.size (); ++s)
-      if (owner[s] == me)
+      if (owner[s] == me || (owner[s] == mesh::HostMesh::outside && me == 0))
         particles.add (s, spheres[s].centre, spheres[s].radius);
   }
 
@@ -91,6 +96,7 @@ namespace spall::dem
       moved = std::max (moved, norm_square (particles.position[i] - positions_at_build[i]));
     if (parallel::max (moved) > 0.25 * skin * skin)
       {
+        ++skin_rebuilds;
         base::ScopedPhase phase (distribution_time, "redistribution");
         redistribute ();
         balance_load ();
@@ -100,9 +106,8 @@ namespace spall::dem
   void
   DemPart::redistribute ()
   {
-    const std::vector<Vec3> owned (particles.position.begin (),
-                                   particles.position.begin () + particles.n_owned);
-    std::vector<unsigned int> destination = host->owner_ranks (owned);
+    std::vector<Vec3> placed = owned_positions (particles);
+    const std::vector<unsigned int> destination = place_in_cells (*host, placed);
     const double reach = ghost_reach ();
     std::vector<ContactLinks::State> contact_states;
     migrations += migrate (particles, destination, cohesive, contacts.get (), contact_states);
@@ -116,13 +121,30 @@ namespace spall::dem
     ++redistributions;
   }
 
+  // Work per step, in DE updates: one per DE, and a link or contact evaluation, 4 DE
+  // updates, for each held link and contact candidate.
   double
   DemPart::local_load () const
   {
-    // Work per step: a DE update, and a link or contact evaluation (several times the
-    // cost of a DE update) for each held link and candidate.
     return static_cast<double> (particles.n_owned) +
            4. * static_cast<double> (cohesive.size () + (contacts ? contacts->n_candidates () : 0));
+  }
+
+  // The same work shared among the owned DEs: half of each pair to each owned end.
+  std::vector<unsigned int>
+  DemPart::de_costs () const
+  {
+    std::vector<unsigned int> cost (particles.n_owned, 1);
+    auto share = [&] (const std::vector<std::uint32_t> &first, const std::vector<std::uint32_t> &second) {
+      for (std::size_t l = 0; l < first.size (); ++l)
+        for (const std::uint32_t i : {first[l], second[l]})
+          if (i < particles.n_owned)
+            cost[i] += 2;
+    };
+    share (cohesive.first, cohesive.second);
+    if (contacts)
+      contacts->visit_pairs (share);
+    return cost;
   }
 
   void
@@ -141,12 +163,9 @@ namespace spall::dem
     const double moved = parallel::max (std::abs (load - load_after_repartition));
     if (imbalance <= threshold || (threshold > 1. && moved <= 0.05 * mean))
       return;
-    std::vector<unsigned int> cost (particles.n_owned);
-    for (std::size_t i = 0; i < particles.n_owned; ++i)
-      cost[i] = 1 + 2 * particles.n_intact_links[i];
-    const std::vector<Vec3> owned (particles.position.begin (),
-                                   particles.position.begin () + particles.n_owned);
-    host->repartition (owned, cost, 1);
+    std::vector<Vec3> placed = owned_positions (particles);
+    place_in_cells (*host, placed);
+    host->repartition (placed, de_costs (), 1);
     ++repartitions;
     redistribute ();
     load_after_repartition = local_load ();

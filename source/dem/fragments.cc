@@ -3,6 +3,7 @@
 #include <spall/parallel/reductions.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -62,13 +63,18 @@ namespace spall::dem
   std::vector<Fragment>
   collect_fragments (const ParticleStore &p, const std::vector<std::uint64_t> &labels)
   {
+    double heaviest = 0.;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      heaviest = std::max (heaviest, p.mass[i]);
+    const double unit = std::ldexp (parallel::max (heaviest), -30);
     std::map<std::uint64_t, Fragment> mine;
     for (std::size_t i = 0; i < p.n_owned; ++i)
       {
-        Fragment &f = mine.try_emplace (labels[i], Fragment{labels[i], 0, 0., Vec3{}}).first->second;
+        Fragment &f = mine.try_emplace (labels[i], Fragment{labels[i], 0, 0., Vec3{}, 0}).first->second;
         ++f.n_des;
         f.mass += p.mass[i];
         f.momentum += p.mass[i] * p.velocity[i];
+        f.mass_units += static_cast<std::uint64_t> (std::llround (p.mass[i] / unit));
       }
     std::vector<Fragment> local;
     for (const auto &entry : mine)
@@ -82,13 +88,15 @@ namespace spall::dem
             it->second.n_des += f.n_des;
             it->second.mass += f.mass;
             it->second.momentum += f.momentum;
+            it->second.mass_units += f.mass_units;
           }
       }
     std::vector<Fragment> fragments;
     for (const auto &entry : all)
       fragments.push_back (entry.second);
-    std::stable_sort (fragments.begin (), fragments.end (),
-                      [] (const Fragment &a, const Fragment &b) { return a.mass > b.mass; });
+    std::sort (fragments.begin (), fragments.end (), [] (const Fragment &a, const Fragment &b) {
+      return a.mass_units != b.mass_units ? a.mass_units > b.mass_units : a.label < b.label;
+    });
     return fragments;
   }
 } // namespace spall::dem

@@ -180,6 +180,12 @@ namespace spall::mesh
     direction[axis] = 1.;
     tria.set_manifold (0, dealii::CylindricalManifold<3> (direction, to_point (centre)));
     tria.refine_global (refinements);
+    // The curved hull was needed to place the refined vertices. p4est's search of the
+    // owner rank of a point (owner_ranks) accepts only flat meshes; it looks at the
+    // coarse cells' trilinear shape anyway, so the manifold is detached here: nothing
+    // refines the mesh later.
+    tria.set_all_manifold_ids (dealii::numbers::flat_manifold_id);
+    tria.reset_all_manifolds ();
     finish_creation ();
   }
 
@@ -212,8 +218,9 @@ namespace spall::mesh
     // Without automatic repartitioning the refinements stay where p4est first put the
     // coarse cells: balance the cell counts once (DE weights come later).
     tria.repartition ();
-    // The vertices of the coarse mesh and its refinements are known on every rank, so
-    // this box does not depend on the partition.
+    // A rank knows only the vertices of the cells it refined (its own and its ghosts),
+    // and on a curved boundary the refined ones reach further out than the coarse ones:
+    // reduce over the ranks so that every rank packs the same box.
     lower = {1e300, 1e300, 1e300};
     upper = {-1e300, -1e300, -1e300};
     for (const auto &v : tria.get_vertices ())
@@ -222,6 +229,11 @@ namespace spall::mesh
           lower[d] = std::min (lower[d], v[d]);
           upper[d] = std::max (upper[d], v[d]);
         }
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        lower[d] = dealii::Utilities::MPI::min (lower[d], MPI_COMM_WORLD);
+        upper[d] = dealii::Utilities::MPI::max (upper[d], MPI_COMM_WORLD);
+      }
   }
 
   int

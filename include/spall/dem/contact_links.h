@@ -64,10 +64,15 @@ namespace spall::dem
                                std::vector<Vec3> &m) const;
 
     std::size_t n_candidates () const { return first.size (); }
+    /** Calls visit(first, second) with the local indices of the candidates. */
+    template <typename Visitor>
+    void visit_pairs (Visitor &&visit) const
+    {
+      visit (first, second);
+    }
     /** Candidates and pairs in contact counted here (first DE owned). */
     std::size_t n_counted_candidates (const ParticleStore &particles) const;
     std::size_t n_active (const ParticleStore &particles) const;
-    std::size_t n_rebuilds () const { return rebuilds; }
 
   private:
     double stiffness (const ParticleStore &p, std::size_t i, std::size_t j) const;
@@ -80,6 +85,5 @@ namespace spall::dem
     std::vector<Vec3> shear_force, previous_normal;
     std::vector<std::uint8_t> active;
     double friction_work = 0.;
-    std::size_t rebuilds = 0;
   };
 } // namespace spall::dem

@@ -94,8 +94,9 @@ namespace spall::dem
     void redistribute ();
     /** Repartitions the host mesh if the load is too uneven. Collective. */
     void balance_load ();
-    /** This rank's work per step, in DE updates. */
+    /** This rank's work per step, in DE updates, and its share per owned DE. */
     double local_load () const;
+    std::vector<unsigned int> de_costs () const;
     double ghost_reach () const;
     void localize_groups ();
 
@@ -109,6 +110,8 @@ namespace spall::dem
     std::vector<Vec3> positions_at_build;
     double skin = 0., max_radius = 0., mean_radius = 0.;
     std::size_t n_global = 0, redistributions = 0, repartitions = 0, migrations = 0;
+    /** Redistributions because a DE moved by half the skin (serial: contact rebuilds). */
+    std::size_t skin_rebuilds = 0;
     /** This rank's load right after the last repartition (none yet: -1). */
     double load_after_repartition = -1.;
     base::PhaseTimer distribution_time;

@@ -17,6 +17,11 @@ namespace spall::dem
     std::uint64_t n_des;
     double mass;
     Vec3 momentum;
+    /**
+     * The mass in fixed point (units of 2^-30 of the heaviest DE), summed exactly, so
+     * that the order of fragments of nearly equal mass does not depend on the ranks.
+     */
+    std::uint64_t mass_units;
   };
 
   /**

@@ -61,6 +61,9 @@ namespace spall::parallel
    */
   std::vector<ByteBuffer> exchange_all_to_all (const std::vector<ByteBuffer> &outgoing);
 
+  /** @p offset + @p count as an MPI int offset; throws beyond 2 GiB. */
+  int checked_offset (int offset, std::size_t count);
+
   /**
    * The @p local values of every rank, concatenated in rank order; @p offsets (if
    * given) receives where each rank's values start (size n_ranks + 1). Collective.
@@ -74,11 +77,11 @@ namespace spall::parallel
   {
     static_assert (std::is_trivially_copyable_v<T>);
     const unsigned int n = n_ranks ();
-    int bytes = static_cast<int> (local.size () * sizeof (T));
+    int bytes = checked_offset (0, local.size () * sizeof (T));
     std::vector<int> counts (n), displacements (n + 1, 0);
     MPI_Allgather (&bytes, 1, MPI_INT, counts.data (), 1, MPI_INT, MPI_COMM_WORLD);
     for (unsigned int r = 0; r < n; ++r)
-      displacements[r + 1] = displacements[r] + counts[r];
+      displacements[r + 1] = checked_offset (displacements[r], static_cast<std::size_t> (counts[r]));
     std::vector<T> all (static_cast<std::size_t> (displacements[n]) / sizeof (T));
     MPI_Allgatherv (local.data (), bytes, MPI_BYTE, all.data (), counts.data (), displacements.data (),
                     MPI_BYTE, MPI_COMM_WORLD);
