@@ -35,6 +35,20 @@ namespace
     return p;
   }
 
+  /** The chain of 40 DEs with its ghost layer and its 39 links (neighbours bonded). */
+  struct LinkedChain
+  {
+    dem::ParticleStore particles = owned_chain (40);
+    dem::GhostLayer ghosts;
+    dem::CohesiveLinks links;
+
+    LinkedChain ()
+    {
+      ghosts.build (particles, 2.5);
+      links.create (particles, 1.05, dem::MicroMacro ());
+    }
+  };
+
   TEST (Exchange, EveryRankReceivesWhatEachRankSentIt)
   {
     const unsigned int ranks = parallel::n_ranks (), me = parallel::this_rank ();
@@ -95,11 +109,8 @@ namespace
 
   TEST (Migration, CarriesLinksAcrossRanksWithoutLossOrDuplicate)
   {
-    dem::ParticleStore p = owned_chain (40);
-    dem::GhostLayer ghosts;
-    ghosts.build (p, 2.5);
-    dem::CohesiveLinks links;
-    links.create (p, 1.05, dem::MicroMacro ());
+    LinkedChain chain;
+    auto &[p, ghosts, links] = chain;
     // Give each link a state that names it, so that migration can be checked.
     for (std::size_t l = 0; l < links.size (); ++l)
       links.normal_force[l] = double (links.key[l] >> 32);
@@ -125,11 +136,8 @@ namespace
 
   TEST (Fragments, ConnectedComponentsSpanningRanksHaveOneLabel)
   {
-    dem::ParticleStore p = owned_chain (40);
-    dem::GhostLayer ghosts;
-    ghosts.build (p, 2.5);
-    dem::CohesiveLinks links;
-    links.create (p, 1.05, dem::MicroMacro ());
+    LinkedChain chain;
+    auto &[p, ghosts, links] = chain;
     // Cut the chain after DEs 9 and 24: fragments 0-9, 10-24 and 25-39, the middle one
     // across the two ranks.
     std::vector<dem::CohesiveLinks::Record> kept;
