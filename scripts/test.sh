@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the test suite: labels unit and verification (and mpi once it
-# has tests). Under mpirun as root, Open MPI needs the two variables below.
+# Installs, builds and runs the test suite: labels unit, verification and mpi (np = 2
+# runs against np = 1). Under mpirun as root, Open MPI needs the two variables below.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-dependencies.sh
