@@ -3,6 +3,7 @@
 
 #include <spall/base/exceptions.h>
 #include <spall/base/version.h>
+#include <spall/scene/pack_command.h>
 #include <spall/scene/scene.h>
 
 #include <iostream>
@@ -15,6 +16,8 @@ namespace
     "usage:\n"
     "  spall run SCENE.prm [--output DIR]   run a scene (also under mpirun -np N)\n"
     "  spall check SCENE.prm                parse and build a scene without running it\n"
+    "  spall pack SCENE.prm --output FILE   pack the scene's DEM zone into a packing file\n"
+    "                                       (read back with DEM/Packing/Type = file)\n"
     "  spall info --parameters              every scene parameter: documentation, type,\n"
     "                                       range and default\n"
     "  spall --help | --version\n"
@@ -83,6 +86,13 @@ main (int argc, char **argv)
           spall::base::check_input (args.size () == 2 && args[1] == "--parameters",
                                     std::string ("usage: spall info --parameters\n"));
           return root ? print_parameters () : 0;
+        }
+      if (args[0] == "pack")
+        {
+          spall::base::check_input (args.size () == 4 && args[2] == "--output",
+                                    std::string ("usage: spall pack SCENE.prm --output FILE\n") + usage);
+          spall::scene::pack_scene (spall::scene::SceneFile (args[1]), args[3], std::cout);
+          return 0;
         }
       if (args[0] == "run" || args[0] == "check")
         return run_scene (args, args[0] == "check");

@@ -36,6 +36,30 @@ namespace spall::dem
         }
     }
 
+    /** An entry that holds a number in [lo, hi] or 'auto' (then: nullopt). */
+    std::optional<double>
+    number_or_auto (dealii::ParameterHandler &prm, const std::string &entry, const double lo,
+                    const double hi, const std::string &where)
+    {
+      const std::string text = prm.get (entry);
+      if (text == "auto")
+        return std::nullopt;
+      std::size_t used = 0;
+      double value = 0.;
+      try
+        {
+          value = std::stod (text, &used);
+        }
+      catch (...)
+        {
+          used = 0;
+        }
+      base::check_input (used == text.size () && value >= lo && value <= hi,
+                         where + ", entry '" + entry + "': '" + text + "' is neither 'auto' nor a number in [" +
+                           std::to_string (lo) + ", " + std::to_string (hi) + "]");
+      return value;
+    }
+
     std::string
     frame_name (const std::string &stem, const unsigned int index)
     {
@@ -66,12 +90,15 @@ namespace spall::dem
                           "The DEM zone: the part of the host mesh filled with DEs, as a "
                           "region ('all', 'box ...', 'sphere ...', 'cylinder ...', "
                           "'material ID').");
-    base::declare_double (prm, "Interaction coefficient", 1.1, 1., 3., "-",
-                          "lambda: DEs I, J are bonded at t = 0 when their distance is at "
-                          "most lambda (R_I + R_J).");
-    base::declare_double (prm, "Compactness", 1., 0.05, 1., "-",
-                          "Compactness c of the packing for the mass correction "
-                          "M = 4 rho pi R^3 / (3 c); 1 means no correction.");
+    base::declare_string (prm, "Interaction coefficient", "1.1",
+                          "[-] lambda in [1, 3], or 'auto': DEs I, J are bonded at t = 0 when "
+                          "their distance is at most lambda (R_I + R_J). 'auto' (dense "
+                          "packings) takes the lambda that gives the interior DEs a mean "
+                          "coordination of 12 (MODEL 2).");
+    base::declare_string (prm, "Compactness", "1",
+                          "[-] c in [0.05, 1], or 'auto': compactness of the packing for the "
+                          "mass correction M = 4 rho pi R^3 / (3 c); 1 means no correction. "
+                          "'auto' (dense packings) takes the measured one.");
     base::declare_bool (prm, "Contacts", true,
                         "Frictional contacts between non-bonded overlapping DEs.");
     base::declare_double (prm, "Contact friction angle", 15., 0., 89., "deg",
@@ -80,17 +107,7 @@ namespace spall::dem
                           "Skin of the contact candidate list; the list is rebuilt when a "
                           "DE has moved by half of it.");
     base::declare_bool (prm, "Write links", false, "Write the links as line cells (links_*.vtu).");
-    prm.enter_subsection ("Packing");
-    base::declare_choice (prm, "Type", "fcc", "simple cubic|fcc|random loose",
-                          "Test packings: regular lattices (6 or 12 neighbours) or random "
-                          "sequential addition (loose, polydisperse).");
-    base::declare_double (prm, "Radius", 0.01, 1e-6, 10., "m", "Mean DE radius.");
-    base::declare_double (prm, "Radius ratio", 3., 1., 10., "-",
-                          "R_max / R_min of the random packing (radii uniform in between).");
-    base::declare_integer (prm, "Maximum number of DEs", 100000, 1, 2000000000,
-                           "Random packing: stop after this many DEs.");
-    base::declare_integer (prm, "Seed", 1, 0, 2147483647, "Random packing: seed.");
-    prm.leave_subsection ();
+    declare_packing_parameters (prm);
     prm.enter_subsection ("Initial velocity");
     InitialVelocity::declare_parameters (prm);
     prm.leave_subsection ();
@@ -123,10 +140,11 @@ namespace spall::dem
                          ", the largest the bonded-sphere model can represent (MODEL 2.2)");
 
     prm.enter_subsection ("DEM");
-    lambda = prm.get_double ("Interaction coefficient");
-    compactness = prm.get_double ("Compactness");
+    const std::string where = scene_file + ", subsection 'DEM'";
+    const auto lambda_given = number_or_auto (prm, "Interaction coefficient", 1., 3., where);
+    const auto compactness_given = number_or_auto (prm, "Compactness", 0.05, 1., where);
     write_links = prm.get_bool ("Write links");
-    const std::vector<Sphere> spheres = pack (prm, mesh, scene_file);
+    const std::vector<Sphere> spheres = pack (prm, mesh, scene_file, lambda_given, compactness_given);
     take_owned (spheres);
 
     for (const auto &name : contents.instances ("DEM", "Imposed velocity"))
@@ -189,30 +207,22 @@ namespace spall::dem
 
   std::vector<Sphere>
   DemPart::pack (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh,
-                 const std::string &scene_file)
+                 const std::string &scene_file, const std::optional<double> &lambda_given,
+                 const std::optional<double> &compactness_given)
   {
     const std::string where = scene_file + ", subsection 'DEM'";
-    const mesh::Region zone = mesh::Region::parse (prm.get ("Zone"), where + ", entry 'Zone'", mesh);
-    prm.enter_subsection ("Packing");
-    const std::string type = prm.get ("Type");
-    const double radius = prm.get_double ("Radius");
-    const SphereFilter keep = [&] (const Vec3 &x, const double r) {
-      return zone.contains (x) && mesh.contains_sphere (x, r);
+    ZonePacking packing = pack_zone (prm, mesh, scene_file);
+    auto chosen = [&] (const std::optional<double> &given, const std::optional<double> &measured,
+                       const char *entry) {
+      base::check_input (given || measured, where + ", entry '" + entry + "': 'auto' needs a dense "
+                                             "packing (Packing/Type = dense, or a file written by "
+                                             "'spall pack'), which measures it");
+      return given ? *given : *measured;
     };
-    std::vector<Sphere> spheres;
-    if (type == "random loose")
-      spheres = random_loose_packing (radius, prm.get_double ("Radius ratio"), mesh.lower_corner (),
-                                      mesh.upper_corner (), keep,
-                                      static_cast<std::size_t> (prm.get_integer ("Maximum number of DEs")),
-                                      static_cast<std::uint64_t> (prm.get_integer ("Seed")));
-    else
-      spheres = lattice_packing (type == "fcc" ? LatticeType::face_centred : LatticeType::simple_cubic,
-                                 radius, mesh.lower_corner (), mesh.upper_corner (), keep);
-    prm.leave_subsection ();
-    base::check_input (!spheres.empty (),
-                       where + ": the DEM zone '" + zone.description () +
-                         "' holds no DE of radius " + std::to_string (radius) +
-                         " m; check 'Zone', the mesh and 'Packing/Radius'");
+    lambda = chosen (lambda_given, packing.lambda, "Interaction coefficient");
+    compactness = chosen (compactness_given, packing.compactness, "Compactness");
+    packing_report = packing.report;
+    std::vector<Sphere> &spheres = packing.spheres;
     // A DE without any cohesive link would be a loose grain inside the concrete (and
     // flies off under any motion): such packing defects are dropped. Every rank packs
     // and checks the whole zone, so the global ids do not depend on the ranks.
@@ -528,6 +538,10 @@ namespace spall::dem
         // Those a serial run makes too: the list is also rebuilt after repartitions.
         s.set ("contact list rebuilds", static_cast<double> (1 + skin_rebuilds));
       }
+    s.set ("interaction coefficient", lambda);
+    s.set ("compactness for the mass correction", compactness);
+    if (packing_report)
+      packing_report->add_to (s.child ("packing"));
     io::JsonObject &f = s.child ("fragments");
     f.set ("count", static_cast<double> (fragments.size ()));
     // The largest ones, by mass: a full list can hold one entry per DE.
@@ -581,6 +595,9 @@ namespace spall::dem
         << " m, K_S/K_N = " << law.stiffness_ratio () << (contacts ? ", contacts on" : ", contacts off");
     if (n_dropped > 0)
       out << "; " << n_dropped << " DEs without any link dropped from the packing";
+    if (packing_report)
+      out << "\ndem: dense packing: " << packing_report->text () << "\ndem: lambda = " << lambda
+          << ", compactness for the mass correction = " << compactness;
     if (parallel::n_ranks () > 1)
       out << "; " << parallel::n_ranks () << " ranks, " << n_ghosts << " ghost DEs";
     out << "\n";

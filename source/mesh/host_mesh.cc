@@ -11,6 +11,7 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
 #include <spall/mesh/host_mesh.h>
+#include <spall/mesh/region.h>
 
 #include <cmath>
 #include <filesystem>
@@ -260,6 +261,27 @@ namespace spall::mesh
           return static_cast<int> (c->material_id ());
       }
     return -1;
+  }
+
+  double
+  HostMesh::signed_distance (const base::Vec3 &x) const
+  {
+    switch (kind)
+      {
+        case Shape::box:
+          return box_signed_distance (x, lower, upper);
+        case Shape::cylinder:
+          {
+            const base::Vec3 d = x - cylinder_centre;
+            const double along = d[cylinder_axis];
+            const double across = std::sqrt (std::max (0., base::norm_square (d) - along * along));
+            return capped_signed_distance (across - cylinder_radius, std::abs (along) - 0.5 * cylinder_length);
+          }
+        case Shape::gmsh:
+          break;
+      }
+    throw base::InputError ("a dense packing needs a box or cylinder host mesh; for a gmsh mesh, "
+                            "fill a 'Zone' made of boxes, spheres and cylinders inside it");
   }
 
   bool

@@ -3,11 +3,34 @@
 #include <spall/mesh/region.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
 namespace spall::mesh
 {
+  double
+  capped_signed_distance (const double radial, const double axial)
+  {
+    // Distance to the intersection of two slabs {radial <= 0} and {axial <= 0}.
+    if (radial > 0. && axial > 0.)
+      return std::sqrt (radial * radial + axial * axial);
+    return std::max (radial, axial);
+  }
+
+  double
+  box_signed_distance (const base::Vec3 &x, const base::Vec3 &lower, const base::Vec3 &upper)
+  {
+    double outside = 0., inside = -std::numeric_limits<double>::infinity ();
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        const double q = std::max (lower[d] - x[d], x[d] - upper[d]);
+        outside += q > 0. ? q * q : 0.;
+        inside = std::max (inside, q);
+      }
+    return outside > 0. ? std::sqrt (outside) : inside;
+  }
+
   std::string
   Region::syntax ()
   {
@@ -17,6 +40,22 @@ namespace spall::mesh
 
   Region
   Region::parse (const std::string &spec, const std::string &where, const HostMesh &host)
+  {
+    const std::string separator = " minus ";
+    std::vector<std::string> parts;
+    std::size_t from = 0;
+    for (std::size_t at; (at = spec.find (separator, from)) != std::string::npos; from = at + separator.size ())
+      parts.push_back (spec.substr (from, at - from));
+    parts.push_back (spec.substr (from));
+    Region r = parse_one (parts[0], where, host);
+    for (std::size_t k = 1; k < parts.size (); ++k)
+      r.holes.push_back (parse_one (parts[k], where, host));
+    r.text = spec;
+    return r;
+  }
+
+  Region
+  Region::parse_one (const std::string &spec, const std::string &where, const HostMesh &host)
   {
     std::istringstream in (spec);
     std::string word;
@@ -90,6 +129,9 @@ namespace spall::mesh
   bool
   Region::contains (const base::Vec3 &x) const
   {
+    for (const Region &hole : holes)
+      if (hole.contains (x))
+        return false;
     switch (kind)
       {
         case Kind::all:
@@ -113,5 +155,40 @@ namespace spall::mesh
           return mesh->material_id_at (x) == material;
       }
     return false;
+  }
+
+  double
+  Region::signed_distance (const base::Vec3 &x) const
+  {
+    double d = shape_signed_distance (x);
+    for (const Region &hole : holes)
+      d = std::max (d, -hole.shape_signed_distance (x));
+    return d;
+  }
+
+  double
+  Region::shape_signed_distance (const base::Vec3 &x) const
+  {
+    switch (kind)
+      {
+        case Kind::all:
+          return -std::numeric_limits<double>::infinity ();
+        case Kind::box:
+          return box_signed_distance (x, a, b);
+        case Kind::sphere:
+          return base::norm (x - a) - radius;
+        case Kind::cylinder:
+          {
+            const base::Vec3 axis = b - a;
+            const double length = base::norm (axis);
+            const double along = base::dot (x - a, axis) / length;
+            const double across = base::norm (x - a - (along / length) * axis);
+            return capped_signed_distance (across - radius, std::abs (along - 0.5 * length) - 0.5 * length);
+          }
+        case Kind::material:
+          break;
+      }
+    throw base::InputError ("region '" + text + "': a dense packing needs regions with a known "
+                            "surface (box, sphere, cylinder, minus); 'material' has none");
   }
 } // namespace spall::mesh

@@ -10,6 +10,7 @@
 #include <spall/dem/micro_macro.h>
 #include <spall/dem/particle_store.h>
 #include <spall/dem/test_packings.h>
+#include <spall/dem/zone_packing.h>
 #include <spall/io/vtu_writer.h>
 #include <spall/parallel/load_balance_settings.h>
 #include <spall/time/part.h>
@@ -83,7 +84,8 @@ namespace spall::dem
   private:
     /** The packing of the DEM zone, every DE on every rank, global id = index. */
     std::vector<Sphere> pack (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh,
-                              const std::string &scene_file);
+                              const std::string &scene_file, const std::optional<double> &lambda_given,
+                              const std::optional<double> &compactness_given);
     /** Keeps the spheres whose centre lies in this rank's cells. */
     void take_owned (const std::vector<Sphere> &spheres);
 
@@ -121,6 +123,7 @@ namespace spall::dem
     MicroMacro law;
     double density = 2400., compactness = 1., lambda = 1.;
     std::size_t n_dropped = 0;
+    std::optional<PackingReport> packing_report;
     std::optional<Gravity> gravity;
     std::vector<ImposedMotion> imposed;
     std::vector<PointLoad> point_loads;

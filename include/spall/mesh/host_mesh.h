@@ -51,6 +51,11 @@ namespace spall::mesh
     int material_id_at (const base::Vec3 &x) const;
     /** True if the sphere (centre, radius) lies inside (exact for box and cylinder). */
     bool contains_sphere (const base::Vec3 &centre, double radius) const;
+    /**
+     * Signed distance to the mesh's surface, negative inside; box and cylinder only
+     * (throws base::InputError for a gmsh mesh).
+     */
+    double signed_distance (const base::Vec3 &x) const;
 
     /**
      * The rank owning the active cell that contains each point (p4est's search of the

@@ -3,10 +3,19 @@
 #include <spall/base/vec3.h>
 
 #include <string>
+#include <vector>
 
 namespace spall::mesh
 {
   class HostMesh;
+
+  /** Signed distance to an axis-aligned box (negative inside). */
+  double box_signed_distance (const base::Vec3 &x, const base::Vec3 &lower, const base::Vec3 &upper);
+  /**
+   * Signed distance to {radial <= 0 and axial <= 0} from the signed distances to its two
+   * bounding surfaces, meeting at a right angle (a capped cylinder).
+   */
+  double capped_signed_distance (double radial, double axial);
 
   /**
    * A named part of space that selects DE groups, loads and the DEM zone. Written in
@@ -16,6 +25,8 @@ namespace spall::mesh
    *   sphere X Y Z R
    *   cylinder X0 Y0 Z0 X1 Y1 Z1 R          (axis end points and radius)
    *   material ID                           (cells of the host mesh with that id)
+   * or one of these followed by `minus REGION` (any number of times): the first region
+   * without the others, e.g. an L-shaped block `box 0 0 0 2 2 1 minus box 1 1 -1 3 3 2`.
    */
   class Region
   {
@@ -28,6 +39,14 @@ namespace spall::mesh
     bool contains (const base::Vec3 &x) const;
     const std::string &description () const { return text; }
 
+    /**
+     * Signed distance to the region's surface, negative inside (exact for one shape,
+     * a bound from inside for `minus`: the max of the shape's and the negated holes'
+     * distances); -infinity for `all`. Throws base::InputError for `material`, whose
+     * surface is not known in closed form.
+     */
+    double signed_distance (const base::Vec3 &x) const;
+
   private:
     enum class Kind
     {
@@ -37,7 +56,12 @@ namespace spall::mesh
       cylinder,
       material
     };
+    static Region parse_one (const std::string &spec, const std::string &where,
+                             const HostMesh &mesh);
+    double shape_signed_distance (const base::Vec3 &x) const;
+
     Kind kind = Kind::all;
+    std::vector<Region> holes;
     base::Vec3 a, b;
     double radius = 0.;
     int material = 0;

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <spall/base/vec3.h>
+#include <spall/dem/test_packings.h>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace spall::dem
+{
+  /** The space to fill: a bounding box and the signed distance to its surface. */
+  struct PackingDomain
+  {
+    Vec3 lower, upper;
+    /** Negative inside; need not be exact far from the surface, only a bound. */
+    std::function<double (const Vec3 &)> signed_distance;
+  };
+
+  struct DensePackingSettings
+  {
+    /** Mean radius; radii uniform in [R_min, R_max] with R_max / R_min = radius_ratio. */
+    double mean_radius = 0.01, radius_ratio = 3.;
+    /** Number of DEs; 0: as many as target_compactness gives with mean_radius. */
+    std::size_t count = 0;
+    double target_compactness = 0.62;
+    std::uint64_t seed = 1;
+    /** Largest overlap of two DEs and protrusion through the surface, in R_min. */
+    double tolerance = 0.01;
+    unsigned int max_iterations = 20000;
+  };
+
+  struct DensePackingStats
+  {
+    unsigned int iterations = 0;
+    double volume = 0., max_overlap = 0., max_protrusion = 0.;
+    /** Factor applied to all radii when the target compactness could not be reached. */
+    double radius_scale = 1.;
+    bool converged = false;
+  };
+
+  /**
+   * Fills @p domain with a disordered polydisperse sphere assembly by growth and
+   * collective rearrangement: centres drawn at random inside, radii grown from half
+   * size to full size (3 % per sweep) while every overlap between two spheres and every
+   * protrusion through the surface is removed by moving the centres (each pair shares
+   * the correction in proportion to the other's volume), then relaxed at full size
+   * until every overlap and protrusion is below tolerance R_min, the radii shrinking
+   * slightly whenever the relaxation stalls. Random positions and no preferred axis
+   * make the contact fabric isotropic. Deterministic for a seed (serial).
+   */
+  std::vector<Sphere> dense_packing (const PackingDomain &domain, const DensePackingSettings &settings,
+                                     DensePackingStats *stats = nullptr);
+
+  /** Volume of @p domain, by counting the centres of a fine grid of cells. */
+  double domain_volume (const PackingDomain &domain, std::size_t n_cells = 4000000);
+} // namespace spall::dem

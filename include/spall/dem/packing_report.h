@@ -1,0 +1,43 @@
+#pragma once
+
+#include <spall/dem/dense_packing.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace spall::io
+{
+  class JsonObject;
+}
+
+namespace spall::dem
+{
+  /** The figures by which a packing is judged ([pack], MODEL §2). */
+  struct PackingReport
+  {
+    std::size_t count = 0, n_interior = 0;
+    double volume = 0., compactness = 0.;
+    double r_min = 0., r_max = 0., r_mean = 0.;
+    /** Counts of radii in 10 equal bins between r_min and r_max. */
+    std::array<std::size_t, 10> radius_histogram{};
+    /** Interaction coefficient giving the target mean coordination of interior DEs. */
+    double lambda = 1., interior_coordination = 0.;
+    /** Frobenius norm of the deviator of the fabric tensor <n n> of the links. */
+    double fabric_deviator = 0.;
+    /** Largest overlap of two DEs and largest protrusion through the surface, in R_min. */
+    double max_overlap = 0., max_protrusion = 0.;
+
+    void add_to (io::JsonObject &json) const;
+    std::string text () const;
+  };
+
+  /**
+   * Measures @p spheres in @p domain (of @p volume): compactness, radii, the lambda for
+   * which the interior DEs (farther than 3 R_max from the surface, out of reach of
+   * boundary effects) have @p target_coordination links on average (MODEL §2), and
+   * the fabric of those links.
+   */
+  PackingReport analyse_packing (const std::vector<Sphere> &spheres, const PackingDomain &domain,
+                                 double volume, double target_coordination = 12.);
+} // namespace spall::dem

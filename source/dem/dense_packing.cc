@@ -1,0 +1,181 @@
+#include <spall/base/exceptions.h>
+#include <spall/dem/cell_grid.h>
+#include <spall/dem/dense_packing.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace spall::dem
+{
+  namespace
+  {
+    /** Outward unit normal of the surface at @p x, by central differences. */
+    Vec3
+    outward_normal (const PackingDomain &domain, const Vec3 &x, const double h)
+    {
+      Vec3 g;
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          Vec3 p = x, m = x;
+          p[d] += h;
+          m[d] -= h;
+          g[d] = domain.signed_distance (p) - domain.signed_distance (m);
+        }
+      const double n = norm (g);
+      return n > 0. ? (1. / n) * g : Vec3{};
+    }
+
+    struct Pair
+    {
+      std::uint32_t i, j;
+    };
+
+    /** Pairs closer than the sum of their radii plus @p skin. */
+    std::vector<Pair>
+    near_pairs (const std::vector<Vec3> &x, const std::vector<double> &r, const double r_max,
+                const double skin)
+    {
+      std::vector<Pair> pairs;
+      CellGrid grid;
+      grid.build (x, x.size (), 2. * r_max + skin);
+      grid.for_each_candidate_pair ([&] (const std::size_t i, const std::size_t j) {
+        const double reach = r[i] + r[j] + skin;
+        if (norm_square (x[j] - x[i]) < reach * reach)
+          pairs.push_back ({static_cast<std::uint32_t> (i), static_cast<std::uint32_t> (j)});
+      });
+      return pairs;
+    }
+  } // namespace
+
+  double
+  domain_volume (const PackingDomain &domain, const std::size_t n_cells)
+  {
+    const Vec3 size = domain.upper - domain.lower;
+    const double h = std::cbrt (size.x * size.y * size.z / static_cast<double> (n_cells));
+    const int nx = std::max (1, int (std::ceil (size.x / h))), ny = std::max (1, int (std::ceil (size.y / h))),
+              nz = std::max (1, int (std::ceil (size.z / h)));
+    const Vec3 cell{size.x / nx, size.y / ny, size.z / nz};
+    std::size_t inside = 0;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+          inside += domain.signed_distance (domain.lower + Vec3{(i + 0.5) * cell.x, (j + 0.5) * cell.y,
+                                                                (k + 0.5) * cell.z}) < 0.;
+    return static_cast<double> (inside) * cell.x * cell.y * cell.z;
+  }
+
+  std::vector<Sphere>
+  dense_packing (const PackingDomain &domain, const DensePackingSettings &s, DensePackingStats *stats)
+  {
+    const double r_min = 2. * s.mean_radius / (1. + s.radius_ratio), r_max = s.radius_ratio * r_min;
+    // Volume cells of about half a mean radius (at most 4 million): the count of DEs
+    // needs the volume to a fraction of a percent.
+    const Vec3 box = domain.upper - domain.lower;
+    const double cell = 0.5 * s.mean_radius;
+    const double volume = domain_volume (
+      domain, static_cast<std::size_t> (std::min (4e6, std::max (1e4, box.x * box.y * box.z / (cell * cell * cell)))));
+    // Uniform radii in [a, b]: E[r^3] = (b^4 - a^4) / (4 (b - a)).
+    const double mean_cube = s.radius_ratio > 1. ? (std::pow (r_max, 4) - std::pow (r_min, 4)) / (4. * (r_max - r_min))
+                                                 : std::pow (r_min, 3);
+    const std::size_t n = s.count > 0 ? s.count
+                                      : static_cast<std::size_t> (std::llround (
+                                          s.target_compactness * volume / (4. / 3. * M_PI * mean_cube)));
+    base::check_input (n > 0 && n < 2000000000, "dense packing: the region of volume " + std::to_string (volume) +
+                                                  " m^3 gives " + std::to_string (n) + " DEs of mean radius " +
+                                                  std::to_string (s.mean_radius) + " m");
+    std::mt19937_64 random (s.seed);
+    std::uniform_real_distribution<double> unit (0., 1.);
+    std::vector<double> radius (n);
+    for (double &r : radius)
+      r = r_min + (r_max - r_min) * unit (random);
+    std::vector<Vec3> x (n);
+    for (Vec3 &c : x)
+      do
+        c = domain.lower + Vec3{unit (random) * (domain.upper.x - domain.lower.x),
+                                unit (random) * (domain.upper.y - domain.lower.y),
+                                unit (random) * (domain.upper.z - domain.lower.z)};
+      while (domain.signed_distance (c) >= 0.);
+
+    // Growth from half size, then relaxation at full size.
+    // Half the tolerance for the stop test: the last correction step moves DEs again.
+    const double tolerance = 0.5 * s.tolerance * r_min, skin = 0.5 * r_min;
+    std::vector<double> r (n);
+    std::vector<Vec3> at_build;
+    std::vector<Pair> pairs;
+    std::vector<std::uint8_t> near_surface (n);
+    DensePackingStats result;
+    result.volume = volume;
+    // Each sweep moves the centres at once (Gauss-Seidel: twice as fast as moving them
+    // all after the sweep, and denser). The count is set for the target compactness
+    // over the whole volume, but the surface keeps the DEs next to it looser: when the
+    // relaxation stalls (the worst overlap has not dropped by 10 % over a window of 30
+    // sweeps), every radius shrinks by 0.1 %.
+    double scale = 0.5, size = 1., window_start_overlap = 1e300;
+    const unsigned int window = 30;
+    for (unsigned int it = 0; it < s.max_iterations; ++it)
+      {
+        scale = std::min (1., scale * 1.03);
+        for (std::size_t i = 0; i < n; ++i)
+          r[i] = size * scale * radius[i];
+        bool rebuild = at_build.size () != n;
+        for (std::size_t i = 0; !rebuild && i < n; ++i)
+          rebuild = norm_square (x[i] - at_build[i]) > 0.25 * skin * skin;
+        if (rebuild)
+          {
+            pairs = near_pairs (x, r, r_max, skin);
+            at_build = x;
+            // DEs deeper than their radius plus the skin cannot reach the surface
+            // before the next rebuild: their distance is not evaluated until then.
+            for (std::size_t i = 0; i < n; ++i)
+              near_surface[i] = domain.signed_distance (x[i]) + radius[i] + skin > 0.;
+          }
+        double worst_overlap = 0., worst_protrusion = 0.;
+        for (const Pair &p : pairs)
+          {
+            const Vec3 d = x[p.j] - x[p.i];
+            const double dist = norm (d), overlap = r[p.i] + r[p.j] - dist;
+            if (overlap <= 0.)
+              continue;
+            worst_overlap = std::max (worst_overlap, overlap);
+            const Vec3 e = dist > 0. ? (1. / dist) * d : Vec3{1., 0., 0.};
+            const double vi = r[p.i] * r[p.i] * r[p.i], vj = r[p.j] * r[p.j] * r[p.j];
+            x[p.i] -= (overlap * vj / (vi + vj)) * e;
+            x[p.j] += (overlap * vi / (vi + vj)) * e;
+          }
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            if (!near_surface[i])
+              continue;
+            const double protrusion = domain.signed_distance (x[i]) + r[i];
+            if (protrusion > 0.)
+              {
+                worst_protrusion = std::max (worst_protrusion, protrusion);
+                x[i] -= protrusion * outward_normal (domain, x[i], 0.1 * r_min);
+              }
+          }
+        result.iterations = it + 1;
+        result.max_overlap = worst_overlap / r_min;
+        result.max_protrusion = worst_protrusion / r_min;
+        if (scale == 1. && worst_overlap <= tolerance && worst_protrusion <= tolerance)
+          {
+            result.converged = true;
+            break;
+          }
+        if (scale == 1. && it % window == 0)
+          {
+            const double worst = std::max (worst_overlap, worst_protrusion);
+            if (worst > 0.9 * window_start_overlap)
+              size *= 0.999;
+            window_start_overlap = worst;
+          }
+      }
+    result.radius_scale = size;
+    if (stats)
+      *stats = result;
+    std::vector<Sphere> spheres (n);
+    for (std::size_t i = 0; i < n; ++i)
+      spheres[i] = {x[i], r[i]};
+    return spheres;
+  }
+} // namespace spall::dem

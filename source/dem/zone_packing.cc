@@ -1,0 +1,180 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <spall/base/exceptions.h>
+#include <spall/base/parameters.h>
+#include <spall/dem/dense_packing.h>
+#include <spall/dem/zone_packing.h>
+#include <spall/io/vtu_writer.h>
+#include <spall/mesh/host_mesh.h>
+#include <spall/mesh/region.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace spall::dem
+{
+  void
+  declare_packing_parameters (dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection ("Packing");
+    base::declare_choice (prm, "Type", "fcc", "simple cubic|fcc|random loose|dense|file",
+                          "Regular lattices (6 or 12 neighbours), random sequential addition "
+                          "(loose, polydisperse), a dense disordered polydisperse packing "
+                          "(concrete, MODEL 2), or a packing file written by 'spall pack'.");
+    base::declare_double (prm, "Radius", 0.01, 1e-6, 10., "m", "Mean DE radius.");
+    base::declare_double (prm, "Radius ratio", 3., 1., 10., "-",
+                          "R_max / R_min of the random and dense packings (radii uniform in between).");
+    base::declare_integer (prm, "Maximum number of DEs", 100000, 1, 2000000000,
+                           "Random loose packing: stop after this many DEs.");
+    base::declare_integer (prm, "Number of DEs", 0, 0, 2000000000,
+                           "Dense packing: the DE count; 0 takes it from 'Radius' and "
+                           "'Target compactness'.");
+    base::declare_double (prm, "Target compactness", 0.62, 0.3, 0.7, "-",
+                          "Dense packing: the compactness aimed at; radii shrink slightly "
+                          "where it cannot be reached without overlaps.");
+    base::declare_integer (prm, "Seed", 1, 0, 2147483647, "Random and dense packings: seed.");
+    base::declare_string (prm, "File", "",
+                          "Type 'file': the packing file (relative to the scene file), from "
+                          "'spall pack SCENE --output FILE'.");
+    prm.leave_subsection ();
+  }
+
+  namespace
+  {
+    PackingDomain
+    zone_domain (const mesh::HostMesh &mesh, const mesh::Region &zone)
+    {
+      // A gmsh mesh has no closed-form surface: the zone alone bounds the packing.
+      const bool mesh_bounds = mesh.shape () != mesh::HostMesh::Shape::gmsh;
+      return {mesh.lower_corner (), mesh.upper_corner (), [&mesh, zone, mesh_bounds] (const Vec3 &x) {
+                const double d = zone.signed_distance (x);
+                return mesh_bounds ? std::max (d, mesh.signed_distance (x)) : d;
+              }};
+    }
+
+    ZonePacking
+    dense_zone_packing (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh, const mesh::Region &zone,
+                        const std::string &where)
+    {
+      DensePackingSettings settings;
+      settings.mean_radius = prm.get_double ("Radius");
+      settings.radius_ratio = prm.get_double ("Radius ratio");
+      settings.count = static_cast<std::size_t> (prm.get_integer ("Number of DEs"));
+      settings.target_compactness = prm.get_double ("Target compactness");
+      settings.seed = static_cast<std::uint64_t> (prm.get_integer ("Seed"));
+      PackingDomain domain;
+      try
+        {
+          domain = zone_domain (mesh, zone);
+          domain.signed_distance (mesh.lower_corner ());
+        }
+      catch (const base::InputError &e)
+        {
+          throw base::InputError (where + ": " + e.what ());
+        }
+      DensePackingStats stats;
+      ZonePacking result;
+      result.spheres = dense_packing (domain, settings, &stats);
+      base::check_input (stats.converged, where + ": the dense packing did not converge in " +
+                                            std::to_string (stats.iterations) +
+                                            " iterations; lower 'Target compactness'");
+      result.report = analyse_packing (result.spheres, domain, stats.volume);
+      result.lambda = result.report->lambda;
+      result.compactness = result.report->compactness;
+      return result;
+    }
+  } // namespace
+
+  ZonePacking
+  pack_zone (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh, const std::string &scene_file)
+  {
+    const std::string where = scene_file + ", subsection 'DEM'";
+    const mesh::Region zone = mesh::Region::parse (prm.get ("Zone"), where + ", entry 'Zone'", mesh);
+    prm.enter_subsection ("Packing");
+    const std::string type = prm.get ("Type");
+    const double radius = prm.get_double ("Radius");
+    const SphereFilter keep = [&] (const Vec3 &x, const double r) {
+      return zone.contains (x) && mesh.contains_sphere (x, r);
+    };
+    ZonePacking packing;
+    if (type == "random loose")
+      packing.spheres = random_loose_packing (radius, prm.get_double ("Radius ratio"), mesh.lower_corner (),
+                                              mesh.upper_corner (), keep,
+                                              static_cast<std::size_t> (prm.get_integer ("Maximum number of DEs")),
+                                              static_cast<std::uint64_t> (prm.get_integer ("Seed")));
+    else if (type == "dense")
+      packing = dense_zone_packing (prm, mesh, zone, where + "/Packing'");
+    else if (type == "file")
+      {
+        const std::string name = prm.get ("File");
+        base::check_input (!name.empty (), where + "/Packing', entry 'File': type 'file' needs a file");
+        const std::filesystem::path path =
+          std::filesystem::path (scene_file).parent_path () / std::filesystem::path (name);
+        packing = read_packing_file (path.string ());
+      }
+    else
+      packing.spheres = lattice_packing (type == "fcc" ? LatticeType::face_centred : LatticeType::simple_cubic,
+                                         radius, mesh.lower_corner (), mesh.upper_corner (), keep);
+    prm.leave_subsection ();
+    base::check_input (!packing.spheres.empty (),
+                       where + ": the DEM zone '" + zone.description () + "' holds no DE of radius " +
+                         std::to_string (radius) + " m; check 'Zone', the mesh and 'Packing/Radius'");
+    return packing;
+  }
+
+  void
+  write_packing_file (const std::string &filename, const ZonePacking &packing)
+  {
+    std::ostringstream out;
+    out << "# spall packing: x y z r [m], one DE per line\n";
+    char line[128];
+    if (packing.report)
+      out << "# " << packing.report->text () << "\n";
+    for (const auto &[name, value] : {std::pair{"lambda", packing.lambda}, std::pair{"compactness", packing.compactness}})
+      if (value)
+        {
+          std::snprintf (line, sizeof line, "# %s %.17g\n", name, *value);
+          out << line;
+        }
+    for (const Sphere &s : packing.spheres)
+      {
+        std::snprintf (line, sizeof line, "%.17g %.17g %.17g %.17g\n", s.centre.x, s.centre.y, s.centre.z, s.radius);
+        out << line;
+      }
+    io::write_file_atomically (filename, out.str ());
+  }
+
+  ZonePacking
+  read_packing_file (const std::string &filename)
+  {
+    std::ifstream in (filename);
+    base::check_input (in.good (), "cannot read the packing file '" + filename + "'");
+    ZonePacking packing;
+    std::vector<Sphere> &spheres = packing.spheres;
+    std::string text;
+    for (std::size_t number = 1; std::getline (in, text); ++number)
+      {
+        if (text.empty () || text[0] == '#')
+          {
+            std::istringstream line (text.substr (std::min<std::size_t> (1, text.size ())));
+            std::string name;
+            double value = 0.;
+            if (line >> name >> value && (name == "lambda" || name == "compactness"))
+              (name == "lambda" ? packing.lambda : packing.compactness) = value;
+            continue;
+          }
+        std::istringstream line (text);
+        Sphere s;
+        std::string extra;
+        const bool ok = static_cast<bool> (line >> s.centre.x >> s.centre.y >> s.centre.z >> s.radius) &&
+                        !(line >> extra) && s.radius > 0. && std::isfinite (s.radius);
+        base::check_input (ok, "packing file '" + filename + "', line " + std::to_string (number) +
+                                 ": expected 'x y z r' with r > 0, got '" + text + "'");
+        spheres.push_back (s);
+      }
+    return packing;
+  }
+} // namespace spall::dem

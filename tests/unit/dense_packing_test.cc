@@ -1,0 +1,95 @@
+// The dense packing generator ([pack], MODEL §2): the targets for R_max/R_min = 3 on a
+// box, a cylinder and an L-shaped block: compactness >= 0.58, isotropic link fabric
+// (deviator < 0.05), no protrusion beyond 1 % of R_min, the same packing for the same
+// seed, and lambda giving an interior coordination of 12.
+#include <spall/dem/dense_packing.h>
+#include <spall/dem/packing_report.h>
+#include <spall/mesh/region.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace
+{
+  using namespace spall;
+  using base::Vec3;
+
+  dem::PackingDomain
+  box (const Vec3 &lower, const Vec3 &upper)
+  {
+    return {lower, upper, [=] (const Vec3 &x) { return mesh::box_signed_distance (x, lower, upper); }};
+  }
+
+  dem::PackingReport
+  pack_and_report (const dem::PackingDomain &domain, const double mean_radius, const std::uint64_t seed,
+                   std::vector<dem::Sphere> *out = nullptr)
+  {
+    dem::DensePackingSettings settings;
+    settings.mean_radius = mean_radius;
+    settings.seed = seed;
+    dem::DensePackingStats stats;
+    const auto start = std::chrono::steady_clock::now ();
+    auto spheres = dem::dense_packing (domain, settings, &stats);
+    const double seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+    EXPECT_TRUE (stats.converged) << stats.iterations << " iterations";
+    const dem::PackingReport report = dem::analyse_packing (spheres, domain, stats.volume);
+    std::cout << report.text () << "; " << stats.iterations << " iterations, " << seconds << " s\n";
+    if (out)
+      *out = std::move (spheres);
+    return report;
+  }
+
+  void
+  expect_targets (const dem::PackingReport &r)
+  {
+    EXPECT_GE (r.compactness, 0.58);
+    EXPECT_LT (r.fabric_deviator, 0.05);
+    EXPECT_LE (r.max_protrusion, 0.01);
+    EXPECT_LE (r.max_overlap, 0.01);
+    EXPECT_NEAR (r.interior_coordination, 12., 0.05);
+    EXPECT_NEAR (r.r_max / r.r_min, 3., 0.01);
+  }
+
+  TEST (DensePacking, BoxMeetsTheTargets)
+  {
+    expect_targets (pack_and_report (box ({0, 0, 0}, {0.1, 0.1, 0.1}), 0.004, 1));
+  }
+
+  TEST (DensePacking, CylinderMeetsTheTargets)
+  {
+    const dem::PackingDomain cylinder{{-0.06, -0.06, 0.}, {0.06, 0.06, 0.1}, [] (const Vec3 &x) {
+                                        return mesh::capped_signed_distance (std::hypot (x.x, x.y) - 0.06,
+                                                                             std::abs (x.z - 0.05) - 0.05);
+                                      }};
+    expect_targets (pack_and_report (cylinder, 0.004, 2));
+  }
+
+  TEST (DensePacking, LShapedBlockMeetsTheTargets)
+  {
+    // The box without its upper corner quarter: a re-entrant edge along z.
+    const Vec3 lo{0, 0, 0}, hi{0.12, 0.12, 0.06}, notch_lo{0.06, 0.06, -1}, notch_hi{1, 1, 1};
+    const dem::PackingDomain l_shape{lo, hi, [=] (const Vec3 &x) {
+                                       return std::max (mesh::box_signed_distance (x, lo, hi),
+                                                        -mesh::box_signed_distance (x, notch_lo, notch_hi));
+                                     }};
+    expect_targets (pack_and_report (l_shape, 0.004, 3));
+  }
+
+  TEST (DensePacking, SameSeedSamePackingOtherSeedOtherPacking)
+  {
+    std::vector<dem::Sphere> a, b, c;
+    const auto domain = box ({0, 0, 0}, {0.05, 0.05, 0.05});
+    pack_and_report (domain, 0.004, 7, &a);
+    pack_and_report (domain, 0.004, 7, &b);
+    pack_and_report (domain, 0.004, 8, &c);
+    ASSERT_EQ (a.size (), b.size ());
+    for (std::size_t i = 0; i < a.size (); ++i)
+      {
+        EXPECT_EQ (a[i].centre.x, b[i].centre.x);
+        EXPECT_EQ (a[i].radius, b[i].radius);
+      }
+    EXPECT_NE (a[0].centre.x, c[0].centre.x);
+  }
+} // namespace

@@ -1,0 +1,80 @@
+// Dense packings in scenes ([pack]): `spall pack` writes a packing file that a scene
+// reads back exactly, with the lambda (interior coordination 12) and the compactness
+// that 'auto' takes; the DEs are bonded with that lambda.
+#include <spall/dem/dem_part.h>
+#include <spall/dem/zone_packing.h>
+#include <spall/base/exceptions.h>
+#include <spall/scene/pack_command.h>
+
+#include <gtest/gtest.h>
+
+#include "scene_runner.h"
+
+namespace
+{
+  using namespace spall;
+
+  TEST (PackingFile, RoundTripIsExactAndBadLinesAreNamed)
+  {
+    dem::ZonePacking packing;
+    packing.spheres = {{{0.1, 1. / 3., -2e-7}, 0.002}, {{M_PI, 0., 1e10}, 1. / 7.}};
+    packing.lambda = 1.3612345678901234;
+    packing.compactness = 0.61;
+    const std::string path = std::string (SPALL_TEST_OUTPUT) + "/round_trip.pack";
+    std::filesystem::create_directories (SPALL_TEST_OUTPUT);
+    dem::write_packing_file (path, packing);
+    const dem::ZonePacking back = dem::read_packing_file (path);
+    ASSERT_EQ (back.spheres.size (), 2u);
+    for (std::size_t i = 0; i < 2; ++i)
+      {
+        EXPECT_EQ (back.spheres[i].centre.x, packing.spheres[i].centre.x);
+        EXPECT_EQ (back.spheres[i].centre.y, packing.spheres[i].centre.y);
+        EXPECT_EQ (back.spheres[i].centre.z, packing.spheres[i].centre.z);
+        EXPECT_EQ (back.spheres[i].radius, packing.spheres[i].radius);
+      }
+    EXPECT_EQ (*back.lambda, *packing.lambda);
+    EXPECT_EQ (*back.compactness, *packing.compactness);
+
+    std::ofstream (path) << "# a packing\n0 0 0 0.1\n0 0 1 -0.1\n";
+    try
+      {
+        dem::read_packing_file (path);
+        ADD_FAILURE () << "a negative radius was accepted";
+      }
+    catch (const spall::base::InputError &e)
+      {
+        EXPECT_NE (std::string (e.what ()).find (path + "', line 3"), std::string::npos) << e.what ();
+      }
+  }
+
+  TEST (PackingFile, SceneReadsBackWhatSpallPackWrote)
+  {
+    const std::string l_block = std::string (SPALL_TEST_DIR) + "/../../examples/packing/l_block.prm";
+    const std::string pack = std::string (SPALL_TEST_OUTPUT) + "/l_block.pack";
+    std::filesystem::create_directories (SPALL_TEST_OUTPUT);
+    std::ostringstream log;
+    scene::pack_scene (scene::SceneFile (l_block), pack, log);
+    const dem::ZonePacking written = dem::read_packing_file (pack);
+
+    std::string text = spall::testing::read_scene ("../../examples/packing/l_block.prm");
+    text = spall::testing::with_entry (text, "Type  ", "file\n    set File = " + pack);
+    spall::testing::SceneRun run ("packing_from_file", text);
+    const auto &dem_part = dynamic_cast<const dem::DemPart &> (*run.scene->parts ()[0]);
+    const dem::ParticleStore &p = dem_part.store ();
+    // Same spheres in the same order (ids), none dropped: every DE has links at lambda.
+    ASSERT_EQ (p.n_owned, written.spheres.size ());
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      EXPECT_EQ (p.position[i].x, written.spheres[p.global_id[i]].centre.x);
+    // The bonds are those of lambda: every link within lambda (R_I + R_J).
+    const dem::CohesiveLinks &links = dem_part.links ();
+    double longest = 0.;
+    for (std::size_t l = 0; l < links.size (); ++l)
+      longest = std::max (longest, links.initial_distance[l] /
+                                     (p.radius[links.first[l]] + p.radius[links.second[l]]));
+    EXPECT_LE (longest, *written.lambda);
+    EXPECT_GT (longest, *written.lambda - 0.01);
+    EXPECT_GT (*written.lambda, 1.2);
+    EXPECT_LT (*written.lambda, 1.5);
+    std::cout << log.str ();
+  }
+} // namespace
