@@ -12,17 +12,8 @@ namespace spall::base
     double
     parse_number (const std::string &text, const std::string &where)
     {
-      std::size_t used = 0;
       double x = 0.;
-      try
-        {
-          x = std::stod (text, &used);
-        }
-      catch (...)
-        {
-          used = 0;
-        }
-      check_input (used > 0 && trim (text.substr (used)).empty (),
+      check_input (read_number (text, x),
                    where + ": '" + text + "' is not a number. Expected " + TimeFunction::syntax ());
       return x;
     }

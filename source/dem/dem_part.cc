@@ -1,6 +1,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <spall/base/exceptions.h>
+#include <spall/base/text.h>
 #include <spall/base/parameters.h>
 #include <spall/dem/dem_part.h>
 #include <spall/dem/fragments.h>
@@ -44,17 +45,8 @@ namespace spall::dem
       const std::string text = prm.get (entry);
       if (text == "auto")
         return std::nullopt;
-      std::size_t used = 0;
       double value = 0.;
-      try
-        {
-          value = std::stod (text, &used);
-        }
-      catch (...)
-        {
-          used = 0;
-        }
-      base::check_input (used == text.size () && value >= lo && value <= hi,
+      base::check_input (base::read_number (text, value) && value >= lo && value <= hi,
                          where + ", entry '" + entry + "': '" + text + "' is neither 'auto' nor a number in [" +
                            std::to_string (lo) + ", " + std::to_string (hi) + "]");
       return value;

@@ -26,6 +26,35 @@ namespace spall::dem
       return n > 0. ? (1. / n) * g : Vec3{};
     }
 
+    /**
+     * Reorders the spheres by cell of a grid of size @p h (z, then y, then x), so that
+     * neighbours sit close in memory: the sweeps then hit the cache instead of memory.
+     */
+    void
+    sort_by_cell (std::vector<Vec3> &x, std::vector<double> &radius, const double h)
+    {
+      Vec3 lo{1e300, 1e300, 1e300};
+      for (const Vec3 &c : x)
+        for (unsigned int d = 0; d < 3; ++d)
+          lo[d] = std::min (lo[d], c[d]);
+      std::vector<std::pair<std::uint64_t, std::uint32_t>> key (x.size ());
+      for (std::size_t i = 0; i < x.size (); ++i)
+        {
+          const auto cell = [&] (unsigned int d) { return static_cast<std::uint64_t> ((x[i][d] - lo[d]) / h); };
+          key[i] = {(cell (2) << 42) | (cell (1) << 21) | cell (0), static_cast<std::uint32_t> (i)};
+        }
+      std::sort (key.begin (), key.end ());
+      std::vector<Vec3> x_sorted (x.size ());
+      std::vector<double> r_sorted (x.size ());
+      for (std::size_t k = 0; k < key.size (); ++k)
+        {
+          x_sorted[k] = x[key[k].second];
+          r_sorted[k] = radius[key[k].second];
+        }
+      x.swap (x_sorted);
+      radius.swap (r_sorted);
+    }
+
     struct Pair
     {
       std::uint32_t i, j;
@@ -98,8 +127,9 @@ namespace spall::dem
       while (domain.signed_distance (c) >= 0.);
 
     // Growth from half size, then relaxation at full size.
-    // Half the tolerance for the stop test: the last correction step moves DEs again.
-    const double tolerance = 0.5 * s.tolerance * r_min, skin = 0.5 * r_min;
+    // Half the tolerances for the stop test: the last correction step moves DEs again.
+    const double overlap_tolerance = 0.5 * s.overlap_tolerance * r_min;
+    const double protrusion_tolerance = 0.5 * s.protrusion_tolerance * r_min, skin = 0.5 * r_min;
     std::vector<double> r (n);
     std::vector<Vec3> at_build;
     std::vector<Pair> pairs;
@@ -107,12 +137,15 @@ namespace spall::dem
     DensePackingStats result;
     result.volume = volume;
     // Each sweep moves the centres at once (Gauss-Seidel: twice as fast as moving them
-    // all after the sweep, and denser). The count is set for the target compactness
+    // all after the sweep, and denser), by 1.8 times the share of the overlap
+    // (over-relaxation: near jamming the plain correction converges slowly; measured,
+    // 1.8 gives a denser packing in fewer sweeps than 1, 1.3 or 1.6). The count is set for the target compactness
     // over the whole volume, but the surface keeps the DEs next to it looser: when the
     // relaxation stalls (the worst overlap has not dropped by 10 % over a window of 30
     // sweeps), every radius shrinks by 0.1 %.
     double scale = 0.5, size = 1., window_start_overlap = 1e300;
     const unsigned int window = 30;
+    const double over_relaxation = 1.8;
     for (unsigned int it = 0; it < s.max_iterations; ++it)
       {
         scale = std::min (1., scale * 1.03);
@@ -123,6 +156,9 @@ namespace spall::dem
           rebuild = norm_square (x[i] - at_build[i]) > 0.25 * skin * skin;
         if (rebuild)
           {
+            sort_by_cell (x, radius, 2. * r_max);
+            for (std::size_t i = 0; i < n; ++i)
+              r[i] = size * scale * radius[i];
             pairs = near_pairs (x, r, r_max, skin);
             at_build = x;
             // DEs deeper than their radius plus the skin cannot reach the surface
@@ -134,14 +170,15 @@ namespace spall::dem
         for (const Pair &p : pairs)
           {
             const Vec3 d = x[p.j] - x[p.i];
-            const double dist = norm (d), overlap = r[p.i] + r[p.j] - dist;
-            if (overlap <= 0.)
+            const double contact = r[p.i] + r[p.j], dist2 = norm_square (d);
+            if (dist2 >= contact * contact)
               continue;
+            const double dist = std::sqrt (dist2), overlap = contact - dist;
             worst_overlap = std::max (worst_overlap, overlap);
             const Vec3 e = dist > 0. ? (1. / dist) * d : Vec3{1., 0., 0.};
             const double vi = r[p.i] * r[p.i] * r[p.i], vj = r[p.j] * r[p.j] * r[p.j];
-            x[p.i] -= (overlap * vj / (vi + vj)) * e;
-            x[p.j] += (overlap * vi / (vi + vj)) * e;
+            x[p.i] -= (over_relaxation * overlap * vj / (vi + vj)) * e;
+            x[p.j] += (over_relaxation * overlap * vi / (vi + vj)) * e;
           }
         for (std::size_t i = 0; i < n; ++i)
           {
@@ -157,7 +194,7 @@ namespace spall::dem
         result.iterations = it + 1;
         result.max_overlap = worst_overlap / r_min;
         result.max_protrusion = worst_protrusion / r_min;
-        if (scale == 1. && worst_overlap <= tolerance && worst_protrusion <= tolerance)
+        if (scale == 1. && worst_overlap <= overlap_tolerance && worst_protrusion <= protrusion_tolerance)
           {
             result.converged = true;
             break;

@@ -1,4 +1,5 @@
 #include <spall/base/exceptions.h>
+#include <spall/base/text.h>
 #include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
 
@@ -64,17 +65,8 @@ namespace spall::mesh
     std::string token;
     while (in >> token)
       {
-        std::size_t used = 0;
         double value = 0.;
-        try
-          {
-            value = std::stod (token, &used);
-          }
-        catch (...)
-          {
-            used = 0;
-          }
-        base::check_input (used == token.size (), where + ": '" + token + "' in region '" + spec +
+        base::check_input (base::read_number (token, value), where + ": '" + token + "' in region '" + spec +
                                                     "' is not a number. Expected " + syntax ());
         numbers.push_back (value);
       }

@@ -1,6 +1,6 @@
 // The dense packing generator ([pack], MODEL §2): the targets for R_max/R_min = 3 on a
 // box, a cylinder and an L-shaped block: compactness >= 0.58, isotropic link fabric
-// (deviator < 0.05), no protrusion beyond 1 % of R_min, the same packing for the same
+// (deviator < 0.05), no protrusion beyond 1 % of R_min (overlaps below 2 %), the same packing for the same
 // seed, and lambda giving an interior coordination of 12.
 #include <spall/dem/dense_packing.h>
 #include <spall/dem/packing_report.h>
@@ -47,7 +47,7 @@ namespace
     EXPECT_GE (r.compactness, 0.58);
     EXPECT_LT (r.fabric_deviator, 0.05);
     EXPECT_LE (r.max_protrusion, 0.01);
-    EXPECT_LE (r.max_overlap, 0.01);
+    EXPECT_LE (r.max_overlap, 0.02);
     EXPECT_NEAR (r.interior_coordination, 12., 0.05);
     EXPECT_NEAR (r.r_max / r.r_min, 3., 0.01);
   }

@@ -12,4 +12,20 @@ namespace spall::base
     const auto e = s.find_last_not_of (" \t\r");
     return b == std::string::npos ? std::string () : s.substr (b, e - b + 1);
   }
+
+  /** Reads @p text, blanks around it allowed, as a number into @p value; false if it is not one. */
+  inline bool
+  read_number (const std::string &text, double &value)
+  {
+    std::size_t used = 0;
+    try
+      {
+        value = std::stod (text, &used);
+      }
+    catch (...)
+      {
+        return false;
+      }
+    return used > 0 && trim (text.substr (used)).empty ();
+  }
 } // namespace spall::base

@@ -25,8 +25,11 @@ namespace spall::dem
     std::size_t count = 0;
     double target_compactness = 0.62;
     std::uint64_t seed = 1;
-    /** Largest overlap of two DEs and protrusion through the surface, in R_min. */
-    double tolerance = 0.01;
+    /**
+     * Largest overlap of two DEs and protrusion through the surface, in R_min. An
+     * overlap only shortens a link's rest length; a protrusion puts matter outside.
+     */
+    double overlap_tolerance = 0.02, protrusion_tolerance = 0.01;
     unsigned int max_iterations = 20000;
   };
 
@@ -45,7 +48,7 @@ namespace spall::dem
    * size to full size (3 % per sweep) while every overlap between two spheres and every
    * protrusion through the surface is removed by moving the centres (each pair shares
    * the correction in proportion to the other's volume), then relaxed at full size
-   * until every overlap and protrusion is below tolerance R_min, the radii shrinking
+   * until every overlap and protrusion is below its tolerance, the radii shrinking
    * slightly whenever the relaxation stalls. Random positions and no preferred axis
    * make the contact fabric isotropic. Deterministic for a seed (serial).
    */
