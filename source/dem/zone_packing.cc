@@ -92,6 +92,7 @@ namespace spall::dem
   pack_zone (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh, const std::string &scene_file)
   {
     const std::string where = scene_file + ", subsection 'DEM'";
+    const std::string packing_where = scene_file + ", subsection 'DEM/Packing'";
     const mesh::Region zone = mesh::Region::parse (prm.get ("Zone"), where + ", entry 'Zone'", mesh);
     prm.enter_subsection ("Packing");
     const std::string type = prm.get ("Type");
@@ -106,14 +107,21 @@ namespace spall::dem
                                               static_cast<std::size_t> (prm.get_integer ("Maximum number of DEs")),
                                               static_cast<std::uint64_t> (prm.get_integer ("Seed")));
     else if (type == "dense")
-      packing = dense_zone_packing (prm, mesh, zone, where + "/Packing'");
+      packing = dense_zone_packing (prm, mesh, zone, packing_where);
     else if (type == "file")
       {
         const std::string name = prm.get ("File");
-        base::check_input (!name.empty (), where + "/Packing', entry 'File': type 'file' needs a file");
+        base::check_input (!name.empty (), packing_where + ", entry 'File': type 'file' needs a file");
         const std::filesystem::path path =
           std::filesystem::path (scene_file).parent_path () / std::filesystem::path (name);
-        packing = read_packing_file (path.string ());
+        try
+          {
+            packing = read_packing_file (path.string ());
+          }
+        catch (const base::InputError &e)
+          {
+            throw base::InputError (packing_where + ", entry 'File': " + e.what ());
+          }
       }
     else
       packing.spheres = lattice_packing (type == "fcc" ? LatticeType::face_centred : LatticeType::simple_cubic,

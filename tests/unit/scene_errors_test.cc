@@ -81,3 +81,31 @@ namespace
     EXPECT_NE (m.find ("no part"), std::string::npos) << m;
   }
 } // namespace
+
+namespace
+{
+  TEST (SceneErrors, AutoLambdaNeedsADensePacking)
+  {
+    const std::string m = error_of ("subsection DEM\n set Interaction coefficient = auto\n subsection Packing\n"
+                                    "  set Radius = 0.1\n end\nend\n");
+    EXPECT_NE (m.find ("bad.prm"), std::string::npos) << m;
+    EXPECT_NE (m.find ("Interaction coefficient"), std::string::npos) << m;
+    EXPECT_NE (m.find ("Type = dense"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, LambdaOutOfRangeNamesTheRange)
+  {
+    const std::string m = error_of ("subsection DEM\n set Interaction coefficient = 0.5\n subsection Packing\n"
+                                    "  set Radius = 0.1\n end\nend\n");
+    EXPECT_NE (m.find ("Interaction coefficient"), std::string::npos) << m;
+    EXPECT_NE (m.find ("neither 'auto' nor a number in [1.000000, 3.000000]"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, DensePackingOfAMaterialZoneIsRefused)
+  {
+    const std::string m = error_of ("subsection DEM\n set Zone = material 1\n subsection Packing\n"
+                                    "  set Type = dense\n  set Radius = 0.1\n end\nend\n");
+    EXPECT_NE (m.find ("bad.prm, subsection 'DEM/Packing'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("'material' has none"), std::string::npos) << m;
+  }
+} // namespace
