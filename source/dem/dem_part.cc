@@ -208,7 +208,8 @@ namespace spall::dem
                        const char *entry) {
       base::check_input (given || measured, where + ", entry '" + entry + "': 'auto' needs a dense "
                                              "packing (Packing/Type = dense, or a file written by "
-                                             "'spall pack'), which measures it");
+                                             "'spall pack') that measures it; lambda needs interior "
+                                             "DEs, farther than 3 R_max from the surface");
       return given ? *given : *measured;
     };
     lambda = chosen (lambda_given, packing.lambda, "Interaction coefficient");

@@ -118,13 +118,18 @@ namespace spall::dem
     std::vector<double> radius (n);
     for (double &r : radius)
       r = r_min + (r_max - r_min) * unit (random);
+    base::check_input (volume > 0., "dense packing: the region is empty (volume 0)");
     std::vector<Vec3> x (n);
     for (Vec3 &c : x)
-      do
-        c = domain.lower + Vec3{unit (random) * (domain.upper.x - domain.lower.x),
-                                unit (random) * (domain.upper.y - domain.lower.y),
-                                unit (random) * (domain.upper.z - domain.lower.z)};
-      while (domain.signed_distance (c) >= 0.);
+      for (int attempt = 0;; ++attempt)
+        {
+          base::check_input (attempt < 10000000, "dense packing: no point found inside the region");
+          c = domain.lower + Vec3{unit (random) * (domain.upper.x - domain.lower.x),
+                                  unit (random) * (domain.upper.y - domain.lower.y),
+                                  unit (random) * (domain.upper.z - domain.lower.z)};
+          if (domain.signed_distance (c) < 0.)
+            break;
+        }
 
     // Growth from half size, then relaxation at full size.
     // Half the tolerances for the stop test: the last correction step moves DEs again.
@@ -159,7 +164,12 @@ namespace spall::dem
             sort_by_cell (x, radius, 2. * r_max);
             for (std::size_t i = 0; i < n; ++i)
               r[i] = size * scale * radius[i];
-            pairs = near_pairs (x, r, r_max, skin);
+            // With the full radii (of the current size): the list stays valid while the
+            // radii grow towards them.
+            std::vector<double> full (n);
+            for (std::size_t i = 0; i < n; ++i)
+              full[i] = size * radius[i];
+            pairs = near_pairs (x, full, r_max, skin);
             at_build = x;
             // DEs deeper than their radius plus the skin cannot reach the surface
             // before the next rebuild: their distance is not evaluated until then.

@@ -78,6 +78,7 @@ namespace spall::dem
     std::nth_element (near.begin (), near.begin () + static_cast<long> (wanted - 1), near.end (),
                       [] (const Near &a, const Near &b) { return a.ratio < b.ratio; });
     report.lambda = std::max (1., near[wanted - 1].ratio);
+    report.lambda_measured = true;
     double fabric[3][3] = {};
     std::size_t links = 0;
     for (const Near &n : near)

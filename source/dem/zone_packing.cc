@@ -2,6 +2,7 @@
 
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
+#include <spall/base/text.h>
 #include <spall/dem/dense_packing.h>
 #include <spall/dem/zone_packing.h>
 #include <spall/io/vtu_writer.h>
@@ -44,13 +45,20 @@ namespace spall::dem
 
   namespace
   {
+    /** The zone inside the mesh, within a box as tight as the shapes allow. */
     PackingDomain
     zone_domain (const mesh::HostMesh &mesh, const mesh::Region &zone)
     {
       // A gmsh mesh has no closed-form surface: the zone alone bounds the packing.
       const bool mesh_bounds = mesh.shape () != mesh::HostMesh::Shape::gmsh;
-      return {mesh.lower_corner (), mesh.upper_corner (), [&mesh, zone, mesh_bounds] (const Vec3 &x) {
-                const double d = zone.signed_distance (x);
+      base::check_input (mesh_bounds || zone.bounded (),
+                         "in a gmsh mesh, a dense packing fills a 'Zone' made of boxes, spheres and "
+                         "cylinders (with 'minus') that lies inside the mesh; '" + zone.description () +
+                           "' is not one");
+      Vec3 lower = mesh.lower_corner (), upper = mesh.upper_corner ();
+      zone.clip_box (lower, upper);
+      return {lower, upper, [&mesh, zone, mesh_bounds, lower, upper] (const Vec3 &x) {
+                double d = std::max (zone.signed_distance (x), mesh::box_signed_distance (x, lower, upper));
                 return mesh_bounds ? std::max (d, mesh.signed_distance (x)) : d;
               }};
     }
@@ -77,12 +85,27 @@ namespace spall::dem
         }
       DensePackingStats stats;
       ZonePacking result;
-      result.spheres = dense_packing (domain, settings, &stats);
+      try
+        {
+          result.spheres = dense_packing (domain, settings, &stats);
+        }
+      catch (const base::InputError &e)
+        {
+          throw base::InputError (where + ": " + e.what ());
+        }
       base::check_input (stats.converged, where + ": the dense packing did not converge in " +
                                             std::to_string (stats.iterations) +
                                             " iterations; lower 'Target compactness'");
       result.report = analyse_packing (result.spheres, domain, stats.volume);
-      result.lambda = result.report->lambda;
+      // The final state, measured on every pair: the guarantee of the packing.
+      base::check_input (result.report->max_protrusion <= settings.protrusion_tolerance &&
+                           result.report->max_overlap <= settings.overlap_tolerance,
+                         where + ": the dense packing ended with an overlap of " +
+                           std::to_string (result.report->max_overlap) + " R_min and a protrusion of " +
+                           std::to_string (result.report->max_protrusion) +
+                           " R_min, above the tolerances; lower 'Target compactness'");
+      if (result.report->lambda_measured)
+        result.lambda = result.report->lambda;
       result.compactness = result.report->compactness;
       return result;
     }
@@ -117,6 +140,7 @@ namespace spall::dem
         try
           {
             packing = read_packing_file (path.string ());
+            base::check_input (!packing.spheres.empty (), "the packing file '" + path.string () + "' holds no DE");
           }
         catch (const base::InputError &e)
           {
@@ -165,13 +189,21 @@ namespace spall::dem
     std::string text;
     for (std::size_t number = 1; std::getline (in, text); ++number)
       {
+        text = base::trim (text);
+        const std::string where = "packing file '" + filename + "', line " + std::to_string (number);
         if (text.empty () || text[0] == '#')
           {
             std::istringstream line (text.substr (std::min<std::size_t> (1, text.size ())));
             std::string name;
             double value = 0.;
             if (line >> name >> value && (name == "lambda" || name == "compactness"))
-              (name == "lambda" ? packing.lambda : packing.compactness) = value;
+              {
+                const bool is_lambda = name == "lambda";
+                base::check_input (is_lambda ? (value >= 1. && value <= 3.) : (value > 0.05 && value <= 1.),
+                                   where + ": " + name + " " + std::to_string (value) + " is outside " +
+                                     (is_lambda ? "[1, 3]" : "(0.05, 1]"));
+                (is_lambda ? packing.lambda : packing.compactness) = value;
+              }
             continue;
           }
         std::istringstream line (text);
@@ -179,8 +211,7 @@ namespace spall::dem
         std::string extra;
         const bool ok = static_cast<bool> (line >> s.centre.x >> s.centre.y >> s.centre.z >> s.radius) &&
                         !(line >> extra) && s.radius > 0. && std::isfinite (s.radius);
-        base::check_input (ok, "packing file '" + filename + "', line " + std::to_string (number) +
-                                 ": expected 'x y z r' with r > 0, got '" + text + "'");
+        base::check_input (ok, where + ": expected 'x y z r' with r > 0, got '" + text + "'");
         spheres.push_back (s);
       }
     return packing;

@@ -188,6 +188,14 @@ namespace spall::mesh
     tria.set_all_manifold_ids (dealii::numbers::flat_manifold_id);
     tria.reset_all_manifolds ();
     finish_creation ();
+    // The vertices miss the hull between them (unrefined, they lie at 45 degrees only):
+    // the box of the true cylinder.
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        const double half = d == axis ? 0.5 * length : radius;
+        lower[d] = centre[d] - half;
+        upper[d] = centre[d] + half;
+      }
   }
 
   void

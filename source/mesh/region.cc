@@ -36,7 +36,7 @@ namespace spall::mesh
   Region::syntax ()
   {
     return "'all', 'box X0 Y0 Z0 X1 Y1 Z1', 'sphere X Y Z R', 'cylinder X0 Y0 Z0 X1 Y1 Z1 R' "
-           "or 'material ID' (lengths in m)";
+           "or 'material ID' (lengths in m), each optionally followed by 'minus REGION'";
   }
 
   Region
@@ -147,6 +147,33 @@ namespace spall::mesh
           return mesh->material_id_at (x) == material;
       }
     return false;
+  }
+
+  bool
+  Region::bounded () const
+  {
+    return kind == Kind::box || kind == Kind::sphere || kind == Kind::cylinder;
+  }
+
+  void
+  Region::clip_box (base::Vec3 &lower, base::Vec3 &upper) const
+  {
+    base::Vec3 lo = lower, hi = upper;
+    if (kind == Kind::box)
+      lo = a, hi = b;
+    else if (kind == Kind::sphere)
+      lo = a - base::Vec3{radius, radius, radius}, hi = a + base::Vec3{radius, radius, radius};
+    else if (kind == Kind::cylinder)
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          lo[d] = std::min (a[d], b[d]) - radius;
+          hi[d] = std::max (a[d], b[d]) + radius;
+        }
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        lower[d] = std::max (lower[d], lo[d]);
+        upper[d] = std::min (upper[d], hi[d]);
+      }
   }
 
   double

@@ -4,6 +4,7 @@
 // seed, and lambda giving an interior coordination of 12.
 #include <spall/dem/dense_packing.h>
 #include <spall/dem/packing_report.h>
+#include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
 
 #include <gtest/gtest.h>
@@ -68,12 +69,18 @@ namespace
 
   TEST (DensePacking, LShapedBlockMeetsTheTargets)
   {
-    // The box without its upper corner quarter: a re-entrant edge along z.
-    const Vec3 lo{0, 0, 0}, hi{0.12, 0.12, 0.06}, notch_lo{0.06, 0.06, -1}, notch_hi{1, 1, 1};
-    const dem::PackingDomain l_shape{lo, hi, [=] (const Vec3 &x) {
-                                       return std::max (mesh::box_signed_distance (x, lo, hi),
-                                                        -mesh::box_signed_distance (x, notch_lo, notch_hi));
-                                     }};
+    // The box without its upper corner quarter: a re-entrant edge along z, as a scene
+    // writes it.
+    mesh::HostMesh host;
+    const unsigned int cells[3] = {1, 1, 1};
+    host.create_box ({0, 0, 0}, {0.12, 0.12, 0.06}, cells);
+    const mesh::Region zone =
+      mesh::Region::parse ("box 0 0 0 0.12 0.12 0.06 minus box 0.06 0.06 -1 1 1 1", "test", host);
+    EXPECT_EQ (zone.signed_distance ({0.03, 0.09, 0.03}), -0.03);  // nearest: the notch face x = 0.06
+    EXPECT_EQ (zone.signed_distance ({0.09, 0.09, 0.03}), 0.03);   // inside the notch
+    EXPECT_NEAR (zone.signed_distance ({0.03, 0.03, 0.01}), -0.01, 1e-15); // the face z = 0
+    const dem::PackingDomain l_shape{{0, 0, 0}, {0.12, 0.12, 0.06},
+                                     [&zone] (const Vec3 &x) { return zone.signed_distance (x); }};
     expect_targets (pack_and_report (l_shape, 0.004, 3));
   }
 
@@ -88,6 +95,8 @@ namespace
     for (std::size_t i = 0; i < a.size (); ++i)
       {
         EXPECT_EQ (a[i].centre.x, b[i].centre.x);
+        EXPECT_EQ (a[i].centre.y, b[i].centre.y);
+        EXPECT_EQ (a[i].centre.z, b[i].centre.z);
         EXPECT_EQ (a[i].radius, b[i].radius);
       }
     EXPECT_NE (a[0].centre.x, c[0].centre.x);

@@ -109,3 +109,16 @@ namespace
     EXPECT_NE (m.find ("'material' has none"), std::string::npos) << m;
   }
 } // namespace
+
+namespace
+{
+  TEST (SceneErrors, AutoLambdaInAZoneWithoutInteriorIsRefused)
+  {
+    // A slab 1 cm thick with R_max = 6 mm: no DE lies 3 R_max from the surface.
+    const std::string m = error_of ("subsection Mesh\n set Upper corner = 0.1, 0.1, 0.01\nend\n"
+                                    "subsection DEM\n set Interaction coefficient = auto\n subsection Packing\n"
+                                    "  set Type = dense\n  set Radius = 0.004\n end\nend\n");
+    EXPECT_NE (m.find ("Interaction coefficient"), std::string::npos) << m;
+    EXPECT_NE (m.find ("interior DEs"), std::string::npos) << m;
+  }
+} // namespace

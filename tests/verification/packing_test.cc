@@ -78,3 +78,32 @@ namespace
     std::cout << log.str ();
   }
 } // namespace
+
+namespace
+{
+  TEST (PackingFile, CylinderMeshIsPackedWhole)
+  {
+    // An unrefined cylinder mesh: its vertices span only +-R/sqrt(2) across, the
+    // packing must still fill the true cylinder (volume pi R^2 L within 1 %).
+    const std::string dir = std::string (SPALL_TEST_OUTPUT) + "/cylinder_pack";
+    std::filesystem::create_directories (dir);
+    const std::string scene = dir + "/cylinder.prm";
+    std::ofstream (scene) << "subsection Mesh\n set Shape = cylinder\n set Cylinder radius = 0.05\n"
+                             " set Cylinder length = 0.1\nend\nsubsection DEM\n subsection Packing\n"
+                             "  set Type = dense\n  set Radius = 0.005\n end\nend\n";
+    std::ostringstream log;
+    spall::scene::pack_scene (spall::scene::SceneFile (scene), dir + "/cylinder.pack", log);
+    std::ifstream in (dir + "/cylinder.pack.json");
+    const std::string json ((std::istreambuf_iterator<char> (in)), std::istreambuf_iterator<char> ());
+    const auto at = json.find ("\"volume\": ");
+    ASSERT_NE (at, std::string::npos) << json;
+    const double volume = std::stod (json.substr (at + 10));
+    EXPECT_NEAR (volume, M_PI * 0.05 * 0.05 * 0.1, 0.01 * M_PI * 0.05 * 0.05 * 0.1);
+    const dem::ZonePacking packing = dem::read_packing_file (dir + "/cylinder.pack");
+    double widest = 0.;
+    for (const auto &s : packing.spheres)
+      widest = std::max (widest, std::hypot (s.centre.x, s.centre.y) + s.radius);
+    EXPECT_GT (widest, 0.049); // DEs reach the curved surface
+    EXPECT_LE (widest, 0.05 + 0.01 * 0.0025);
+  }
+} // namespace

@@ -21,8 +21,13 @@ namespace spall::dem
     double r_min = 0., r_max = 0., r_mean = 0.;
     /** Counts of radii in 10 equal bins between r_min and r_max. */
     std::array<std::size_t, 10> radius_histogram{};
-    /** Interaction coefficient giving the target mean coordination of interior DEs. */
+    /**
+     * Interaction coefficient giving the target mean coordination of interior DEs;
+     * measured only if the packing has interior DEs enough (a zone thicker than about
+     * 6 R_max).
+     */
     double lambda = 1., interior_coordination = 0.;
+    bool lambda_measured = false;
     /** Frobenius norm of the deviator of the fabric tensor <n n> of the links. */
     double fabric_deviator = 0.;
     /** Largest overlap of two DEs and largest protrusion through the surface, in R_min. */

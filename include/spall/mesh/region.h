@@ -46,6 +46,10 @@ namespace spall::mesh
      * surface is not known in closed form.
      */
     double signed_distance (const base::Vec3 &x) const;
+    /** True for box, sphere and cylinder (and these minus others): a finite region. */
+    bool bounded () const;
+    /** Shrinks the box [lower, upper] to its intersection with a box holding the region. */
+    void clip_box (base::Vec3 &lower, base::Vec3 &upper) const;
 
   private:
     enum class Kind
