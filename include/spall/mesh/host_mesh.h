@@ -17,8 +17,8 @@ namespace spall::mesh
   /**
    * The host mesh of a scene (DESIGN.md): a p4est-distributed hexahedral mesh covering
    * the concrete. Generated (box, cylinder) or read from a gmsh .msh file. It gives the
-   * geometry to fill with DEs, the material ids that regions select, and — with [mpi] —
-   * the partition of the DEs among ranks.
+   * geometry to fill with DEs, the material ids that regions select, and the partition
+   * of the DEs among ranks.
    */
   class HostMesh
   {
