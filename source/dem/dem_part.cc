@@ -159,7 +159,7 @@ namespace spall::dem
     // Build the candidate list now, so that its pairs enter the critical time step.
     if (contacts)
       contacts->rebuild (particles, bonded_keys, {});
-    positions_at_build.assign (particles.position.begin (), particles.position.begin () + particles.n_owned);
+    positions_at_build = particles.owned_positions ();
     balance_load ();
 
     if (contents.has ("DEM/Initial velocity"))
@@ -391,7 +391,7 @@ namespace spall::dem
   {
     const ParticleStore &p = particles;
     io::PointsAndLines grid;
-    grid.points.assign (p.position.begin (), p.position.begin () + p.n_owned);
+    grid.points = p.owned_positions ();
     io::DataArray radius{"radius", 1, {}}, id{"id", 1, {}}, links{"link count", 1, {}},
       damage{"damage ratio", 1, {}}, displacement{"displacement", 3, {}}, velocity{"velocity", 3, {}},
       spin{"angular velocity", 3, {}}, fragment_id{"fragment", 1, {}};

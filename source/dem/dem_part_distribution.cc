@@ -45,12 +45,6 @@ namespace spall::dem
         }
       return owner;
     }
-
-    std::vector<Vec3>
-    owned_positions (const ParticleStore &p)
-    {
-      return {p.position.begin (), p.position.begin () + static_cast<long> (p.n_owned)};
-    }
   } // namespace
 
   void
@@ -106,7 +100,7 @@ namespace spall::dem
   void
   DemPart::redistribute ()
   {
-    std::vector<Vec3> placed = owned_positions (particles);
+    std::vector<Vec3> placed = particles.owned_positions ();
     const std::vector<unsigned int> destination = place_in_cells (*host, placed);
     const double reach = ghost_reach ();
     std::vector<ContactLinks::State> contact_states;
@@ -117,7 +111,7 @@ namespace spall::dem
     localize_groups ();
     if (contacts)
       contacts->rebuild (particles, bonded_keys, contact_states);
-    positions_at_build.assign (particles.position.begin (), particles.position.begin () + particles.n_owned);
+    positions_at_build = particles.owned_positions ();
     ++redistributions;
   }
 
@@ -163,7 +157,7 @@ namespace spall::dem
     const double moved = parallel::max (std::abs (load - load_after_repartition));
     if (imbalance <= threshold || (threshold > 1. && moved <= 0.05 * mean))
       return;
-    std::vector<Vec3> placed = owned_positions (particles);
+    std::vector<Vec3> placed = particles.owned_positions ();
     place_in_cells (*host, placed);
     host->repartition (placed, de_costs (), 1);
     ++repartitions;

@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <vector>
 
@@ -52,6 +53,8 @@ namespace spall::dem
     void exchange (Get &&get, Set &&set) const;
 
     std::vector<Neighbour> neighbours;
+    mutable std::vector<std::vector<char>> send_buffers, receive_buffers;
+    mutable std::vector<MPI_Request> requests;
   };
 
   template <typename T, typename Get, typename Set>
@@ -59,33 +62,42 @@ namespace spall::dem
   GhostLayer::exchange (Get &&get, Set &&set) const
   {
     static_assert (std::is_trivially_copyable_v<T>);
-    std::vector<std::vector<T>> outgoing (neighbours.size ()), incoming (neighbours.size ());
-    std::vector<MPI_Request> requests;
-    requests.reserve (2 * neighbours.size ());
+    // The buffers live as long as the layer: no allocation in the step once they have
+    // their size.
+    send_buffers.resize (neighbours.size ());
+    receive_buffers.resize (neighbours.size ());
+    requests.clear ();
     for (std::size_t n = 0; n < neighbours.size (); ++n)
       {
         const Neighbour &nb = neighbours[n];
-        incoming[n].resize (nb.receive_count);
+        receive_buffers[n].resize (nb.receive_count * sizeof (T));
         if (nb.receive_count > 0)
           {
             requests.emplace_back ();
-            MPI_Irecv (incoming[n].data (), static_cast<int> (nb.receive_count * sizeof (T)), MPI_BYTE,
+            MPI_Irecv (receive_buffers[n].data (), static_cast<int> (receive_buffers[n].size ()), MPI_BYTE,
                        nb.rank, 17, MPI_COMM_WORLD, &requests.back ());
           }
-        outgoing[n].reserve (nb.send.size ());
-        for (const std::uint32_t i : nb.send)
-          outgoing[n].push_back (get (i));
-        if (!outgoing[n].empty ())
+        send_buffers[n].resize (nb.send.size () * sizeof (T));
+        for (std::size_t k = 0; k < nb.send.size (); ++k)
+          {
+            const T value = get (nb.send[k]);
+            std::memcpy (send_buffers[n].data () + k * sizeof (T), &value, sizeof (T));
+          }
+        if (!nb.send.empty ())
           {
             requests.emplace_back ();
-            MPI_Isend (outgoing[n].data (), static_cast<int> (outgoing[n].size () * sizeof (T)), MPI_BYTE,
+            MPI_Isend (send_buffers[n].data (), static_cast<int> (send_buffers[n].size ()), MPI_BYTE,
                        nb.rank, 17, MPI_COMM_WORLD, &requests.back ());
           }
       }
     MPI_Waitall (static_cast<int> (requests.size ()), requests.data (), MPI_STATUSES_IGNORE);
     for (std::size_t n = 0; n < neighbours.size (); ++n)
-      for (std::size_t k = 0; k < incoming[n].size (); ++k)
-        set (neighbours[n].receive_begin + k, incoming[n][k]);
+      for (std::size_t k = 0; k < neighbours[n].receive_count; ++k)
+        {
+          T value;
+          std::memcpy (&value, receive_buffers[n].data () + k * sizeof (T), sizeof (T));
+          set (neighbours[n].receive_begin + k, value);
+        }
   }
 
   template <typename T>

@@ -73,6 +73,12 @@ namespace spall::dem
      */
     void set_material (double density, double compactness);
 
+    /** Positions of the owned DEs. */
+    std::vector<Vec3> owned_positions () const
+    {
+      return {position.begin (), position.begin () + static_cast<long> (n_owned)};
+    }
+
     /** Mean radius of the owned DEs. */
     double mean_radius () const;
     double max_radius () const;
