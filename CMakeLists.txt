@@ -25,6 +25,7 @@ file(GLOB_RECURSE SPALL_SOURCES CONFIGURE_DEPENDS source/*.cc)
 list(FILTER SPALL_SOURCES EXCLUDE REGEX "source/app/")
 add_library(spall_lib STATIC ${SPALL_SOURCES})
 target_include_directories(spall_lib PUBLIC include ${CMAKE_BINARY_DIR}/include)
+target_compile_definitions(spall_lib PRIVATE SPALL_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 deal_ii_setup_target(spall_lib)
 
 add_executable(spall source/app/main.cc)

@@ -3,6 +3,7 @@
 
 #include <spall/base/exceptions.h>
 #include <spall/base/version.h>
+#include <spall/calibration/calibrate_command.h>
 #include <spall/scene/pack_command.h>
 #include <spall/scene/scene.h>
 
@@ -18,6 +19,9 @@ namespace
     "  spall check SCENE.prm                parse and build a scene without running it\n"
     "  spall pack SCENE.prm --output FILE   pack the scene's DEM zone into a packing file\n"
     "                                       (read back with DEM/Packing/Type = file)\n"
+    "  spall calibrate elastic FILE.prm --output DIR\n"
+    "                                       identify the micro-macro constants of the\n"
+    "                                       dense packings (writes DIR/calibration.prm)\n"
     "  spall info --parameters              every scene parameter: documentation, type,\n"
     "                                       range and default\n"
     "  spall --help | --version\n"
@@ -92,6 +96,13 @@ main (int argc, char **argv)
           spall::base::check_input (args.size () == 4 && args[2] == "--output",
                                     std::string ("usage: spall pack SCENE.prm --output FILE\n") + usage);
           spall::scene::pack_scene (spall::scene::SceneFile (args[1]), args[3], std::cout);
+          return 0;
+        }
+      if (args[0] == "calibrate")
+        {
+          spall::base::check_input (args.size () == 5 && args[1] == "elastic" && args[3] == "--output",
+                                    std::string ("usage: spall calibrate elastic FILE.prm --output DIR\n") + usage);
+          spall::calibration::calibrate_elastic_command (args[2], args[4], std::cout);
           return 0;
         }
       if (args[0] == "run" || args[0] == "check")

@@ -1,4 +1,5 @@
 #include <spall/base/parameters.h>
+#include <spall/base/text.h>
 
 #include <deal.II/base/utilities.h>
 
@@ -13,15 +14,6 @@ namespace spall::base
     {
       return unit.empty () ? doc : "[" + unit + "] " + doc;
     }
-
-    std::string
-    format_double (const double x)
-    {
-      std::ostringstream s;
-      s.precision (17);
-      s << x;
-      return s.str ();
-    }
   } // namespace
 
   void
@@ -29,7 +21,7 @@ namespace spall::base
                   const double default_value, const double min, const double max,
                   const std::string &unit, const std::string &doc)
   {
-    prm.declare_entry (name, format_double (default_value), dealii::Patterns::Double (min, max),
+    prm.declare_entry (name, exact_text (default_value), dealii::Patterns::Double (min, max),
                        with_unit (unit, doc));
   }
 
@@ -46,7 +38,7 @@ namespace spall::base
   std::string
   to_string (const Vec3 &v)
   {
-    return format_double (v.x) + ", " + format_double (v.y) + ", " + format_double (v.z);
+    return exact_text (v.x) + ", " + exact_text (v.y) + ", " + exact_text (v.z);
   }
 
   void

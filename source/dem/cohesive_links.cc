@@ -140,8 +140,9 @@ namespace spall::dem
     double energy = 0.;
     for (std::size_t l = 0; l < size (); ++l)
       if (first[l] < p.n_owned)
+        // K_S = 0 (r = 0, nu = 1/alpha) holds no shear force and no shear energy.
         energy += 0.5 * normal_force[l] * normal_force[l] / normal_stiffness[l] +
-                  0.5 * norm_square (shear_force[l]) / shear_stiffness[l];
+                  (shear_stiffness[l] > 0. ? 0.5 * norm_square (shear_force[l]) / shear_stiffness[l] : 0.);
     return energy;
   }
 

@@ -146,7 +146,7 @@ namespace spall::dem
     for (std::size_t c = 0; c < first.size (); ++c)
       if (active[c] && first[c] < p.n_owned)
         energy += 0.5 * (normal_force[c] * normal_force[c] +
-                         norm_square (shear_force[c]) / r) / normal_stiffness[c];
+                         (r > 0. ? norm_square (shear_force[c]) / r : 0.)) / normal_stiffness[c];
     return energy;
   }
 

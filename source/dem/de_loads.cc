@@ -113,8 +113,15 @@ namespace spall::dem
     base::declare_string (prm, "Region", "all", region_doc);
     base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s",
                         "Imposed velocity V (0 fixes the DEs); rotations are blocked.");
+    for (const char *component : {"x", "y", "z"})
+      base::declare_vec3 (prm, std::string ("Velocity gradient ") + component, {}, -1e9, 1e9,
+                          "1/s",
+                          std::string ("Row of the velocity gradient L for v_") + component +
+                            ": d v_" + component + " / d(x, y, z); v = (V + L (x0 - c)) f(t).");
+    base::declare_vec3 (prm, "Gradient origin", {}, -1e4, 1e4, "m",
+                        "Point c where the gradient term vanishes.");
     base::declare_string (prm, "Time function", "constant",
-                          "Multiplier f(t) of V: " + base::TimeFunction::syntax () + ".");
+                          "Multiplier f(t) of the velocity: " + base::TimeFunction::syntax () + ".");
   }
 
   void
@@ -123,6 +130,14 @@ namespace spall::dem
     where = place;
     region_spec = prm.get ("Region");
     velocity = base::get_vec3 (prm, "Velocity");
+    const char *components[] = {"x", "y", "z"};
+    for (unsigned int i = 0; i < 3; ++i)
+      {
+        const Vec3 row = base::get_vec3 (prm, std::string ("Velocity gradient ") + components[i]);
+        for (unsigned int j = 0; j < 3; ++j)
+          gradient_columns[j][i] = row[j];
+      }
+    gradient_origin = base::get_vec3 (prm, "Gradient origin");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
   }
 
@@ -143,11 +158,11 @@ namespace spall::dem
   void
   ImposedMotion::add_reactions (ParticleStore &p, const double time, const double dt)
   {
-    const Vec3 v_new = velocity_at (time + 0.5 * dt);
     double power = 0.;
     total_reaction = Vec3{};
     for (const std::uint32_t i : group.members)
       {
+        const Vec3 v_new = velocity_at (time + 0.5 * dt, p.initial_position[i]);
         // Reaction = what must be added to the computed force to produce the imposed
         // acceleration: m dv/dt - f (and I dw/dt - M with w = 0).
         const Vec3 r = dt > 0. ? (p.mass[i] / dt) * (v_new - p.velocity[i]) - p.force[i]

@@ -286,7 +286,7 @@ namespace spall::dem
         // its first point), so their kinetic energy is part of the initial state.
         if (particles.motion_group[i] >= 0)
           {
-            particles.velocity[i] = imposed[particles.motion_group[i]].velocity_at (-0.5 * dt);
+            particles.velocity[i] = imposed[particles.motion_group[i]].velocity_at (-0.5 * dt, particles.initial_position[i]);
             particles.angular_velocity[i] = Vec3{};
           }
       }
@@ -303,7 +303,7 @@ namespace spall::dem
         Vec3 w = p.angular_velocity[i] + (dt * p.inv_inertia[i]) * p.moment[i];
         if (p.motion_group[i] >= 0)
           {
-            v = imposed[p.motion_group[i]].velocity_at (time_mid);
+            v = imposed[p.motion_group[i]].velocity_at (time_mid, p.initial_position[i]);
             w = Vec3{};
           }
         // ½ m v^{n-1/2}·v^{n+1/2}: the kinetic energy that central differences conserve.
@@ -506,7 +506,9 @@ namespace spall::dem
                                    parallel::max (strain)});
     values.insert (values.end (), sums.begin () + 1, sums.begin () + 7);
     for (const auto &probe : probes)
-      values.push_back (probe.value (particles));
+      values.push_back (probe.quantity == DemProbe::Quantity::stress
+                          ? probe.value (group_stress (p, probe.group, cohesive, contacts.get (), compactness))
+                          : probe.value (particles));
     values.insert (values.end (), sums.begin () + 7, sums.end ());
   }
 

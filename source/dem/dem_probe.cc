@@ -6,6 +6,8 @@
 #include <spall/parallel/reductions.h>
 #include <spall/mesh/region.h>
 
+#include <algorithm>
+
 namespace spall::dem
 {
   void
@@ -15,10 +17,12 @@ namespace spall::dem
                                            "subsection name).");
     base::declare_string (prm, "Region", "all", "DEs whose centre lies in this region (see "
                                                 "'Initial velocity/Region').");
-    base::declare_choice (prm, "Quantity", "displacement", "displacement|velocity|force",
-                          "Mean displacement [m], mean velocity [m/s] or resultant force [N] "
-                          "of the group.");
-    base::declare_choice (prm, "Component", "x", "x|y|z|norm", "Which component.");
+    base::declare_choice (prm, "Quantity", "displacement", "displacement|position|velocity|force|stress",
+                          "Mean displacement [m], mean position [m], mean velocity [m/s], "
+                          "resultant force [N] or mean stress [Pa, tension positive] of the "
+                          "group.");
+    base::declare_choice (prm, "Component", "x", "x|y|z|norm|xx|yy|zz|xy|yz|xz",
+                          "Which component: x, y, z or norm of a vector; xx ... xz of the stress.");
   }
 
   void
@@ -34,8 +38,19 @@ namespace spall::dem
     // Parsed once here so that value(), called at every history line, compares no strings.
     const std::string q = prm.get ("Quantity"), c = prm.get ("Component");
     quantity = q == "displacement" ? Quantity::displacement
-                                   : (q == "velocity" ? Quantity::velocity : Quantity::force);
-    component = c == "x" ? 0 : (c == "y" ? 1 : (c == "z" ? 2 : 3));
+               : q == "position"   ? Quantity::position
+               : q == "velocity"   ? Quantity::velocity
+               : q == "force"      ? Quantity::force
+                                   : Quantity::stress;
+    const std::vector<std::string> vector_components = {"x", "y", "z", "norm"},
+                                   tensor_components = {"xx", "yy", "zz", "xy", "yz", "xz"};
+    const auto &allowed = quantity == Quantity::stress ? tensor_components : vector_components;
+    const auto found = std::find (allowed.begin (), allowed.end (), c);
+    base::check_input (found != allowed.end (),
+                       where + ", entry 'Component': '" + c + "' is not a component of the " + q +
+                         (quantity == Quantity::stress ? " (allowed: xx, yy, zz, xy, yz, xz)"
+                                                       : " (allowed: x, y, z, norm)"));
+    component = static_cast<unsigned int> (found - allowed.begin ());
   }
 
   void
@@ -54,6 +69,8 @@ namespace spall::dem
       {
         if (quantity == Quantity::displacement)
           sum += p.position[i] - p.initial_position[i];
+        else if (quantity == Quantity::position)
+          sum += p.position[i];
         else if (quantity == Quantity::velocity)
           sum += p.velocity[i];
         else

@@ -12,7 +12,7 @@
 
 namespace spall::scene
 {
-  void
+  dem::ZonePacking
   pack_scene (const SceneFile &file, const std::string &output, std::ostream &log)
   {
     dealii::ParameterHandler prm;
@@ -26,7 +26,7 @@ namespace spall::scene
     prm.leave_subsection ();
     const double seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
     if (parallel::this_rank () != 0)
-      return;
+      return packing;
     dem::write_packing_file (output, packing);
     io::JsonObject report;
     report.set ("scene", file.path ());
@@ -42,5 +42,6 @@ namespace spall::scene
         << packing.spheres.size () / seconds << " DEs per second) -> " << output << "\n";
     if (packing.report)
       log << packing.report->text () << "\n";
+    return packing;
   }
 } // namespace spall::scene

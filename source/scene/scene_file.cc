@@ -1,19 +1,77 @@
 #include <spall/base/exceptions.h>
+#include <spall/base/text.h>
 #include <spall/scene/scene_file.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace spall::scene
 {
+  namespace
+  {
+    std::string
+    read_text (const std::string &path, const std::string &what)
+    {
+      std::ifstream in (path);
+      base::check_input (static_cast<bool> (in), "cannot open the " + what + " '" + path + "'");
+      std::ostringstream buffer;
+      buffer << in.rdbuf ();
+      return buffer.str ();
+    }
+
+    /** The first word of a parameter-file line, without comment ("" for none). */
+    std::string
+    first_word (const std::string &line, std::string &rest)
+    {
+      const std::string code = base::trim (line.substr (0, line.find ('#')));
+      const auto blank = code.find_first_of (" \t");
+      rest = blank == std::string::npos ? std::string () : base::trim (code.substr (blank));
+      return code.substr (0, blank);
+    }
+  } // namespace
+
   SceneFile::SceneFile (const std::string &path) : file (path)
   {
-    std::ifstream in (path);
-    base::check_input (static_cast<bool> (in), "cannot open the scene file '" + path + "'");
-    std::ostringstream buffer;
-    buffer << in.rdbuf ();
-    text = buffer.str ();
-    scanned = base::SceneContents::scan (text);
+    const std::string original = read_text (path, "scene file");
+    // deal.II opens an included file relative to the working directory; a scene's
+    // includes are relative to the scene, so each `include` line gets the resolved
+    // path (the line count, hence deal.II's line numbers, stays the same). The scan of
+    // the subsections present also sees the included text.
+    const std::filesystem::path directory = std::filesystem::path (path).parent_path ();
+    std::istringstream lines (original);
+    std::string line, scanned_text;
+    int depth = 0;
+    for (unsigned int number = 1; std::getline (lines, line); ++number)
+      {
+        std::string rest;
+        const std::string word = first_word (line, rest);
+        depth += word == "subsection" ? 1 : (word == "end" ? -1 : 0);
+        if (word == "include")
+          {
+            const std::string where = path + ", line " + std::to_string (number);
+            base::check_input (depth == 0, where + ": 'include' is allowed at the top level "
+                                                   "only, outside any subsection");
+            base::check_input (!rest.empty (), where + ": 'include' needs a file name");
+            const std::filesystem::path target = std::filesystem::path (rest).is_absolute ()
+                                                   ? std::filesystem::path (rest)
+                                                   : directory / rest;
+            const std::string included = read_text (target.string (), "file included at " + where + ",");
+            std::istringstream inner (included);
+            for (std::string inner_line; std::getline (inner, inner_line);)
+              {
+                std::string unused;
+                base::check_input (first_word (inner_line, unused) != "include",
+                                   target.string () + " (included at " + where +
+                                     "): an included file must not include another");
+              }
+            line = "include " + std::filesystem::absolute (target).string ();
+            scanned_text += included + "\n";
+          }
+        text += line + "\n";
+        scanned_text += line + "\n";
+      }
+    scanned = base::SceneContents::scan (scanned_text);
   }
 
   void
@@ -21,7 +79,8 @@ namespace spall::scene
   {
     try
       {
-        prm.parse_input (file);
+        std::istringstream in (text);
+        prm.parse_input (in, file);
       }
     catch (const dealii::ExceptionBase &e)
       {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <sstream>
 #include <string>
 
 namespace spall::base
@@ -27,5 +28,15 @@ namespace spall::base
         return false;
       }
     return used > 0 && trim (text.substr (used)).empty ();
+  }
+
+  /** @p x with 17 significant digits: reads back as the same double. */
+  inline std::string
+  exact_text (const double x)
+  {
+    std::ostringstream s;
+    s.precision (17);
+    s << x;
+    return s.str ();
   }
 } // namespace spall::base

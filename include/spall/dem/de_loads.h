@@ -53,9 +53,11 @@ namespace spall::dem
 
   /**
    * Subsection `Imposed velocity` (repeatable: `Imposed velocity 2`, ...): DEs whose
-   * velocity is V f(t) and whose rotation is blocked; V = 0 fixes them. The reaction
-   * force (what the supports must push) is recorded for probes and its work for the
-   * ledger.
+   * velocity is (V + L (x0 - c)) f(t), with x0 the DE's initial centre, and whose
+   * rotation is blocked; V = 0, L = 0 fixes them. The gradient L imposes an affine
+   * displacement field on the group (a homogeneous strain, for virtual material tests).
+   * The reaction force (what the supports must push) is recorded for probes and its
+   * work for the ledger.
    */
   struct ImposedMotion
   {
@@ -67,10 +69,17 @@ namespace spall::dem
      * work if dt_work > 0. total_reaction is this rank's share.
      */
     void add_reactions (ParticleStore &particles, double time, double dt_work);
-    Vec3 velocity_at (double time) const { return function.value (time) * velocity; }
+    Vec3 velocity_at (double time, const Vec3 &initial_position) const
+    {
+      const Vec3 d = initial_position - gradient_origin;
+      const Vec3 v = velocity + d.x * gradient_columns[0] + d.y * gradient_columns[1] + d.z * gradient_columns[2];
+      return function.value (time) * v;
+    }
 
     std::string name, region_spec, where;
-    Vec3 velocity;
+    Vec3 velocity, gradient_origin;
+    /** Columns of L: gradient_columns[j][i] = dv_i / dx_j. */
+    Vec3 gradient_columns[3];
     base::TimeFunction function;
     DeGroup group;
     Vec3 total_reaction;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <spall/dem/de_group.h>
+#include <spall/dem/group_stress.h>
 #include <spall/dem/particle_store.h>
 
 #include <string>
@@ -19,9 +20,10 @@ namespace spall::dem
 {
   /**
    * Subsection `Probe` (repeatable: `Probe 2`, ...): a scalar of a DE group written to
-   * history.csv: mean displacement, mean velocity (at the half step) or the resultant
-   * of the forces acting on the group (for a fixed group: minus the support reaction),
-   * one component or the norm.
+   * history.csv: mean displacement, mean position (the gauge point of a strain
+   * measurement), mean velocity (at the half step), the resultant of the forces acting
+   * on the group (for a fixed group: minus the support reaction), one component or the
+   * norm; or a component of the group's mean stress (group_stress.h).
    */
   struct DemProbe
   {
@@ -29,18 +31,22 @@ namespace spall::dem
     void parse_parameters (dealii::ParameterHandler &prm, const std::string &where,
                            const std::string &default_name);
     void select (const ParticleStore &particles, const mesh::HostMesh &mesh);
+    /** The probed value; @p stress is the group's mean stress, used for Quantity::stress. */
     double value (const ParticleStore &particles) const;
+    double value (const SymmetricTensor &stress) const { return stress[component]; }
 
     enum class Quantity
     {
       displacement,
+      position,
       velocity,
-      force
+      force,
+      stress
     };
 
     std::string name, region_spec, where;
     Quantity quantity = Quantity::displacement;
-    /** 0, 1, 2 for x, y, z; 3 for the norm. */
+    /** 0, 1, 2 for x, y, z; 3 for the norm; for stress 0 to 5: xx, yy, zz, xy, yz, xz. */
     unsigned int component = 0;
     DeGroup group;
   };
