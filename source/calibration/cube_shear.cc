@@ -47,10 +47,10 @@ namespace spall::calibration
     const Vec3 core_low = Vec3{margin, margin, margin}, core_high = l - core_low;
     unsigned int number = 1;
     s << probe_text (number++, "core stress xz", box_region (core_low, core_high), "stress", "xz")
-      << gauge_band (number, "z low", box_region (core_low, {core_high.x, core_high.y, core_low.z + w}), "x")
-      << gauge_band (number, "z high", box_region ({core_low.x, core_low.y, core_high.z - w}, core_high), "x")
-      << gauge_band (number, "x low", box_region (core_low, {core_low.x + w, core_high.y, core_high.z}), "z")
-      << gauge_band (number, "x high", box_region ({core_high.x - w, core_low.y, core_low.z}, core_high), "z")
+      << gauge_band (number, "z low", box_region (core_low, {core_high.x, core_high.y, core_low.z + w}), "x", "z")
+      << gauge_band (number, "z high", box_region ({core_low.x, core_low.y, core_high.z - w}, core_high), "x", "z")
+      << gauge_band (number, "x low", box_region (core_low, {core_low.x + w, core_high.y, core_high.z}), "z", "x")
+      << gauge_band (number, "x high", box_region ({core_high.x - w, core_low.y, core_low.z}, core_high), "z", "x")
       << "end\n"
       << "subsection Output\n"
       << "  set History interval = " << exact_text (t / 20.) << "\n"

@@ -26,8 +26,7 @@ namespace spall::calibration
     dem::MicroMacro
     sweep_law (const double youngs_modulus, const double r)
     {
-      dem::MicroMacro law;
-      law.youngs_modulus = youngs_modulus;
+      dem::MicroMacro law = dem::MicroMacro::netgen (youngs_modulus, 0.);
       law.poisson_ratio = model_poisson_ratio (law.alpha, r);
       return law;
     }
@@ -200,8 +199,8 @@ namespace spall::calibration
       const double n = c.verification.poisson_ratio / p.law.poisson_ratio - 1.;
       std::ostringstream t;
       t << "# Micro-macro constants of spall's dense packings, by `spall calibrate elastic`\n"
-        << "# (MODEL 2.2). Identified on a " << s.layers << "-layer prism " << base::to_string (p.size)
-        << " m, " << c.n_des << " DEs\n"
+        << "# (MODEL 2.2). Identified on a " << s.layers << "-layer prism " << p.size.x << " x "
+        << p.size.y << " x " << p.size.z << " m, " << c.n_des << " DEs\n"
         << "# (mean radius " << exact_text (p.radius) << " m, R_max/R_min " << p.radius_ratio << ", seed "
         << p.seed << ", lambda " << c.lambda << ", compactness " << c.compactness << ").\n"
         << "# Verification at E = " << p.law.youngs_modulus << " Pa, nu = " << p.law.poisson_ratio

@@ -35,12 +35,12 @@ namespace spall::calibration
       << "  end\n";
     unsigned int number = 1;
     const double z0 = 0.375 * l.z, z1 = 0.625 * l.z, w = 3. * r;
-    s << gauge_band (number, "z low", box_region ({-far, -far, 0.3375 * l.z - 0.5 * w}, {far, far, 0.3375 * l.z + 0.5 * w}), "z")
-      << gauge_band (number, "z high", box_region ({-far, -far, 0.6625 * l.z - 0.5 * w}, {far, far, 0.6625 * l.z + 0.5 * w}), "z")
-      << gauge_band (number, "x low", box_region ({-far, -far, z0}, {w, far, z1}), "x")
-      << gauge_band (number, "x high", box_region ({l.x - w, -far, z0}, {far, far, z1}), "x")
-      << gauge_band (number, "y low", box_region ({-far, -far, z0}, {far, w, z1}), "y")
-      << gauge_band (number, "y high", box_region ({-far, l.y - w, z0}, {far, far, z1}), "y");
+    s << gauge_band (number, "z low", box_region ({-far, -far, 0.3375 * l.z - 0.5 * w}, {far, far, 0.3375 * l.z + 0.5 * w}), "z", "z")
+      << gauge_band (number, "z high", box_region ({-far, -far, 0.6625 * l.z - 0.5 * w}, {far, far, 0.6625 * l.z + 0.5 * w}), "z", "z")
+      << gauge_band (number, "x low", box_region ({-far, -far, z0}, {w, far, z1}), "x", "x")
+      << gauge_band (number, "x high", box_region ({l.x - w, -far, z0}, {far, far, z1}), "x", "x")
+      << gauge_band (number, "y low", box_region ({-far, -far, z0}, {far, w, z1}), "y", "y")
+      << gauge_band (number, "y high", box_region ({-far, l.y - w, z0}, {far, far, z1}), "y", "y");
     s << "end\n"
       << "subsection Output\n"
       << "  set History interval = " << base::exact_text (t / 20.) << "\n"

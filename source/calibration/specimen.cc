@@ -84,12 +84,12 @@ namespace spall::calibration
 
   std::string
   gauge_band (unsigned int &number, const std::string &name, const std::string &region,
-              const std::string &component)
+              const std::string &displacement, const std::string &across)
   {
-    const std::string displacement = probe_text (number, name + " u", region, "displacement", component);
-    const std::string position = probe_text (number + 1, name + " x", region, "position", component);
+    const std::string u = probe_text (number, name + " u", region, "displacement", displacement);
+    const std::string x = probe_text (number + 1, name + " x", region, "position", across);
     number += 2;
-    return displacement + position;
+    return u + x;
   }
 
   double

@@ -70,11 +70,15 @@ namespace spall::dem
                           "Macroscopic Young's modulus E of the concrete.");
     base::declare_double (prm, "Poisson's ratio", 0.2, 0., 0.499, "-",
                           "Macroscopic Poisson's ratio nu, at most 1/alpha.");
-    base::declare_double (prm, "Micro-macro alpha", 3.9, 1e-3, 100., "-",
-                          "alpha of the Donze-Hentz relations (MODEL 2.2); default: thesis "
-                          "NETGEN value.");
-    base::declare_double (prm, "Micro-macro beta", 3.03125, 1e-3, 100., "-", "beta, idem.");
-    base::declare_double (prm, "Micro-macro gamma", 4.8115, 0., 100., "-", "gamma, idem.");
+    const MicroMacro spall_packings;
+    base::declare_double (prm, "Micro-macro alpha", spall_packings.alpha, 1e-3, 100., "-",
+                          "alpha of the Donze-Hentz relations (MODEL 2.2); default: spall's "
+                          "dense packings (R_max/R_min = 3, lambda auto), as identified by "
+                          "`spall calibrate elastic`. The thesis's NETGEN packings: 3.9.");
+    base::declare_double (prm, "Micro-macro beta", spall_packings.beta, 1e-3, 100., "-",
+                          "beta, idem. NETGEN: 3.03125.");
+    base::declare_double (prm, "Micro-macro gamma", spall_packings.gamma, 0., 100., "-",
+                          "gamma, idem. NETGEN: 4.8115.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("DEM");

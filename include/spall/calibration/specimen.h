@@ -48,12 +48,13 @@ namespace spall::calibration
                           const std::string &quantity, const std::string &component);
 
   /**
-   * A strain gauge band as scene text: probes `NAME u` (mean displacement) and `NAME x`
-   * (mean position) along @p component of the DEs of @p region, numbered from
-   * @p number on (which it advances).
+   * A strain gauge band as scene text: probes `NAME u`, the mean displacement along
+   * @p displacement, and `NAME x`, the mean position along @p across (the direction
+   * in which two bands are apart), of the DEs of @p region, numbered from @p number on
+   * (which it advances).
    */
   std::string gauge_band (unsigned int &number, const std::string &name, const std::string &region,
-                          const std::string &component);
+                          const std::string &displacement, const std::string &across);
 
   /**
    * Strain between two gauge bands at row @p row of a history: the difference of their

@@ -8,16 +8,23 @@ namespace spall::dem
   /**
    * Donzé–Hentz micro–macro relations (MODEL §2.2): link stiffnesses from the
    * macroscopic Young's modulus E and Poisson's ratio nu. alpha, beta, gamma depend on
-   * the packing method; the defaults are the thesis's values for NETGEN-meshed
-   * SpherePadder++ packings until `spall calibrate elastic` identifies spall's own.
+   * the packing method; the defaults are those `spall calibrate elastic` identifies
+   * for spall's dense packings with R_max / R_min = 3 and lambda for a coordination of
+   * 12 (prm/calibration/dense_packing.prm, doc/packing.md).
    */
   struct MicroMacro
   {
     double youngs_modulus = 30e9;
     double poisson_ratio = 0.2;
-    double alpha = 3.9;
-    double beta = 3.03125;
-    double gamma = 4.8115;
+    double alpha = 3.593;
+    double beta = 2.833;
+    double gamma = 4.507;
+
+    /** The thesis's constants for SpherePadder++ packings of NETGEN meshes (MODEL §2.2). */
+    static MicroMacro netgen (const double youngs_modulus, const double poisson_ratio)
+    {
+      return {youngs_modulus, poisson_ratio, 3.9, 3.03125, 4.8115};
+    }
 
     /** r = K_S / K_N = (1 - alpha nu) / (1 + nu). */
     double stiffness_ratio () const

@@ -1,0 +1,134 @@
+// Elastic calibration of spall's dense packings (MODEL §2.2, [pack]): the identification
+// on a 4-layer prism, then, with the identified constants and no re-identification,
+// refined prisms, other seeds and pure shear reproduce E, nu and G (thesis Tables 2–3,
+// §2.4.1.3).
+#include <spall/calibration/cube_shear.h>
+#include <spall/calibration/elastic_calibration.h>
+#include <spall/scene/pack_command.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "scene_runner.h"
+
+namespace
+{
+  using namespace spall;
+  using namespace spall::calibration;
+
+  const double target_e = 35e9, target_nu = 0.2;
+
+  std::string
+  output (const std::string &name)
+  {
+    const std::string dir = std::string (SPALL_TEST_OUTPUT) + "/" + name;
+    std::filesystem::remove_all (dir);
+    std::filesystem::create_directories (dir);
+    return dir;
+  }
+
+  /** The prism of prm/calibration/elastic.prm at @p layers, with the default (shipped) constants. */
+  Specimen
+  prism (const unsigned int layers, const unsigned int seed = 1)
+  {
+    Specimen s;
+    s.law = dem::MicroMacro{target_e, target_nu};
+    s.radius = 0.04 / (5. * layers);
+    s.seed = seed;
+    return s;
+  }
+
+  /** Packs @p specimen with `spall pack` into DIR/specimen.pack. */
+  void
+  pack (const Specimen &specimen, const std::string &dir)
+  {
+    std::ofstream (dir + "/pack.prm") << specimen.scene_head (0., "") << "end\n";
+    std::ostringstream log;
+    scene::pack_scene (scene::SceneFile (dir + "/pack.prm"), dir + "/specimen.pack", log);
+  }
+
+  CompressionResult
+  compress (const Specimen &specimen, const std::string &name)
+  {
+    const std::string dir = output (name);
+    pack (specimen, dir);
+    const CompressionResult c = compress_prism (specimen, "specimen.pack", dir, "compression");
+    std::cout << name << ": E = " << c.youngs_modulus << " (" << (c.youngs_modulus / target_e - 1.) * 100.
+              << " %), nu = " << c.poisson_ratio << " (" << (c.poisson_ratio / target_nu - 1.) * 100.
+              << " %), " << c.wall_time << " s\n";
+    EXPECT_LT (c.quasi_static_error (), 0.01) << "not quasi-static";
+    return c;
+  }
+
+  TEST (ElasticCalibration, FourLayerPrismIdentifiesTheShippedConstants)
+  {
+    ElasticCalibrationSettings settings;
+    settings.specimen = prism (4);
+    settings.stiffness_ratios = {0., 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.};
+    std::ostringstream log;
+    const ElasticCalibration c = calibrate_elastic (settings, output ("calibration"), log);
+    std::cout << log.str ();
+    for (const auto &point : c.sweep)
+      EXPECT_LT (point.compression.quasi_static_error (), 0.01) << "r = " << point.stiffness_ratio;
+    // The Donze-Hentz forms fit the sweep: nu to 0.01, E to 2 % rms.
+    EXPECT_LT (c.fit.rms_poisson, 0.01);
+    EXPECT_LT (c.fit.rms_modulus, 0.02);
+    // The scale on E is a small correction of the linear fit.
+    EXPECT_NEAR (c.scale, 1., 0.03);
+    // With the final constants the 4-layer prism hits E to 0.5 % and nu to 5 %.
+    EXPECT_NEAR (c.verification.youngs_modulus, target_e, 0.005 * target_e);
+    EXPECT_NEAR (c.verification.poisson_ratio, target_nu, 0.05 * target_nu);
+    // The scene defaults are these constants (to their 4 digits): re-run
+    // `spall calibrate elastic prm/calibration/elastic.prm` and update them if this fails.
+    const dem::MicroMacro defaults;
+    EXPECT_NEAR (c.constants.alpha, defaults.alpha, 1e-3 * defaults.alpha);
+    EXPECT_NEAR (c.constants.beta, defaults.beta, 1e-3 * defaults.beta);
+    EXPECT_NEAR (c.constants.gamma, defaults.gamma, 1e-3 * defaults.gamma);
+  }
+
+  /** Thesis Tables 2-3: up to 9 layers (about 10 times the DEs), E and nu within 10 %. */
+  class RefinedPrism : public ::testing::TestWithParam<unsigned int>
+  {};
+
+  TEST_P (RefinedPrism, KeepsEAndNuWithoutReidentification)
+  {
+    const unsigned int layers = GetParam ();
+    const CompressionResult c = compress (prism (layers), "refined_" + std::to_string (layers));
+    EXPECT_NEAR (c.youngs_modulus, target_e, 0.1 * target_e);
+    EXPECT_NEAR (c.poisson_ratio, target_nu, 0.1 * target_nu);
+  }
+
+  INSTANTIATE_TEST_SUITE_P (Layers, RefinedPrism, ::testing::Values (6u, 9u));
+  // The whole series of doc/packing.md (opt-in: --gtest_also_run_disabled_tests).
+  INSTANTIATE_TEST_SUITE_P (DISABLED_OtherLayers, RefinedPrism, ::testing::Values (5u, 7u, 8u));
+
+  TEST (ElasticCalibration, OtherSeedsGiveEWithinThreePercent)
+  {
+    const double e1 = compress (prism (4, 1), "seed_1").youngs_modulus;
+    for (const unsigned int seed : {2u, 3u})
+      {
+        const double e = compress (prism (4, seed), "seed_" + std::to_string (seed)).youngs_modulus;
+        EXPECT_NEAR (e, e1, 0.03 * e1) << "seed " << seed;
+      }
+  }
+
+  TEST (ElasticCalibration, PureShearGivesGFromEAndNu)
+  {
+    // A 60 mm cube at the 4-layer radius (2 mm): its core (the middle 30 mm) holds
+    // about 400 DEs.
+    Specimen cube = prism (4);
+    cube.size = {0.06, 0.06, 0.06};
+    const std::string dir = output ("shear");
+    pack (cube, dir);
+    const ShearResult s = shear_cube (cube, "specimen.pack", dir, "shear");
+    const double expected = target_e / (2. * (1. + target_nu));
+    std::cout << "G = " << s.shear_modulus << " (" << (s.shear_modulus / expected - 1.) * 100.
+              << " %), at half load " << s.shear_modulus_half << ", gamma = " << s.shear_strain << ", "
+              << s.wall_time << " s\n";
+    EXPECT_NEAR (s.shear_strain, 2e-4, 0.2 * 2e-4); // the core follows the imposed strain
+    EXPECT_NEAR (s.shear_modulus, expected, 0.1 * expected);
+    EXPECT_NEAR (s.shear_modulus_half, s.shear_modulus, 0.01 * s.shear_modulus);
+  }
+} // namespace
