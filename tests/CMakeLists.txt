@@ -21,6 +21,9 @@ gtest_discover_tests(verification_tests PROPERTIES LABELS verification DISCOVERY
 # Every shipped scene must parse and build.
 file(GLOB_RECURSE SPALL_SCENES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/prm/*.prm ${PROJECT_SOURCE_DIR}/examples/*.prm)
+# Calibration inputs and results are not scenes (the calibration test reads the input;
+# examples/calibration includes the result).
+list(FILTER SPALL_SCENES EXCLUDE REGEX "/prm/calibration/")
 foreach(scene ${SPALL_SCENES})
   file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${scene})
   add_test(NAME "parses/${name}" COMMAND spall check ${scene})

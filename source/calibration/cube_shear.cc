@@ -46,7 +46,10 @@ namespace spall::calibration
     const double margin = 0.25 * std::min ({l.x, l.y, l.z}), w = 3. * r;
     const Vec3 core_low = Vec3{margin, margin, margin}, core_high = l - core_low;
     unsigned int number = 1;
-    s << probe_text (number++, "core stress xz", box_region (core_low, core_high), "stress", "xz")
+    const Vec3 core = core_high - core_low;
+    s << probe_text (number++, "mean stress xz", "all minus " + inside, "reaction stress", "xz", l.x * l.y * l.z)
+      << probe_text (number++, "core stress xz", box_region (core_low, core_high), "stress", "xz",
+                     core.x * core.y * core.z)
       << gauge_band (number, "z low", box_region (core_low, {core_high.x, core_high.y, core_low.z + w}), "x", "z")
       << gauge_band (number, "z high", box_region ({core_low.x, core_low.y, core_high.z - w}, core_high), "x", "z")
       << gauge_band (number, "x low", box_region (core_low, {core_low.x + w, core_high.y, core_high.z}), "z", "x")
@@ -58,16 +61,23 @@ namespace spall::calibration
 
     const GeneratedRun run = run_generated_scene (s.str (), directory, name);
     const io::History &h = run.history;
-    const auto tau = h.column ("dem: core stress xz");
-    const auto modulus = [&] (const std::size_t row, double &gamma) {
-      gamma = gauge_strain (h, "z low", "z high", row) + gauge_strain (h, "x low", "x high", row);
-      return tau[row] / gamma;
+    const auto tau = h.column ("dem: mean stress xz"), tau_core = h.column ("dem: core stress xz");
+    const auto core_strain = [&] (const std::size_t row) {
+      return gauge_strain (h, "z low", "z high", row) + gauge_strain (h, "x low", "x high", row);
+    };
+    // The imposed strain at a row: the time integral of the ramped rate.
+    const auto time = h.column ("time");
+    const auto imposed_strain = [&] (const std::size_t row) {
+      const double s = time[row], ramp = 0.5 * t;
+      return rate * (s < ramp ? 0.5 * s * s / ramp : s - 0.5 * ramp);
     };
     ShearResult result;
     const std::size_t last = h.rows.size () - 1;
-    result.shear_modulus = modulus (last, result.shear_strain);
-    double gamma_half = 0.;
-    result.shear_modulus_half = modulus (last / 2, gamma_half);
+    result.shear_strain = imposed_strain (last);
+    result.shear_modulus = tau[last] / result.shear_strain;
+    result.shear_modulus_half = tau[last / 2] / imposed_strain (last / 2);
+    result.core_shear_strain = core_strain (last);
+    result.core_shear_modulus = tau_core[last] / result.core_shear_strain;
     result.wall_time = run.wall_time;
     return result;
   }

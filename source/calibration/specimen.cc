@@ -70,15 +70,17 @@ namespace spall::calibration
 
   std::string
   probe_text (const unsigned int number, const std::string &name, const std::string &region,
-              const std::string &quantity, const std::string &component)
+              const std::string &quantity, const std::string &component, const double volume)
   {
     std::ostringstream s;
     s << "  subsection Probe " << number << "\n"
       << "    set Name      = " << name << "\n"
       << "    set Region    = " << region << "\n"
       << "    set Quantity  = " << quantity << "\n"
-      << "    set Component = " << component << "\n"
-      << "  end\n";
+      << "    set Component = " << component << "\n";
+    if (volume > 0.)
+      s << "    set Volume    = " << exact_text (volume) << "\n";
+    s << "  end\n";
     return s.str ();
   }
 

@@ -17,12 +17,18 @@ namespace spall::dem
                                            "subsection name).");
     base::declare_string (prm, "Region", "all", "DEs whose centre lies in this region (see "
                                                 "'Initial velocity/Region').");
-    base::declare_choice (prm, "Quantity", "displacement", "displacement|position|velocity|force|stress",
+    base::declare_choice (prm, "Quantity", "displacement", "displacement|position|velocity|force|stress|reaction stress",
                           "Mean displacement [m], mean position [m], mean velocity [m/s], "
                           "resultant force [N] or mean stress [Pa, tension positive] of the "
-                          "group.");
+                          "group; 'reaction stress': the mean stress of a body whose whole "
+                          "boundary is the group of imposed DEs, from their reactions over "
+                          "'Volume'.");
     base::declare_choice (prm, "Component", "x", "x|y|z|norm|xx|yy|zz|xy|yz|xz",
                           "Which component: x, y, z or norm of a vector; xx ... xz of the stress.");
+    base::declare_double (prm, "Volume", 0., 0., 1e9, "m^3",
+                          "Stress: the volume of the group, e.g. of its box; 0 takes the "
+                          "volume its DEs stand for, sum 4/3 pi R^3 / compactness. Reaction "
+                          "stress: the volume of the body (required).");
   }
 
   void
@@ -35,21 +41,24 @@ namespace spall::dem
       if (c == ',' || c == '\n')
         c = '_';
     region_spec = prm.get ("Region");
+    volume = prm.get_double ("Volume");
     // Parsed once here so that value(), called at every history line, compares no strings.
     const std::string q = prm.get ("Quantity"), c = prm.get ("Component");
     quantity = q == "displacement" ? Quantity::displacement
                : q == "position"   ? Quantity::position
                : q == "velocity"   ? Quantity::velocity
                : q == "force"      ? Quantity::force
-                                   : Quantity::stress;
+               : q == "stress"     ? Quantity::stress
+                                   : Quantity::reaction_stress;
     const std::vector<std::string> vector_components = {"x", "y", "z", "norm"},
                                    tensor_components = {"xx", "yy", "zz", "xy", "yz", "xz"};
-    const auto &allowed = quantity == Quantity::stress ? tensor_components : vector_components;
+    const auto &allowed = is_tensor () ? tensor_components : vector_components;
     const auto found = std::find (allowed.begin (), allowed.end (), c);
     base::check_input (found != allowed.end (),
                        where + ", entry 'Component': '" + c + "' is not a component of the " + q +
-                         (quantity == Quantity::stress ? " (allowed: xx, yy, zz, xy, yz, xz)"
-                                                       : " (allowed: x, y, z, norm)"));
+                         (is_tensor () ? " (allowed: xx, yy, zz, xy, yz, xz)" : " (allowed: x, y, z, norm)"));
+    base::check_input (quantity != Quantity::reaction_stress || volume > 0.,
+                       where + ", entry 'Volume': a 'reaction stress' needs the volume of the body (> 0)");
     component = static_cast<unsigned int> (found - allowed.begin ());
   }
 
@@ -59,6 +68,30 @@ namespace spall::dem
     group = DeGroup::select (p, mesh::Region::parse (region_spec, where + ", entry 'Region'", mesh));
     base::check_input (group.size () > 0,
                        where + ": region '" + region_spec + "' holds no DE to probe");
+    if (quantity == Quantity::reaction_stress)
+      for (const std::uint32_t i : group.members)
+        base::check_input (p.motion_group[i] >= 0, where + ": a 'reaction stress' needs DEs with an "
+                                                           "imposed velocity; region '" + region_spec +
+                                                             "' holds a free one");
+  }
+
+  SymmetricTensor
+  DemProbe::reaction_stress (const ParticleStore &p) const
+  {
+    std::vector<double> s (6, 0.);
+    for (const std::uint32_t i : group.members)
+      {
+        const Vec3 &r = p.reaction[i], &x = p.position[i];
+        s[0] += r.x * x.x, s[1] += r.y * x.y, s[2] += r.z * x.z;
+        s[3] += 0.5 * (r.x * x.y + r.y * x.x);
+        s[4] += 0.5 * (r.y * x.z + r.z * x.y);
+        s[5] += 0.5 * (r.x * x.z + r.z * x.x);
+      }
+    parallel::sum_in_place (s);
+    SymmetricTensor t;
+    for (unsigned int k = 0; k < 6; ++k)
+      t[k] = s[k] / volume;
+    return t;
   }
 
   double

@@ -38,16 +38,16 @@ namespace spall::dem
 
   SymmetricTensor
   group_stress (const ParticleStore &p, const DeGroup &group, const CohesiveLinks &cohesive,
-                const ContactLinks *contacts, const double compactness)
+                const ContactLinks *contacts, const double compactness, const double volume)
   {
     // Owned members only: a link across two ranks is held on both, and each end adds
     // its own moment on its owner.
     std::vector<char> in_group (p.size (), 0);
-    double volume = 0.;
+    double volume_of_des = 0.;
     for (const std::uint32_t i : group.members)
       {
         in_group[i] = 1;
-        volume += 4. / 3. * M_PI * std::pow (p.radius[i], 3) / compactness;
+        volume_of_des += 4. / 3. * M_PI * std::pow (p.radius[i], 3) / compactness;
       }
     SymmetricTensor s{};
     for (std::size_t l = 0; l < cohesive.size (); ++l)
@@ -59,10 +59,11 @@ namespace spall::dem
         add_link (s, p, in_group, i, j, c.normal_force, c.shear_force);
       });
     std::vector<double> sums (s.begin (), s.end ());
-    sums.push_back (volume);
+    sums.push_back (volume_of_des);
     parallel::sum_in_place (sums);
+    const double v = volume > 0. ? volume : sums[6];
     for (unsigned int k = 0; k < 6; ++k)
-      s[k] = sums[k] / sums[6];
+      s[k] = sums[k] / v;
     return s;
   }
 } // namespace spall::dem

@@ -6,6 +6,8 @@
 #include <spall/calibration/elastic_calibration.h>
 #include <spall/scene/pack_command.h>
 
+#include <deal.II/base/parameter_handler.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -64,9 +66,15 @@ namespace
 
   TEST (ElasticCalibration, FourLayerPrismIdentifiesTheShippedConstants)
   {
+    // The shipped calibration input, as `spall calibrate elastic` reads it.
+    const std::string input = std::string (SPALL_TEST_DIR) + "/../../prm/calibration/elastic.prm";
+    dealii::ParameterHandler prm;
+    ElasticCalibrationSettings::declare_parameters (prm);
+    scene::SceneFile (input).parse_into (prm);
     ElasticCalibrationSettings settings;
-    settings.specimen = prism (4);
-    settings.stiffness_ratios = {0., 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.};
+    settings.parse_parameters (prm, input);
+    ASSERT_EQ (settings.layers, 4u);
+    ASSERT_EQ (settings.specimen.radius, prism (4).radius);
     std::ostringstream log;
     const ElasticCalibration c = calibrate_elastic (settings, output ("calibration"), log);
     std::cout << log.str ();
@@ -125,9 +133,11 @@ namespace
     const ShearResult s = shear_cube (cube, "specimen.pack", dir, "shear");
     const double expected = target_e / (2. * (1. + target_nu));
     std::cout << "G = " << s.shear_modulus << " (" << (s.shear_modulus / expected - 1.) * 100.
-              << " %), at half load " << s.shear_modulus_half << ", gamma = " << s.shear_strain << ", "
-              << s.wall_time << " s\n";
-    EXPECT_NEAR (s.shear_strain, 2e-4, 0.2 * 2e-4); // the core follows the imposed strain
+              << " %), at half load " << s.shear_modulus_half << "; core: G = " << s.core_shear_modulus
+              << " (" << (s.core_shear_modulus / expected - 1.) * 100. << " %), gamma = " << s.core_shear_strain
+              << "; " << s.wall_time << " s\n";
+    EXPECT_NEAR (s.shear_strain, 2e-4, 1e-3 * 2e-4); // to the last step's time
+    EXPECT_NEAR (s.core_shear_strain, s.shear_strain, 0.2 * s.shear_strain); // the core follows
     EXPECT_NEAR (s.shear_modulus, expected, 0.1 * expected);
     EXPECT_NEAR (s.shear_modulus_half, s.shear_modulus, 0.01 * s.shear_modulus);
   }

@@ -1,6 +1,7 @@
 // Rigid motions of a bonded random assembly (MODEL §2.1 invariants, thesis §3.2.2):
 // translation gives no link force; ten revolutions about an oblique axis conserve
 // momenta and energy and stretch links only by the centripetal load.
+#include <spall/base/text.h>
 #include <spall/dem/dem_part.h>
 
 #include <gtest/gtest.h>
@@ -126,7 +127,7 @@ namespace
     SceneRun probe ("energy_drift_probe", text);
     // 10^4 steps at c_stab = 0.2.
     const double dt = 0.2 * dem_of (probe).critical_time_step ();
-    SceneRun run ("energy_drift", with_entry (text, "End time", std::to_string (1.0001e4 * dt)));
+    SceneRun run ("energy_drift", with_entry (text, "End time", spall::base::exact_text (1.0001e4 * dt)));
     run.run ();
     ASSERT_GE (run.scene->integrator ().n_steps_done (), 10000u);
     const auto [drift, e0] = energy_drift (run);

@@ -43,9 +43,9 @@ namespace spall::calibration
   /** A box region as scene text. */
   std::string box_region (const base::Vec3 &lower, const base::Vec3 &upper);
 
-  /** A probe subsection `Probe N` as scene text. */
+  /** A probe subsection `Probe N` as scene text (@p volume: for a stress, if positive). */
   std::string probe_text (unsigned int number, const std::string &name, const std::string &region,
-                          const std::string &quantity, const std::string &component);
+                          const std::string &quantity, const std::string &component, double volume = 0.);
 
   /**
    * A strain gauge band as scene text: probes `NAME u`, the mean displacement along

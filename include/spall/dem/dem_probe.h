@@ -23,7 +23,10 @@ namespace spall::dem
    * history.csv: mean displacement, mean position (the gauge point of a strain
    * measurement), mean velocity (at the half step), the resultant of the forces acting
    * on the group (for a fixed group: minus the support reaction), one component or the
-   * norm; or a component of the group's mean stress (group_stress.h).
+   * norm; or a component of the group's mean stress (group_stress.h); or, for a group
+   * of imposed DEs that holds the whole boundary of a body, the body's mean stress
+   * from their reactions (the mean stress theorem: sym(sum R_i (x) x_i) / V, exact in
+   * static equilibrium; V the body's volume, entry `Volume`).
    */
   struct DemProbe
   {
@@ -34,6 +37,9 @@ namespace spall::dem
     /** The probed value; @p stress is the group's mean stress, used for Quantity::stress. */
     double value (const ParticleStore &particles) const;
     double value (const SymmetricTensor &stress) const { return stress[component]; }
+    /** sym(sum R_i (x) x_i) / volume over the group (Quantity::reaction_stress). Collective. */
+    SymmetricTensor reaction_stress (const ParticleStore &particles) const;
+    bool is_tensor () const { return quantity == Quantity::stress || quantity == Quantity::reaction_stress; }
 
     enum class Quantity
     {
@@ -41,13 +47,16 @@ namespace spall::dem
       position,
       velocity,
       force,
-      stress
+      stress,
+      reaction_stress
     };
 
     std::string name, region_spec, where;
     Quantity quantity = Quantity::displacement;
     /** 0, 1, 2 for x, y, z; 3 for the norm; for stress 0 to 5: xx, yy, zz, xy, yz, xz. */
     unsigned int component = 0;
+    /** Volume of the group for the stress; 0: from its DEs (group_stress.h). */
+    double volume = 0.;
     DeGroup group;
   };
 } // namespace spall::dem

@@ -19,12 +19,15 @@ namespace spall::dem
    *     sigma = sym( sum_{I in group} sum_{links of I} f_I (x) (x_C - x_I) ) / V
    *
    * with f_I the force of the link (cohesive or contact) on I at the contact point C and
-   * V = sum_{I in group} 4/3 pi R_I^3 / c, the volume the group's DEs stand for at
-   * compactness c (as in the mass correction, MODEL §2). For a group well inside the
-   * body it estimates the continuum stress without any boundary reaction, e.g. the
-   * shear stress of a virtual shear test. Collective.
+   * V the volume of the group: @p volume if positive, else sum_{I in group} 4/3 pi R_I^3 / c,
+   * the volume the group's DEs stand for at the compactness c of the mass correction
+   * (MODEL §2). For a group well inside the body it estimates the continuum stress
+   * without any boundary reaction, e.g. the shear stress of a virtual shear test. The
+   * volume of the region that selected the group is the better V there: the bulk of a
+   * packing is denser than its mean (measured: 5 % on the stress of the core of a prism).
+   * Collective.
    */
   SymmetricTensor group_stress (const ParticleStore &particles, const DeGroup &group,
                                 const CohesiveLinks &cohesive, const ContactLinks *contacts,
-                                double compactness);
+                                double compactness, double volume);
 } // namespace spall::dem
