@@ -75,6 +75,34 @@ namespace spall::dem
       });
       return pairs;
     }
+
+    /** The pairs of @p from closer than the sum of their radii plus @p skin, in order. */
+    std::vector<Pair>
+    near_pairs (const std::vector<Pair> &from, const std::vector<Vec3> &x, const std::vector<double> &r,
+                const double skin)
+    {
+      std::vector<Pair> pairs;
+      pairs.reserve (from.size ());
+      for (const Pair &p : from)
+        {
+          const double reach = r[p.i] + r[p.j] + skin;
+          if (norm_square (x[p.j] - x[p.i]) < reach * reach)
+            pairs.push_back (p);
+        }
+      return pairs;
+    }
+
+    /** Whether some centre of @p x lies farther than @p distance from its place in @p before. */
+    bool
+    moved_farther (const std::vector<Vec3> &x, const std::vector<Vec3> &before, const double distance)
+    {
+      if (before.size () != x.size ())
+        return true;
+      for (std::size_t i = 0; i < x.size (); ++i)
+        if (norm_square (x[i] - before[i]) > distance * distance)
+          return true;
+      return false;
+    }
   } // namespace
 
   double
@@ -134,10 +162,18 @@ namespace spall::dem
     // Growth from half size, then relaxation at full size.
     // Half the tolerances for the stop test: the last correction step moves DEs again.
     const double overlap_tolerance = 0.5 * s.overlap_tolerance * r_min;
-    const double protrusion_tolerance = 0.5 * s.protrusion_tolerance * r_min, skin = 0.5 * r_min;
+    const double protrusion_tolerance = 0.5 * s.protrusion_tolerance * r_min;
+    // Two-level Verlet lists: the pairs within skin R_min / 2, filtered from a coarse
+    // list within 3 R_min made by the cell grid. A pair outside the coarse list cannot
+    // come within the fine skin before some centre has moved by (coarse - fine) / 2,
+    // five times the fine trigger: the grid search, 3/4 of the time with one list, runs
+    // far less often, and a fine rebuild reads a dozen pairs per sphere in order
+    // (measured on 300,000 DEs: 66 s -> 48 s; coarse skins 1.5 / 2 / 2.5 / 3.5 R_min
+    // were slower on 50,000).
+    const double skin = 0.5 * r_min, coarse_skin = 3.0 * r_min;
     std::vector<double> r (n);
-    std::vector<Vec3> at_build;
-    std::vector<Pair> pairs;
+    std::vector<Vec3> at_build, at_coarse_build;
+    std::vector<Pair> pairs, coarse_pairs;
     std::vector<std::uint8_t> near_surface (n);
     DensePackingStats result;
     result.volume = volume;
@@ -156,20 +192,26 @@ namespace spall::dem
         scale = std::min (1., scale * 1.03);
         for (std::size_t i = 0; i < n; ++i)
           r[i] = size * scale * radius[i];
-        bool rebuild = at_build.size () != n;
-        for (std::size_t i = 0; !rebuild && i < n; ++i)
-          rebuild = norm_square (x[i] - at_build[i]) > 0.25 * skin * skin;
-        if (rebuild)
+        const bool rebuild_coarse = moved_farther (x, at_coarse_build, 0.5 * (coarse_skin - skin));
+        if (rebuild_coarse)
           {
             sort_by_cell (x, radius, 2. * r_max);
             for (std::size_t i = 0; i < n; ++i)
               r[i] = size * scale * radius[i];
-            // With the full radii (of the current size): the list stays valid while the
+          }
+        if (rebuild_coarse || moved_farther (x, at_build, 0.5 * skin))
+          {
+            // With the full radii (of the current size): the lists stay valid while the
             // radii grow towards them.
             std::vector<double> full (n);
             for (std::size_t i = 0; i < n; ++i)
               full[i] = size * radius[i];
-            pairs = near_pairs (x, full, r_max, skin);
+            if (rebuild_coarse)
+              {
+                coarse_pairs = near_pairs (x, full, r_max, coarse_skin);
+                at_coarse_build = x;
+              }
+            pairs = near_pairs (coarse_pairs, x, full, skin);
             at_build = x;
             // DEs deeper than their radius plus the skin cannot reach the surface
             // before the next rebuild: their distance is not evaluated until then.

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -114,12 +115,13 @@ namespace
 
   TEST (ElasticCalibration, OtherSeedsGiveEWithinThreePercent)
   {
-    const double e1 = compress (prism (4, 1), "seed_1").youngs_modulus;
-    for (const unsigned int seed : {2u, 3u})
-      {
-        const double e = compress (prism (4, seed), "seed_" + std::to_string (seed)).youngs_modulus;
-        EXPECT_NEAR (e, e1, 0.03 * e1) << "seed " << seed;
-      }
+    // At 6 layers (6,400 DEs). At 4 layers (1,900 DEs) the sample-to-sample scatter of
+    // E is about 2 % and three seeds spread over 4.3 % (doc/packing.md).
+    std::vector<double> moduli;
+    for (const unsigned int seed : {1u, 2u, 3u})
+      moduli.push_back (compress (prism (6, seed), "seed_" + std::to_string (seed)).youngs_modulus);
+    const auto [low, high] = std::minmax_element (moduli.begin (), moduli.end ());
+    EXPECT_LT (*high / *low - 1., 0.03);
   }
 
   TEST (ElasticCalibration, PureShearGivesGFromEAndNu)

@@ -2,6 +2,7 @@
 
 #include <spall/base/vec3.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -56,9 +57,12 @@ namespace spall::dem
                 if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz)
                   continue;
                 const std::int64_t c = (static_cast<std::int64_t> (z) * ny + y) * nx + x;
-                for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k)
-                  if (sorted[k] > i)
-                    visit (i, static_cast<std::size_t> (sorted[k]));
+                // A cell lists its points in increasing index (counting sort): the
+                // partners j > i start after a binary search.
+                const auto end = sorted.begin () + cell_start[c + 1];
+                for (auto k = std::upper_bound (sorted.begin () + cell_start[c], end, static_cast<std::uint32_t> (i));
+                     k != end; ++k)
+                  visit (i, static_cast<std::size_t> (*k));
               }
       }
   }

@@ -16,9 +16,9 @@ namespace spall::dem
   {
     double youngs_modulus = 30e9;
     double poisson_ratio = 0.2;
-    double alpha = 3.593;
-    double beta = 2.833;
-    double gamma = 4.507;
+    double alpha = 3.695;
+    double beta = 2.959;
+    double gamma = 4.546;
 
     /** The thesis's constants for SpherePadder++ packings of NETGEN meshes (MODEL §2.2). */
     static MicroMacro netgen (const double youngs_modulus, const double poisson_ratio)
