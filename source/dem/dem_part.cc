@@ -510,11 +510,7 @@ namespace spall::dem
                                    parallel::max (strain)});
     values.insert (values.end (), sums.begin () + 1, sums.begin () + 7);
     for (const auto &probe : probes)
-      values.push_back (
-        probe.quantity == DemProbe::Quantity::stress
-          ? probe.value (group_stress (p, probe.group, cohesive, contacts.get (), compactness, probe.volume))
-          : (probe.quantity == DemProbe::Quantity::reaction_stress ? probe.value (probe.reaction_stress (p))
-                                                                   : probe.value (p)));
+      values.push_back (probe.value (p, cohesive, contacts.get (), compactness));
     values.insert (values.end (), sums.begin () + 7, sums.end ());
   }
 

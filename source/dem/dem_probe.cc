@@ -94,8 +94,8 @@ namespace spall::dem
     return t;
   }
 
-  double
-  DemProbe::value (const ParticleStore &p) const
+  Vec3
+  DemProbe::vector_value (const ParticleStore &p) const
   {
     Vec3 sum;
     for (const std::uint32_t i : group.members)
@@ -112,6 +112,18 @@ namespace spall::dem
     sum = parallel::sum (sum);
     if (quantity != Quantity::force)
       sum *= 1. / static_cast<double> (group.size ());
-    return component == 3 ? norm (sum) : sum[component];
+    return sum;
+  }
+
+  double
+  DemProbe::value (const ParticleStore &p, const CohesiveLinks &cohesive, const ContactLinks *contacts,
+                   const double compactness) const
+  {
+    if (quantity == Quantity::stress)
+      return group_stress (p, group, cohesive, contacts, compactness, volume)[component];
+    if (quantity == Quantity::reaction_stress)
+      return reaction_stress (p)[component];
+    const Vec3 v = vector_value (p);
+    return component == 3 ? norm (v) : v[component];
   }
 } // namespace spall::dem

@@ -34,12 +34,12 @@ namespace spall::dem
     void parse_parameters (dealii::ParameterHandler &prm, const std::string &where,
                            const std::string &default_name);
     void select (const ParticleStore &particles, const mesh::HostMesh &mesh);
-    /** The probed value; @p stress is the group's mean stress, used for Quantity::stress. */
-    double value (const ParticleStore &particles) const;
-    double value (const SymmetricTensor &stress) const { return stress[component]; }
-    /** sym(sum R_i (x) x_i) / volume over the group (Quantity::reaction_stress). Collective. */
-    SymmetricTensor reaction_stress (const ParticleStore &particles) const;
-    bool is_tensor () const { return quantity == Quantity::stress || quantity == Quantity::reaction_stress; }
+    /**
+     * The probed value; the links are needed by Quantity::stress, @p compactness by its
+     * volume from the DEs. Collective.
+     */
+    double value (const ParticleStore &particles, const CohesiveLinks &cohesive,
+                  const ContactLinks *contacts, double compactness) const;
 
     enum class Quantity
     {
@@ -58,5 +58,12 @@ namespace spall::dem
     /** Volume of the group for the stress; 0: from its DEs (group_stress.h). */
     double volume = 0.;
     DeGroup group;
+
+  private:
+    bool is_tensor () const { return quantity == Quantity::stress || quantity == Quantity::reaction_stress; }
+    /** Mean of a DE vector over the group, or its sum for forces. */
+    Vec3 vector_value (const ParticleStore &particles) const;
+    /** sym(sum R_i (x) x_i) / volume over the group (Quantity::reaction_stress). */
+    SymmetricTensor reaction_stress (const ParticleStore &particles) const;
   };
 } // namespace spall::dem

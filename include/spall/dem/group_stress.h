@@ -22,10 +22,10 @@ namespace spall::dem
    * V the volume of the group: @p volume if positive, else sum_{I in group} 4/3 pi R_I^3 / c,
    * the volume the group's DEs stand for at the compactness c of the mass correction
    * (MODEL §2). For a group well inside the body it estimates the continuum stress
-   * without any boundary reaction, e.g. the shear stress of a virtual shear test. For a
-   * group well inside, the volume of the region that selected it is the safer V: the
-   * estimate from the DEs uses the mean compactness, and the bulk of a packing is
-   * denser than its mean (the layer along a free surface is looser). Collective.
+   * without any boundary reaction, e.g. the shear stress of a virtual shear test; there
+   * the volume of the region that selected it is the safer V, since the bulk of a
+   * packing is denser than its mean compactness (the layer along a free surface is
+   * looser). Collective.
    */
   SymmetricTensor group_stress (const ParticleStore &particles, const DeGroup &group,
                                 const CohesiveLinks &cohesive, const ContactLinks *contacts,
