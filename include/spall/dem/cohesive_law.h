@@ -1,0 +1,95 @@
+#pragma once
+
+#include <spall/base/vec3.h>
+
+namespace spall::dem
+{
+  /**
+   * The nonlinear cohesive law of MODEL §2.3 for one link, as pure functions of the
+   * link's elongation, trial shear force and state: Mohr–Coulomb with a tension
+   * cut-off, linear softening, irreversible damage with secant unloading, crack
+   * closure in compression and rupture. [fracture] builds on it; the links of
+   * cohesive_links.h do not call it yet (they are elastic).
+   */
+  struct CohesiveStrength
+  {
+    /** T [Pa], C0 [Pa], tan(phi_i), softening coefficient zeta (> 0). */
+    double tensile_strength = 3e6, cohesion = 6e6, tan_friction = 0.2679491924311227, softening = 10.;
+  };
+
+  /** What a link remembers of its past: the largest opening reached while softening. */
+  struct CohesiveState
+  {
+    /** Largest elongation D - D0 reached beyond the elastic limit; 0 while undamaged. */
+    double max_opening = 0.;
+    bool broken = false;
+  };
+
+  /**
+   * Normal force (compression positive) at elongation @p delta = D - D0 for a link of
+   * normal stiffness @p k_n and surface @p surface; updates @p state. With
+   * delta_e = S T / K_N:
+   * - delta <= 0: -K_N delta, the full stiffness (a crack closes in compression);
+   * - below the largest opening reached: elastic if undamaged, else the secant line
+   *   to the origin through the softening point of that opening (damage is
+   *   irreversible);
+   * - beyond it: -K_N delta up to delta_e, then the softening line from -S T with
+   *   slope K_N / zeta, which reaches 0 at (1 + zeta) delta_e: the link breaks for good
+   *   there and carries nothing after.
+   */
+  inline double
+  cohesive_normal_force (const double delta, const double k_n, const double surface,
+                         const CohesiveStrength &strength, CohesiveState &state)
+  {
+    const double peak = surface * strength.tensile_strength, elastic_limit = peak / k_n;
+    const double rupture = (1. + strength.softening) * elastic_limit;
+    if (state.broken || delta >= rupture)
+      {
+        state.broken = true;
+        return 0.;
+      }
+    if (delta <= 0.)
+      return -k_n * delta;
+    const auto softening_force = [&] (const double d) {
+      return peak - (k_n / strength.softening) * (d - elastic_limit);
+    };
+    if (delta > elastic_limit && delta >= state.max_opening)
+      {
+        state.max_opening = delta;
+        return -softening_force (delta);
+      }
+    if (state.max_opening > 0.)
+      return -softening_force (state.max_opening) / state.max_opening * delta;
+    return -k_n * delta;
+  }
+
+  /** Damage 1 - K_secant / K_N of a link state: 0 undamaged, 1 broken. */
+  inline double
+  cohesive_damage (const double k_n, const double surface, const CohesiveStrength &strength,
+                   const CohesiveState &state)
+  {
+    if (state.broken)
+      return 1.;
+    if (state.max_opening <= 0.)
+      return 0.;
+    CohesiveState copy = state;
+    const double f = -cohesive_normal_force (state.max_opening, k_n, surface, strength, copy);
+    return 1. - f / (k_n * state.max_opening);
+  }
+
+  /**
+   * The shear force after the Mohr–Coulomb check: the trial force if |F_S| <= F_N tan(phi_i)
+   * + S C0, else returned radially to that capacity (direction kept); zero when the
+   * capacity is not positive (strong tension).
+   */
+  inline base::Vec3
+  cohesive_shear_force (const base::Vec3 &trial, const double normal_force, const double surface,
+                        const CohesiveStrength &strength)
+  {
+    const double capacity = normal_force * strength.tan_friction + surface * strength.cohesion;
+    if (capacity <= 0.)
+      return {};
+    const double magnitude = norm (trial);
+    return magnitude > capacity ? (capacity / magnitude) * trial : trial;
+  }
+} // namespace spall::dem
