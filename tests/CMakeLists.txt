@@ -55,3 +55,4 @@ add_mpi_comparison(spinning_block tests/mpi/spinning_block.prm --min-redistribut
 add_mpi_comparison(cylinder tests/mpi/cylinder.prm)
 add_mpi_comparison(l_block examples/packing/l_block.prm)
 add_mpi_comparison(repartition tests/mpi/repartition.prm --min-repartitions 3)
+add_mpi_comparison(tension tests/verification/tension.prm)

@@ -27,7 +27,7 @@ namespace spall::dem
       if (d0 > lambda * (p.radius[i] + p.radius[j]))
         return;
       const double k_n = law.normal_stiffness (p.radius[i], p.radius[j], d0);
-      found.push_back ({pair_key (p.global_id[i], p.global_id[j]), d0, k_n, r_ratio * k_n, 0., Vec3{},
+      found.push_back ({pair_key (p.global_id[i], p.global_id[j]), d0, k_n, r_ratio * k_n, 0., 0., Vec3{},
                         Vec3{}, LinkState::intact});
     });
     append (found);
@@ -45,8 +45,9 @@ namespace spall::dem
   CohesiveLinks::Record
   CohesiveLinks::record (const std::size_t l) const
   {
-    return {key[l],         initial_distance[l], normal_stiffness[l], shear_stiffness[l],
-            normal_force[l], shear_force[l],     previous_normal[l],  state[l]};
+    return {key[l],          initial_distance[l], normal_stiffness[l], shear_stiffness[l],
+            normal_force[l], max_opening[l],      shear_force[l],     previous_normal[l],
+            state[l]};
   }
 
   void
@@ -59,6 +60,7 @@ namespace spall::dem
         normal_stiffness.push_back (r.normal_stiffness);
         shear_stiffness.push_back (r.shear_stiffness);
         normal_force.push_back (r.normal_force);
+        max_opening.push_back (r.max_opening);
         shear_force.push_back (r.shear_force);
         previous_normal.push_back (r.previous_normal);
         state.push_back (r.state);
@@ -102,6 +104,7 @@ namespace spall::dem
     normal_stiffness.clear ();
     shear_stiffness.clear ();
     normal_force.clear ();
+    max_opening.clear ();
     shear_force.clear ();
     previous_normal.clear ();
     state.clear ();
@@ -110,9 +113,24 @@ namespace spall::dem
     second.swap (new_second);
   }
 
+  Vec3
+  CohesiveLinks::trial_shear (const ParticleStore &p, const std::size_t l, const LinkGeometry &g,
+                              const double dt) const
+  {
+    const std::size_t i = first[l], j = second[l];
+    const double twist = 0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
+    return rotate_shear_force (shear_force[l], previous_normal[l], g.normal, twist) -
+           (shear_stiffness[l] * dt) * tangential_velocity (p, i, j, g, dt);
+  }
+
   void
   CohesiveLinks::add_forces (ParticleStore &p, const double dt)
   {
+    if (strength)
+      {
+        add_nonlinear_forces (p, dt);
+        return;
+      }
     const std::size_t n = size ();
     for (std::size_t l = 0; l < n; ++l)
       {
@@ -122,10 +140,7 @@ namespace spall::dem
         Vec3 f_s = shear_force[l];
         if (dt != 0.)
           {
-            const double twist =
-              0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
-            f_s = rotate_shear_force (f_s, previous_normal[l], g.normal, twist) -
-                  (shear_stiffness[l] * dt) * tangential_velocity (p, i, j, g, dt);
+            f_s = trial_shear (p, l, g, dt);
             shear_force[l] = f_s;
             previous_normal[l] = g.normal;
           }
@@ -134,16 +149,114 @@ namespace spall::dem
       }
   }
 
+  void
+  CohesiveLinks::break_link (ParticleStore &p, const std::size_t l)
+  {
+    if (first[l] < p.n_owned && shear_stiffness[l] > 0.)
+      slip_work += 0.5 * norm_square (shear_force[l]) / shear_stiffness[l];
+    for (const std::uint32_t i : {first[l], second[l]})
+      if (i < p.n_owned)
+        --p.n_intact_links[i];
+    state[l] = LinkState::broken;
+    normal_force[l] = 0.;
+    shear_force[l] = Vec3{};
+    newly_broken.push_back ({key[l], first[l], second[l]});
+  }
+
+  void
+  CohesiveLinks::add_nonlinear_forces (ParticleStore &p, const double dt)
+  {
+    const CohesiveStrength &law = *strength;
+    const std::size_t n = size ();
+    for (std::size_t l = 0; l < n; ++l)
+      {
+        if (state[l] == LinkState::broken)
+          continue;
+        const std::size_t i = first[l], j = second[l];
+        const LinkGeometry g = link_geometry (p, i, j);
+        const double surface = MicroMacro::interaction_surface (p.radius[i], p.radius[j]);
+        CohesiveState s{max_opening[l], false};
+        const double f_n = cohesive_normal_force (g.distance - initial_distance[l], normal_stiffness[l], surface, law, s);
+        if (s.broken)
+          {
+            break_link (p, l);
+            continue;
+          }
+        max_opening[l] = s.max_opening;
+        if (s.max_opening > 0.)
+          state[l] = LinkState::damaged;
+        Vec3 f_s = shear_force[l];
+        if (dt != 0.)
+          {
+            const Vec3 trial = trial_shear (p, l, g, dt);
+            const double damage = law.cohesion_follows_damage ? cohesive_damage (normal_stiffness[l], surface, law, s) : 0.;
+            f_s = cohesive_shear_force (trial, f_n, surface, law, damage);
+            // Radial return: the slip (|trial| - |F_S|) / K_S at the force |F_S| is dissipated.
+            const double capped = norm (f_s), tried = norm (trial);
+            if (first[l] < p.n_owned && tried > capped && shear_stiffness[l] > 0.)
+              slip_work += capped * (tried - capped) / shear_stiffness[l];
+            shear_force[l] = f_s;
+            previous_normal[l] = g.normal;
+          }
+        normal_force[l] = f_n;
+        apply_link_force (p, i, j, g, f_n * g.normal + f_s);
+      }
+  }
+
+  std::vector<KeyedPair>
+  CohesiveLinks::take_newly_broken ()
+  {
+    std::vector<KeyedPair> pairs;
+    pairs.swap (newly_broken);
+    return pairs;
+  }
+
   double
   CohesiveLinks::elastic_energy (const ParticleStore &p) const
   {
     double energy = 0.;
     for (std::size_t l = 0; l < size (); ++l)
-      if (first[l] < p.n_owned)
-        // K_S = 0 (r = 0, nu = 1/alpha) holds no shear force and no shear energy.
-        energy += 0.5 * normal_force[l] * normal_force[l] / normal_stiffness[l] +
-                  (shear_stiffness[l] > 0. ? 0.5 * norm_square (shear_force[l]) / shear_stiffness[l] : 0.);
+      if (first[l] < p.n_owned && state[l] != LinkState::broken)
+        {
+          // A damaged link in tension sits on its secant, F_N = -K_sec delta.
+          double k = normal_stiffness[l];
+          if (state[l] == LinkState::damaged && normal_force[l] < 0.)
+            {
+              const double surface = MicroMacro::interaction_surface (p.radius[first[l]], p.radius[second[l]]);
+              CohesiveState s{max_opening[l], false};
+              k = -cohesive_normal_force (max_opening[l], normal_stiffness[l], surface, *strength, s) / max_opening[l];
+            }
+          // K_S = 0 (r = 0, nu = 1/alpha) holds no shear force and no shear energy.
+          energy += (k > 0. ? 0.5 * normal_force[l] * normal_force[l] / k : 0.) +
+                    (shear_stiffness[l] > 0. ? 0.5 * norm_square (shear_force[l]) / shear_stiffness[l] : 0.);
+        }
     return energy;
+  }
+
+  double
+  CohesiveLinks::dissipated_energy (const ParticleStore &p) const
+  {
+    if (!strength)
+      return 0.;
+    double energy = slip_work;
+    for (std::size_t l = 0; l < size (); ++l)
+      if (first[l] < p.n_owned && state[l] != LinkState::intact)
+        {
+          const double surface = MicroMacro::interaction_surface (p.radius[first[l]], p.radius[second[l]]);
+          energy += cohesive_dissipated_energy (normal_stiffness[l], surface, *strength,
+                                                {max_opening[l], state[l] == LinkState::broken});
+        }
+    return energy;
+  }
+
+  std::array<std::size_t, 3>
+  CohesiveLinks::count_states (const ParticleStore &p) const
+  {
+    std::array<std::size_t, 3> n{};
+    for (std::size_t l = 0; l < size (); ++l)
+      if (first[l] < p.n_owned)
+        ++n[static_cast<std::size_t> (state[l])];
+    return n;
   }
 
   std::size_t
@@ -151,7 +264,7 @@ namespace spall::dem
   {
     std::size_t n = 0;
     for (std::size_t l = 0; l < size (); ++l)
-      n += first[l] < p.n_owned && state[l] == LinkState::intact;
+      n += first[l] < p.n_owned && bonds (state[l]);
     return n;
   }
 
@@ -211,7 +324,7 @@ namespace spall::dem
     std::vector<std::uint64_t> keys;
     keys.reserve (size ());
     for (std::size_t l = 0; l < size (); ++l)
-      if (state[l] == LinkState::intact)
+      if (bonds (state[l]))
         keys.push_back (key[l]);
     return keys; // sorted, as the links are
   }

@@ -83,6 +83,46 @@ namespace spall::dem
     active.swap (new_active);
   }
 
+  void
+  ContactLinks::add_candidates (const ParticleStore &p, std::vector<KeyedPair> pairs)
+  {
+    if (pairs.empty ())
+      return;
+    std::sort (pairs.begin (), pairs.end (), [] (const KeyedPair &a, const KeyedPair &b) { return a.key < b.key; });
+    // Merge the two sorted lists (a pair already listed stays as it is).
+    const std::size_t n = key.size ();
+    std::vector<std::uint64_t> new_key;
+    std::vector<std::uint32_t> new_first, new_second;
+    std::vector<double> new_stiffness, new_normal;
+    std::vector<Vec3> new_shear, new_previous;
+    std::vector<std::uint8_t> new_active;
+    const auto take_old = [&] (const std::size_t c) {
+      new_key.push_back (key[c]), new_first.push_back (first[c]), new_second.push_back (second[c]);
+      new_stiffness.push_back (normal_stiffness[c]), new_normal.push_back (normal_force[c]);
+      new_shear.push_back (shear_force[c]), new_previous.push_back (previous_normal[c]);
+      new_active.push_back (active[c]);
+    };
+    const auto take_new = [&] (const KeyedPair &q) {
+      new_key.push_back (q.key), new_first.push_back (q.first), new_second.push_back (q.second);
+      new_stiffness.push_back (stiffness (p, q.first, q.second)), new_normal.push_back (0.);
+      new_shear.push_back (Vec3{}), new_previous.push_back (Vec3{}), new_active.push_back (0);
+    };
+    std::size_t c = 0;
+    for (const KeyedPair &q : pairs)
+      {
+        while (c < n && key[c] < q.key)
+          take_old (c++);
+        if (c < n && key[c] == q.key)
+          continue;
+        take_new (q);
+      }
+    while (c < n)
+      take_old (c++);
+    key.swap (new_key), first.swap (new_first), second.swap (new_second);
+    normal_stiffness.swap (new_stiffness), normal_force.swap (new_normal);
+    shear_force.swap (new_shear), previous_normal.swap (new_previous), active.swap (new_active);
+  }
+
   std::vector<ContactLinks::State>
   ContactLinks::active_states () const
   {

@@ -59,6 +59,35 @@ namespace spall::dem
       std::snprintf (buffer, sizeof buffer, "%s_%05u", stem.c_str (), index);
       return buffer;
     }
+
+    /** Subsection `DEM/Cohesive law`: MODEL §2.3. */
+    void
+    declare_cohesive_law (dealii::ParameterHandler &prm)
+    {
+      base::declare_double (prm, "Tensile strength", 3e6, 1., 1e10, "Pa",
+                            "Local tensile strength T: a link softens beyond F_N = -S T.");
+      base::declare_double (prm, "Cohesion", 6e6, 0., 1e10, "Pa",
+                            "Local cohesion C0 of the Mohr-Coulomb shear limit F_N tan(phi_i) + S C0.");
+      base::declare_double (prm, "Internal friction angle", 15., 0., 80., "deg", "phi_i.");
+      base::declare_double (prm, "Softening coefficient", 10., 1e-3, 1e3, "-",
+                            "zeta: softening slope K_N / zeta; rupture at (1 + zeta) S T / K_N of "
+                            "elongation.");
+      base::declare_bool (prm, "Cohesion follows damage", false,
+                          "Scale C0 by (1 - damage) while the normal part softens (the thesis "
+                          "keeps it until rupture).");
+    }
+
+    CohesiveStrength
+    parse_cohesive_law (dealii::ParameterHandler &prm)
+    {
+      CohesiveStrength s;
+      s.tensile_strength = prm.get_double ("Tensile strength");
+      s.cohesion = prm.get_double ("Cohesion");
+      s.tan_friction = std::tan (prm.get_double ("Internal friction angle") * M_PI / 180.);
+      s.softening = prm.get_double ("Softening coefficient");
+      s.cohesion_follows_damage = prm.get_bool ("Cohesion follows damage");
+      return s;
+    }
   } // namespace
 
   void
@@ -104,6 +133,9 @@ namespace spall::dem
                           "DE has moved by half of it.");
     base::declare_bool (prm, "Write links", false, "Write the links as line cells (links_*.vtu).");
     declare_packing_parameters (prm);
+    prm.enter_subsection ("Cohesive law");
+    declare_cohesive_law (prm);
+    prm.leave_subsection ();
     prm.enter_subsection ("Initial velocity");
     InitialVelocity::declare_parameters (prm);
     prm.leave_subsection ();
@@ -156,6 +188,12 @@ namespace spall::dem
     skin = prm.get_double ("Verlet skin") * mean_radius;
     ghosts.build (particles, ghost_reach ());
     cohesive.create (particles, lambda, law);
+    if (contents.has ("DEM/Cohesive law"))
+      {
+        prm.enter_subsection ("Cohesive law");
+        cohesive.set_strength (parse_cohesive_law (prm));
+        prm.leave_subsection ();
+      }
     bonded_keys = cohesive.bonded_pair_keys ();
     if (prm.get_bool ("Contacts"))
       contacts = std::make_unique<ContactLinks> (
@@ -264,8 +302,13 @@ namespace spall::dem
   {
     update_distribution ();
     cohesive.add_forces (particles, dt_increment);
+    // A pair whose link broke may touch again before the next rebuild of the list.
+    std::vector<KeyedPair> broken = cohesive.take_newly_broken ();
     if (contacts)
-      contacts->add_forces (particles, dt_increment);
+      {
+        contacts->add_candidates (particles, std::move (broken));
+        contacts->add_forces (particles, dt_increment);
+      }
   }
 
   void
@@ -326,6 +369,7 @@ namespace spall::dem
     ledger.kinetic_translational += kinetic_translational;
     ledger.kinetic_rotational += kinetic_rotational;
     ledger.elastic += cohesive.elastic_energy (particles);
+    ledger.dissipated += cohesive.dissipated_energy (particles);
     if (contacts)
       {
         ledger.elastic += contacts->elastic_energy (particles);
@@ -523,6 +567,14 @@ namespace spall::dem
     io::JsonObject &s = summary.child ("dem");
     s.set ("DEs", static_cast<double> (n_global));
     s.set ("cohesive links", n_links);
+    if (cohesive.is_nonlinear ())
+      {
+        const auto states = cohesive.count_states (particles);
+        io::JsonObject &l = s.child ("link states");
+        l.set ("intact", static_cast<double> (parallel::sum (states[0])));
+        l.set ("damaged", static_cast<double> (parallel::sum (states[1])));
+        l.set ("broken", static_cast<double> (parallel::sum (states[2])));
+      }
     s.set ("mean coordination", 2. * n_links / static_cast<double> (n_global));
     s.set ("mean radius", mean_radius);
     s.set ("DEs dropped without link", static_cast<double> (n_dropped));
@@ -562,7 +614,7 @@ namespace spall::dem
     // twice across ranks changes them.
     std::size_t links_sum = 0, ids_sum = 0;
     for (std::size_t l = 0; l < cohesive.size (); ++l)
-      if (cohesive.first[l] < particles.n_owned && cohesive.state[l] == LinkState::intact)
+      if (cohesive.first[l] < particles.n_owned && bonds (cohesive.state[l]))
         links_sum += (cohesive.key[l] * 0x9E3779B97F4A7C15ULL) >> 12;
     for (std::size_t i = 0; i < particles.n_owned; ++i)
       ids_sum += particles.global_id[i];

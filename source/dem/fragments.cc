@@ -27,7 +27,7 @@ namespace spall::dem
     std::vector<std::uint32_t> parent (n);
     std::iota (parent.begin (), parent.end (), 0u);
     for (std::size_t l = 0; l < links.size (); ++l)
-      if (links.state[l] == LinkState::intact)
+      if (bonds (links.state[l]))
         {
           const std::uint32_t a = find_root (parent, links.first[l]), b = find_root (parent, links.second[l]);
           if (a != b)

@@ -51,7 +51,7 @@ namespace spall::dem
       }
     SymmetricTensor s{};
     for (std::size_t l = 0; l < cohesive.size (); ++l)
-      if (cohesive.state[l] == LinkState::intact)
+      if (bonds (cohesive.state[l]))
         add_link (s, p, in_group, cohesive.first[l], cohesive.second[l], cohesive.normal_force[l],
                   cohesive.shear_force[l]);
     if (contacts)

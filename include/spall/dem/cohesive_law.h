@@ -8,13 +8,18 @@ namespace spall::dem
    * The nonlinear cohesive law of MODEL §2.3 for one link, as pure functions of the
    * link's elongation, trial shear force and state: Mohr–Coulomb with a tension
    * cut-off, linear softening, irreversible damage with secant unloading, crack
-   * closure in compression and rupture. [fracture] builds on it; the links of
-   * cohesive_links.h do not call it yet (they are elastic).
+   * closure in compression and rupture. CohesiveLinks applies it when the scene has
+   * a subsection `DEM/Cohesive law`.
    */
   struct CohesiveStrength
   {
     /** T [Pa], C0 [Pa], tan(phi_i), softening coefficient zeta (> 0). */
     double tensile_strength = 3e6, cohesion = 6e6, tan_friction = 0.2679491924311227, softening = 10.;
+    /**
+     * The thesis does not say whether C0 drops while the normal part softens (MODEL
+     * §2.3): by default it stays until rupture; true scales it by (1 - damage).
+     */
+    bool cohesion_follows_damage = false;
   };
 
   /** What a link remembers of its past: the largest opening reached while softening. */
@@ -78,15 +83,36 @@ namespace spall::dem
   }
 
   /**
+   * Energy dissipated by the damage of the normal part: the area between the loading
+   * envelope up to the largest opening delta_m and the secant back to the origin,
+   * ½ (S T delta_m - F_m delta_e), with F_m the envelope force at delta_m; at rupture
+   * the whole triangle ½ S T (1 + zeta) delta_e.
+   */
+  inline double
+  cohesive_dissipated_energy (const double k_n, const double surface, const CohesiveStrength &strength,
+                              const CohesiveState &state)
+  {
+    const double peak = surface * strength.tensile_strength, elastic_limit = peak / k_n;
+    if (state.broken)
+      return 0.5 * peak * (1. + strength.softening) * elastic_limit;
+    if (state.max_opening <= 0.)
+      return 0.;
+    const double f_m = peak - (k_n / strength.softening) * (state.max_opening - elastic_limit);
+    return 0.5 * (peak * state.max_opening - f_m * elastic_limit);
+  }
+
+  /**
    * The shear force after the Mohr–Coulomb check: the trial force if |F_S| <= F_N tan(phi_i)
-   * + S C0, else returned radially to that capacity (direction kept); zero when the
-   * capacity is not positive (strong tension).
+   * + S C0 (C0 times 1 - @p damage if the cohesion follows the damage), else returned
+   * radially to that capacity (direction kept); zero when the capacity is not positive
+   * (strong tension).
    */
   inline base::Vec3
   cohesive_shear_force (const base::Vec3 &trial, const double normal_force, const double surface,
-                        const CohesiveStrength &strength)
+                        const CohesiveStrength &strength, const double damage = 0.)
   {
-    const double capacity = normal_force * strength.tan_friction + surface * strength.cohesion;
+    const double cohesion = strength.cohesion_follows_damage ? (1. - damage) * strength.cohesion : strength.cohesion;
+    const double capacity = normal_force * strength.tan_friction + surface * cohesion;
     if (capacity <= 0.)
       return {};
     const double magnitude = norm (trial);

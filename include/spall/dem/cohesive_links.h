@@ -1,19 +1,34 @@
 #pragma once
 
+#include <spall/dem/cohesive_law.h>
+#include <spall/dem/link_kinematics.h>
 #include <spall/dem/micro_macro.h>
 #include <spall/dem/pair_key.h>
 #include <spall/dem/particle_store.h>
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace spall::dem
 {
-  /** State of a cohesive link; [fracture] adds the damaged states. */
+  /** State of a cohesive link under the nonlinear law (MODEL §2.3). */
   enum class LinkState : std::uint8_t
   {
-    intact = 0
+    intact = 0,
+    /** Opened beyond the elastic limit at some time: softening or on its secant. */
+    damaged = 1,
+    /** Beyond (1 + zeta) delta_e: carries nothing, for good. */
+    broken = 2
   };
+
+  /** Whether a link in @p s still bonds its DEs (and excludes them from contacts). */
+  inline bool
+  bonds (const LinkState s)
+  {
+    return s != LinkState::broken;
+  }
 
   /**
    * The cohesive links of an assembly, structure of arrays sorted by the global ids of
@@ -42,10 +57,17 @@ namespace spall::dem
     struct Record
     {
       std::uint64_t key;
-      double initial_distance, normal_stiffness, shear_stiffness, normal_force;
+      double initial_distance, normal_stiffness, shear_stiffness, normal_force, max_opening;
       Vec3 shear_force, previous_normal;
       LinkState state;
     };
+
+    /**
+     * Applies the nonlinear law of MODEL §2.3 (cohesive_law.h) from now on; without it
+     * the links stay linear elastic and never break.
+     */
+    void set_strength (const CohesiveStrength &s) { strength = s; }
+    bool is_nonlinear () const { return strength.has_value (); }
     Record record (std::size_t l) const;
     /** Adds links (duplicates of held ones are ignored by localize()). */
     void append (const std::vector<Record> &records);
@@ -66,10 +88,27 @@ namespace spall::dem
      */
     void add_forces (ParticleStore &particles, double dt_increment);
 
-    /** Elastic energy ½ F_N²/K_N + ½ |F_S|²/K_S of the links counted here. */
+    /**
+     * Elastic energy ½ F_N²/K + ½ |F_S|²/K_S of the links counted here, K the normal
+     * stiffness of the branch the link is on (K_N, or the secant of a damaged link in
+     * tension).
+     */
     double elastic_energy (const ParticleStore &particles) const;
-    /** Intact links counted here (first DE owned). */
+    /**
+     * Energy dissipated by the links counted here since t = 0: damage of the normal
+     * parts (cohesive_dissipated_energy), Mohr–Coulomb slip, and the shear energy a link
+     * held when it broke.
+     */
+    double dissipated_energy (const ParticleStore &particles) const;
+    /** Links that still bond, counted here (first DE owned). */
     std::size_t n_counted (const ParticleStore &particles) const;
+    /** Links counted here in each state: intact, damaged, broken. */
+    std::array<std::size_t, 3> count_states (const ParticleStore &particles) const;
+    /**
+     * The pairs whose link broke since the last call (contacts may take over at once);
+     * held on every rank that holds the link.
+     */
+    std::vector<KeyedPair> take_newly_broken ();
     /** Largest current distance between the DEs of a link. */
     double max_length (const ParticleStore &particles) const;
 
@@ -96,7 +135,21 @@ namespace spall::dem
     std::vector<std::uint32_t> first, second;
     std::vector<double> initial_distance, normal_stiffness, shear_stiffness;
     std::vector<double> normal_force;
+    /** Largest elongation beyond the elastic limit (CohesiveState::max_opening). */
+    std::vector<double> max_opening;
     std::vector<Vec3> shear_force, previous_normal;
     std::vector<LinkState> state;
+
+  private:
+    /** The stored shear force carried into the current plane plus the increment of the step. */
+    Vec3 trial_shear (const ParticleStore &particles, std::size_t l, const LinkGeometry &g, double dt) const;
+    void add_nonlinear_forces (ParticleStore &particles, double dt);
+    /** Breaks link l: no force from now on; the shear energy it held is dissipated. */
+    void break_link (ParticleStore &particles, std::size_t l);
+
+    std::optional<CohesiveStrength> strength;
+    /** Slip work and released shear energy of the links counted here. */
+    double slip_work = 0.;
+    std::vector<KeyedPair> newly_broken;
   };
 } // namespace spall::dem

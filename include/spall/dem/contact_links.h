@@ -1,6 +1,7 @@
 #pragma once
 
 #include <spall/dem/micro_macro.h>
+#include <spall/dem/pair_key.h>
 #include <spall/dem/particle_store.h>
 
 #include <cstdint>
@@ -41,6 +42,12 @@ namespace spall::dem
      */
     void rebuild (const ParticleStore &particles, const std::vector<std::uint64_t> &bonded_keys,
                   const std::vector<State> &carried);
+
+    /**
+     * Adds @p pairs (their cohesive link has just broken) as candidates, keeping the list
+     * sorted by key, so that a contact takes over before the next rebuild.
+     */
+    void add_candidates (const ParticleStore &particles, std::vector<KeyedPair> pairs);
     /** The pairs in contact now, sorted by key. */
     std::vector<State> active_states () const;
     /** For migration: calls visit(i, j, state) for every pair in contact (local indices). */

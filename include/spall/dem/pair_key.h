@@ -13,4 +13,11 @@ namespace spall::dem
   {
     return a < b ? (a << 32 | b) : (b << 32 | a);
   }
+
+  /** A pair of local DE indices with its key, first = the smaller global id. */
+  struct KeyedPair
+  {
+    std::uint64_t key;
+    std::uint32_t first, second;
+  };
 } // namespace spall::dem
