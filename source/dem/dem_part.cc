@@ -75,10 +75,14 @@ namespace spall::dem
       base::declare_bool (prm, "Cohesion follows damage", false,
                           "Scale C0 by (1 - damage) while the normal part softens (the thesis "
                           "keeps it until rupture).");
+      base::declare_double (prm, "Reference radius", 0., 0., 1e3, "m",
+                            "Mean DE radius at which 'Softening coefficient' was identified; "
+                            "when set, zeta is rescaled to this assembly's mean radius so as "
+                            "to keep the fracture energy (MODEL 2.3, eq. 2.12). 0: no rescaling.");
     }
 
     CohesiveStrength
-    parse_cohesive_law (dealii::ParameterHandler &prm)
+    parse_cohesive_law (dealii::ParameterHandler &prm, const double mean_radius, const std::string &where)
     {
       CohesiveStrength s;
       s.tensile_strength = prm.get_double ("Tensile strength");
@@ -86,6 +90,17 @@ namespace spall::dem
       s.tan_friction = std::tan (prm.get_double ("Internal friction angle") * M_PI / 180.);
       s.softening = prm.get_double ("Softening coefficient");
       s.cohesion_follows_damage = prm.get_bool ("Cohesion follows damage");
+      const double reference = prm.get_double ("Reference radius");
+      if (reference > 0.)
+        {
+          const double zeta = rescaled_softening (s.softening, reference, mean_radius);
+          base::check_input (zeta > 0., where + ", entry 'Reference radius': with zeta = " +
+                                          base::exact_text (s.softening) + " at a mean radius of " +
+                                          base::exact_text (reference) + " m, this assembly (mean radius " +
+                                          base::exact_text (mean_radius) +
+                                          " m) would need zeta <= 0: its DEs are too coarse for that fracture energy");
+          s.softening = zeta;
+        }
       return s;
     }
   } // namespace
@@ -124,6 +139,9 @@ namespace spall::dem
                           "[-] c in [0.05, 1], or 'auto': compactness of the packing for the "
                           "mass correction M = 4 rho pi R^3 / (3 c); 1 means no correction. "
                           "'auto' (dense packings) takes the measured one.");
+    base::declare_choice (prm, "Rotations", "free", "free|blocked",
+                          "'blocked': the DEs do not rotate (cheap, but too stiff in slender "
+                          "bending; MODEL 2.4).");
     base::declare_bool (prm, "Contacts", true,
                         "Frictional contacts between non-bonded overlapping DEs.");
     base::declare_double (prm, "Contact friction angle", 15., 0., 89., "deg",
@@ -185,13 +203,16 @@ namespace spall::dem
         prm.leave_subsection ();
       }
     particles.set_material (density, compactness);
+    rotations_blocked = prm.get ("Rotations") == "blocked";
+    if (rotations_blocked)
+      std::fill (particles.inv_inertia.begin (), particles.inv_inertia.end (), 0.);
     skin = prm.get_double ("Verlet skin") * mean_radius;
     ghosts.build (particles, ghost_reach ());
     cohesive.create (particles, lambda, law);
     if (contents.has ("DEM/Cohesive law"))
       {
         prm.enter_subsection ("Cohesive law");
-        cohesive.set_strength (parse_cohesive_law (prm));
+        cohesive.set_strength (parse_cohesive_law (prm, mean_radius, scene_file + ", subsection 'DEM/Cohesive law'"));
         prm.leave_subsection ();
       }
     bonded_keys = cohesive.bonded_pair_keys ();
@@ -210,6 +231,8 @@ namespace spall::dem
         InitialVelocity initial;
         initial.parse_parameters (prm, scene_file + ", subsection 'DEM/Initial velocity'", mesh);
         initial.apply (particles);
+        if (rotations_blocked)
+          std::fill (particles.angular_velocity.begin (), particles.angular_velocity.end (), Vec3{});
         prm.leave_subsection ();
       }
     if (contents.has ("DEM/Gravity"))
@@ -471,17 +494,33 @@ namespace spall::dem
     io::PointsAndLines grid;
     grid.points = particles.position;
     grid.with_vertex_cells = false;
+    // Cell data "state" (MODEL §6): 0 intact, 1 damaged, 2 broken with its DEs touching,
+    // 3 broken and separated, 4 contact (a pair without link pressed together).
     io::DataArray normal{"normal force", 1, {}}, shear{"shear force", 3, {}}, state{"state", 1, {}};
+    const auto add_line = [&] (const std::uint32_t i, const std::uint32_t j, const double f_n, const Vec3 &f_s,
+                               const double code) {
+      grid.lines.emplace_back (i, j);
+      normal.values.push_back (f_n);
+      for (unsigned int d = 0; d < 3; ++d)
+        shear.values.push_back (f_s[d]);
+      state.values.push_back (code);
+    };
+    const ParticleStore &p = particles;
     for (std::size_t l = 0; l < cohesive.size (); ++l)
       {
-        if (cohesive.first[l] >= particles.n_owned)
+        const std::uint32_t i = cohesive.first[l], j = cohesive.second[l];
+        if (i >= p.n_owned)
           continue;
-        grid.lines.emplace_back (cohesive.first[l], cohesive.second[l]);
-        normal.values.push_back (cohesive.normal_force[l]);
-        for (unsigned int d = 0; d < 3; ++d)
-          shear.values.push_back (cohesive.shear_force[l][d]);
-        state.values.push_back (static_cast<double> (cohesive.state[l]));
+        double code = static_cast<double> (cohesive.state[l]);
+        if (cohesive.state[l] == LinkState::broken && norm (p.position[j] - p.position[i]) > p.radius[i] + p.radius[j])
+          code = 3.;
+        add_line (i, j, cohesive.normal_force[l], cohesive.shear_force[l], code);
       }
+    if (contacts)
+      contacts->for_each_active ([&] (const std::uint32_t i, const std::uint32_t j, const ContactLinks::State &c) {
+        if (i < p.n_owned)
+          add_line (i, j, c.normal_force, c.shear_force, 4.);
+      });
     grid.cell_data = {normal, shear, state};
     return grid;
   }

@@ -74,4 +74,23 @@ namespace
     f = cohesive_shear_force ({10., 0., 0.}, -300., surface, weak);
     EXPECT_EQ (f.x, 0.);
   }
+
+  TEST (CohesiveLaw, DissipatedEnergyIsTheAreaOfTheEnvelopeAboveTheSecant)
+  {
+    CohesiveState state;
+    cohesive_normal_force (6e-5, k_n, surface, strength (), state);
+    // Envelope 0.5 * 300 * 3e-5 + 3e-5 * (300 + 225) / 2, minus 0.5 * 225 * 6e-5 stored.
+    EXPECT_NEAR (cohesive_dissipated_energy (k_n, surface, strength (), state), 0.012375 - 0.00675, 1e-15);
+    cohesive_normal_force (2e-4, k_n, surface, strength (), state);
+    EXPECT_NEAR (cohesive_dissipated_energy (k_n, surface, strength (), state), 0.5 * 300. * 1.5e-4, 1e-15);
+  }
+
+  TEST (CohesiveLaw, SofteningRescaledToTheRadiusKeepsTheFractureEnergy)
+  {
+    // The thesis's example (Rousseau): zeta = 5 on the fine assembly, 2 on one with
+    // twice its mean radius.
+    EXPECT_NEAR (rescaled_softening (5., 0.001, 0.002), 2., 1e-15);
+    for (const double r : {0.5e-3, 1.3e-3, 4e-3})
+      EXPECT_NEAR ((1. + rescaled_softening (10., 2e-3, r)) * r, 11. * 2e-3, 1e-15);
+  }
 } // namespace

@@ -22,6 +22,20 @@ namespace spall::dem
     bool cohesion_follows_damage = false;
   };
 
+  /**
+   * The softening coefficient that keeps the fracture energy G_F = (1 + zeta) T^2 R /
+   * (2 C(E, nu)) (Rousseau, thesis eq. 2.11) when the mean radius goes from
+   * @p reference_radius, where @p zeta holds, to @p radius: 1 + zeta_2 = (1 + zeta_1) R_1 / R_2.
+   * This is thesis eq. 2.12, zeta_2 = (zeta_1 + 1 - a) / a, with a = R_2 / R_1 (the
+   * thesis's example: zeta 5 on the fine mesh gives 2 on a mesh of twice its radius;
+   * MODEL §2.3 writes a = R_1 / R_2, which would not keep G_F).
+   */
+  inline double
+  rescaled_softening (const double zeta, const double reference_radius, const double radius)
+  {
+    return (1. + zeta) * reference_radius / radius - 1.;
+  }
+
   /** What a link remembers of its past: the largest opening reached while softening. */
   struct CohesiveState
   {

@@ -129,7 +129,7 @@ namespace spall::dem
     std::vector<PointLoad> point_loads;
     std::vector<DemProbe> probes;
     double kinetic_translational = 0., kinetic_rotational = 0.;
-    bool is_root, write_links = false;
+    bool is_root, write_links = false, rotations_blocked = false;
     std::unique_ptr<io::PvdRecord> particles_pvd, links_pvd;
   };
 } // namespace spall::dem
