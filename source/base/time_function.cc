@@ -71,4 +71,25 @@ namespace spall::base
     const double w = (t - times[i - 1]) / (times[i] - times[i - 1]);
     return (1. - w) * values[i - 1] + w * values[i];
   }
+
+  double
+  TimeFunction::antiderivative (const double t) const
+  {
+    if (t <= times.front ())
+      return values.front () * (t - times.front ());
+    double sum = 0.;
+    for (std::size_t i = 1; i < times.size (); ++i)
+      {
+        if (t <= times[i])
+          return sum + 0.5 * (values[i - 1] + value (t)) * (t - times[i - 1]);
+        sum += 0.5 * (values[i - 1] + values[i]) * (times[i] - times[i - 1]);
+      }
+    return sum + values.back () * (t - times.back ());
+  }
+
+  double
+  TimeFunction::integral (const double t) const
+  {
+    return antiderivative (t) - antiderivative (0.);
+  }
 } // namespace spall::base

@@ -163,6 +163,7 @@ namespace spall::dem
     declare_instances<ImposedMotion> (prm, contents, "Imposed velocity");
     declare_instances<PointLoad> (prm, contents, "Point load");
     declare_instances<DemProbe> (prm, contents, "Probe");
+    declare_instances<RigidWall> (prm, contents, "Wall");
     prm.leave_subsection ();
   }
 
@@ -251,6 +252,14 @@ namespace spall::dem
         point_loads.back ().select (particles, mesh);
         prm.leave_subsection ();
       }
+    for (const auto &name : contents.instances ("DEM", "Wall"))
+      {
+        prm.enter_subsection (name);
+        walls.emplace_back ();
+        walls.back ().name = name;
+        walls.back ().parse_parameters (prm, scene_file + ", subsection 'DEM/" + name + "'", law);
+        prm.leave_subsection ();
+      }
     for (const auto &name : contents.instances ("DEM", "Probe"))
       {
         prm.enter_subsection (name);
@@ -303,6 +312,8 @@ namespace spall::dem
     double dt = cohesive.critical_time_step (particles);
     if (contacts)
       dt = std::min (dt, contacts->critical_time_step (particles));
+    for (const auto &wall : walls)
+      dt = std::min (dt, wall.critical_time_step (particles));
     return dt;
   }
 
@@ -321,8 +332,9 @@ namespace spall::dem
   }
 
   void
-  DemPart::add_internal_forces (const double, const double dt_increment)
+  DemPart::add_internal_forces (const double time, const double dt_increment)
   {
+    force_time = time;
     update_distribution ();
     cohesive.add_forces (particles, dt_increment);
     // A pair whose link broke may touch again before the next rebuild of the list.
@@ -332,6 +344,8 @@ namespace spall::dem
         contacts->add_candidates (particles, std::move (broken));
         contacts->add_forces (particles, dt_increment);
       }
+    for (auto &wall : walls)
+      wall.add_forces (particles, time, dt_increment);
   }
 
   void
@@ -404,6 +418,12 @@ namespace spall::dem
       ledger.external_work += load.work;
     for (const auto &motion : imposed)
       ledger.external_work += motion.work;
+    for (const auto &wall : walls)
+      {
+        ledger.elastic += wall.elastic_energy ();
+        ledger.dissipated += wall.dissipated_energy ();
+        ledger.external_work += wall.work ();
+      }
   }
 
   bool
@@ -560,6 +580,9 @@ namespace spall::dem
     for (const auto &motion : imposed)
       for (const char *c : {" reaction x", " reaction y", " reaction z"})
         names.push_back (motion.name + c);
+    for (const auto &wall : walls)
+      for (const char *c : {" force x", " force y", " force z", " displacement"})
+        names.push_back (wall.name + c);
     return names;
   }
 
@@ -588,13 +611,22 @@ namespace spall::dem
     for (const auto &motion : imposed)
       for (unsigned int d = 0; d < 3; ++d)
         sums.push_back (motion.total_reaction[d]);
+    for (const auto &wall : walls)
+      for (unsigned int d = 0; d < 3; ++d)
+        sums.push_back (-wall.force ()[d]); // the DEs' force on the wall
     parallel::sum_in_place (sums);
     values.insert (values.end (), {sums[0], parallel::max (cohesive.max_force_norm ()),
                                    parallel::max (strain)});
     values.insert (values.end (), sums.begin () + 1, sums.begin () + 7);
     for (const auto &probe : probes)
       values.push_back (probe.value (p, cohesive, contacts.get (), compactness));
-    values.insert (values.end (), sums.begin () + 7, sums.end ());
+    values.insert (values.end (), sums.begin () + 7, sums.begin () + 7 + 3 * imposed.size ());
+    for (std::size_t w = 0; w < walls.size (); ++w)
+      {
+        const auto force = sums.begin () + 7 + 3 * (imposed.size () + w);
+        values.insert (values.end (), force, force + 3);
+        values.push_back (walls[w].normal_displacement (force_time));
+      }
   }
 
   void

@@ -111,6 +111,8 @@ namespace spall::dem
     localize_groups ();
     if (contacts)
       contacts->rebuild (particles, bonded_keys, contact_states);
+    for (auto &wall : walls)
+      wall.redistribute (particles);
     positions_at_build = particles.owned_positions ();
     ++redistributions;
   }

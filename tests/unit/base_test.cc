@@ -9,6 +9,22 @@ namespace
 {
   using spall::base::TimeFunction;
 
+  TEST (TimeFunction, IntegralIsExact)
+  {
+    EXPECT_DOUBLE_EQ (TimeFunction::parse ("constant", "x").integral (2.), 2.);
+    const TimeFunction step = TimeFunction::parse ("step 1", "x");
+    EXPECT_DOUBLE_EQ (step.integral (0.5), 0.);
+    EXPECT_DOUBLE_EQ (step.integral (3.), 2.);
+    const TimeFunction ramp = TimeFunction::parse ("table 0:0, 1:1", "x");
+    EXPECT_DOUBLE_EQ (ramp.integral (0.5), 0.125);
+    EXPECT_DOUBLE_EQ (ramp.integral (3.), 2.5);
+    // Constant 2 before its first point at t = 1, then up to 4 at t = 2.
+    const TimeFunction late = TimeFunction::parse ("table 1:2, 2:4", "x");
+    EXPECT_DOUBLE_EQ (late.integral (0.5), 1.);
+    EXPECT_DOUBLE_EQ (late.integral (2.), 5.);
+    EXPECT_DOUBLE_EQ (late.integral (3.), 9.);
+  }
+
   TEST (TimeFunction, ConstantStepAndTable)
   {
     EXPECT_EQ (TimeFunction::parse ("constant", "x").value (-1.), 1.);

@@ -22,11 +22,16 @@ namespace spall::base
     static TimeFunction parse (const std::string &text, const std::string &where);
 
     double value (double time) const;
+    /** The integral of the function from 0 to @p time (exact: it is piecewise linear). */
+    double integral (double time) const;
 
     /** A one-line description of the accepted syntax, for parameter documentation. */
     static std::string syntax ();
 
   private:
+    /** An antiderivative: the integral from the first time to @p time. */
+    double antiderivative (double time) const;
+
     std::vector<double> times{0.};
     std::vector<double> values{1.};
   };

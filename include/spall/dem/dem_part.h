@@ -5,6 +5,7 @@
 #include <spall/dem/cohesive_links.h>
 #include <spall/dem/contact_links.h>
 #include <spall/dem/de_loads.h>
+#include <spall/dem/rigid_wall.h>
 #include <spall/dem/dem_probe.h>
 #include <spall/dem/ghost_layer.h>
 #include <spall/dem/micro_macro.h>
@@ -127,9 +128,12 @@ namespace spall::dem
     std::optional<Gravity> gravity;
     std::vector<ImposedMotion> imposed;
     std::vector<PointLoad> point_loads;
+    std::vector<RigidWall> walls;
     std::vector<DemProbe> probes;
     double kinetic_translational = 0., kinetic_rotational = 0.;
     bool is_root, write_links = false, rotations_blocked = false;
+    /** Time of the last force evaluation: the time of the state the outputs describe. */
+    double force_time = 0.;
     std::unique_ptr<io::PvdRecord> particles_pvd, links_pvd;
   };
 } // namespace spall::dem

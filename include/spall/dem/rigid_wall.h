@@ -1,0 +1,72 @@
+#pragma once
+
+#include <spall/base/time_function.h>
+#include <spall/dem/micro_macro.h>
+#include <spall/dem/particle_store.h>
+
+#include <string>
+#include <unordered_map>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace spall::dem
+{
+  /**
+   * Subsection `Wall` (repeatable: `Wall 2`, ...): a rigid plane with imposed motion, a
+   * platen or a support, in frictional contact with the DEs on the side its normal
+   * points to. A DE of radius R whose centre is at distance d < R from the plane is
+   * pushed back with F_N = K_w (R - d), K_w the link stiffness of the micro-macro
+   * relations with D0 = R (the DE's half of a link to its mirror image: the wall does
+   * not deform); the shear force is incremental with K_S = r K_w and capped by
+   * F_N tan(phi) (radial return, the slip work dissipated), and is lost when the
+   * contact opens.
+   *
+   * The plane moves with velocity V f(t), its point at p0 + V ∫ f. Its force on the
+   * DEs, summed over the ranks, is a history column; its work on them, the elastic
+   * energy of its contacts and the friction work enter the energy ledger. The work of
+   * the normal springs is integrated exactly over each step (the overlap is linear in
+   * time within a step), also across the closing and opening of a contact; the
+   * tangential part by the trapezoid rule. The shear states of the contacts are kept
+   * by DE global id, and follow the DEs to their ranks (redistribute()).
+   */
+  class RigidWall
+  {
+  public:
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &where, const MicroMacro &law);
+
+    /** Adds the wall's forces on the owned DEs at @p time; see CohesiveLinks::add_forces for @p dt. */
+    void add_forces (ParticleStore &particles, double time, double dt);
+
+    /** 2 sqrt(m / K_w) of the most critical owned DE, were it in contact. */
+    double critical_time_step (const ParticleStore &particles) const;
+    double elastic_energy () const { return elastic; }
+    double dissipated_energy () const { return friction_work; }
+    double work () const { return work_done; }
+    /** This rank's share of the force of the wall on the DEs. */
+    const Vec3 &force () const { return total_force; }
+    /** Displacement of the plane since t = 0 along its normal. */
+    double normal_displacement (double time) const;
+
+    /** After DEs have changed rank: each rank keeps the contact states of its DEs. Collective. */
+    void redistribute (const ParticleStore &particles);
+
+    std::string name;
+
+  private:
+    double stiffness (double radius) const { return law.normal_stiffness (radius, radius, radius); }
+    Vec3 point_at (double time) const { return point + function.integral (time) * velocity; }
+
+    Vec3 point, normal, velocity;
+    base::TimeFunction function;
+    MicroMacro law;
+    double tan_friction = 0.;
+    /** Shear force of each DE in contact, by global id. */
+    std::unordered_map<std::uint64_t, Vec3> shear;
+    Vec3 total_force;
+    double elastic = 0., friction_work = 0., work_done = 0.;
+  };
+} // namespace spall::dem

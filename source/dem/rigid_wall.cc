@@ -1,0 +1,154 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <spall/base/exceptions.h>
+#include <spall/base/parameters.h>
+#include <spall/dem/rigid_wall.h>
+#include <spall/parallel/exchange.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace spall::dem
+{
+  void
+  RigidWall::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_vec3 (prm, "Point", {}, -1e4, 1e4, "m", "A point of the plane at t = 0.");
+    base::declare_vec3 (prm, "Normal", {0., 0., 1.}, -1e4, 1e4, "-",
+                        "Normal of the plane, towards the DEs it holds back (normalised).");
+    base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Velocity V of the plane.");
+    base::declare_string (prm, "Time function", "constant",
+                          "Multiplier f(t) of V: " + base::TimeFunction::syntax () + ".");
+    base::declare_double (prm, "Friction angle", 15., 0., 89., "deg",
+                          "Coulomb friction between the wall and the DEs.");
+  }
+
+  void
+  RigidWall::parse_parameters (dealii::ParameterHandler &prm, const std::string &where, const MicroMacro &link_law)
+  {
+    point = base::get_vec3 (prm, "Point");
+    normal = base::get_vec3 (prm, "Normal");
+    base::check_input (norm (normal) > 0., where + ", entry 'Normal': the normal must not be zero");
+    normal *= 1. / norm (normal);
+    velocity = base::get_vec3 (prm, "Velocity");
+    function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
+    tan_friction = std::tan (prm.get_double ("Friction angle") * M_PI / 180.);
+    law = link_law;
+  }
+
+  double
+  RigidWall::normal_displacement (const double time) const
+  {
+    return dot (point_at (time) - point, normal);
+  }
+
+  namespace
+  {
+    /**
+     * Mean of max(delta, 0) over a step along which the overlap delta goes linearly from
+     * @p before to @p after: with it, k times this mean times the wall's normal advance
+     * is the exact work of the normal spring, also in the step where a contact closes
+     * or opens (where the trapezoid rule would count force before the contact).
+     */
+    double
+    mean_overlap (const double before, const double after)
+    {
+      if (before >= 0. && after >= 0.)
+        return 0.5 * (before + after);
+      if (after > 0.)
+        return 0.5 * after * after / (after - before);
+      if (before > 0.)
+        return 0.5 * before * before / (before - after);
+      return 0.;
+    }
+  } // namespace
+
+  void
+  RigidWall::add_forces (ParticleStore &p, const double time, const double dt)
+  {
+    const Vec3 at = point_at (time), advance = at - point_at (time - dt);
+    const Vec3 advance_tangential = advance - dot (advance, normal) * normal;
+    // The DEs' velocities are those of the half step before: compare with the wall's.
+    const Vec3 wall_velocity = function.value (time - 0.5 * dt) * velocity;
+    const double r = law.stiffness_ratio ();
+    total_force = Vec3{};
+    elastic = 0.;
+    std::unordered_map<std::uint64_t, Vec3> next;
+    next.reserve (shear.size () + 16);
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        const double distance = dot (p.position[i] - at, normal), overlap = p.radius[i] - distance;
+        // Over the step the DE moved by dt v (its half-step velocity), the wall by advance.
+        const double overlap_before = overlap + dt * dot (p.velocity[i], normal) - dot (advance, normal);
+        if (overlap <= 0. && overlap_before <= 0.)
+          continue;
+        const double k = stiffness (p.radius[i]), k_s = r * k;
+        work_done += k * mean_overlap (overlap_before, overlap) * dot (advance, normal);
+        const auto found = shear.find (p.global_id[i]);
+        if (overlap <= 0.)
+          continue; // opened during the step
+        const double f_n = k * overlap;
+        const Vec3 f_s_before = found != shear.end () ? found->second : Vec3{};
+        Vec3 f_s = f_s_before;
+        const Vec3 arm = -distance * normal; // centre to the contact point on the plane
+        if (dt != 0.)
+          {
+            const Vec3 v_c = p.velocity[i] + cross (p.angular_velocity[i], arm) - wall_velocity;
+            f_s -= (k_s * dt) * (v_c - dot (v_c, normal) * normal);
+            f_s -= dot (f_s, normal) * normal;
+            const double cap = tan_friction * f_n, magnitude = norm (f_s);
+            if (magnitude > cap)
+              {
+                if (k_s > 0.)
+                  friction_work += cap * (magnitude - cap) / k_s;
+                f_s *= cap / magnitude;
+              }
+            work_done += 0.5 * dot (f_s_before + f_s, advance_tangential);
+          }
+        next.emplace (p.global_id[i], f_s);
+        const Vec3 f = f_n * normal + f_s;
+        p.force[i] += f;
+        p.moment[i] += cross (arm, f);
+        total_force += f;
+        elastic += 0.5 * f_n * f_n / k + (k_s > 0. ? 0.5 * norm_square (f_s) / k_s : 0.);
+      }
+    shear.swap (next);
+  }
+
+  double
+  RigidWall::critical_time_step (const ParticleStore &p) const
+  {
+    // Normal spring k on the mass, and the shear spring r k at arm R on a sphere
+    // (I = 0.4 m R^2): omega^2 = (1 + 2.5) r k / m.
+    const double r = law.stiffness_ratio ();
+    double dt = 1e300;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      if (p.inv_mass[i] > 0.)
+        dt = std::min (dt, 2. / std::sqrt (std::max (1., 3.5 * r) * stiffness (p.radius[i]) * p.inv_mass[i]));
+    return dt;
+  }
+
+  void
+  RigidWall::redistribute (const ParticleStore &p)
+  {
+    struct Entry
+    {
+      std::uint64_t id;
+      Vec3 shear;
+    };
+    std::vector<Entry> mine;
+    for (const auto &[id, f] : shear)
+      mine.push_back ({id, f});
+    const std::vector<Entry> all = parallel::all_gather (mine);
+    std::unordered_map<std::uint64_t, Vec3> every;
+    for (const Entry &e : all)
+      every.emplace (e.id, e.shear);
+    shear.clear ();
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        const auto found = every.find (p.global_id[i]);
+        if (found != every.end ())
+          shear.emplace (found->first, found->second);
+      }
+  }
+} // namespace spall::dem
