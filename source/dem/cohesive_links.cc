@@ -272,8 +272,11 @@ namespace spall::dem
   CohesiveLinks::max_length (const ParticleStore &p) const
   {
     double length = 0.;
+    // Broken links are left out: their DEs may fly apart, and the ghost layer (whose
+    // reach this sets) need not follow them.
     for (std::size_t l = 0; l < size (); ++l)
-      length = std::max (length, norm (p.position[second[l]] - p.position[first[l]]));
+      if (bonds (state[l]))
+        length = std::max (length, norm (p.position[second[l]] - p.position[first[l]]));
     return length;
   }
 

@@ -593,6 +593,8 @@ namespace spall::dem
     double strain = 0.;
     for (std::size_t l = 0; l < cohesive.size (); ++l)
       {
+        if (!bonds (cohesive.state[l]))
+          continue;
         const double d = norm (p.position[cohesive.second[l]] - p.position[cohesive.first[l]]);
         strain = std::max (strain, std::abs (d - cohesive.initial_distance[l]) /
                                      cohesive.initial_distance[l]);

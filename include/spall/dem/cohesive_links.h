@@ -109,7 +109,7 @@ namespace spall::dem
      * held on every rank that holds the link.
      */
     std::vector<KeyedPair> take_newly_broken ();
-    /** Largest current distance between the DEs of a link. */
+    /** Largest current distance between the DEs of a link that still bonds. */
     double max_length (const ParticleStore &particles) const;
 
     /** Smallest critical step over the links (MODEL §1). */
