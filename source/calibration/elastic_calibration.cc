@@ -7,7 +7,6 @@
 #include <spall/calibration/elastic_calibration.h>
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
-#include <spall/scene/pack_command.h>
 
 #include <chrono>
 #include <cmath>
@@ -55,19 +54,6 @@ namespace spall::calibration
       dem::MicroMacro law = target.law;
       law.alpha = fit.alpha, law.beta = fit.beta, law.gamma = fit.gamma;
       return law;
-    }
-
-    /** Packs the specimen through `spall pack` (a dense packing) into @p file. */
-    dem::ZonePacking
-    pack_specimen (const Specimen &specimen, const std::string &directory, const std::string &file,
-                   std::ostream &log)
-    {
-      const std::string scene = directory + "/prism_packing.prm";
-      std::ofstream (scene) << specimen.scene_head (0., "") << "end\n";
-      std::ostringstream pack_log;
-      dem::ZonePacking packing = scene::pack_scene (scene::SceneFile (scene), directory + "/" + file, pack_log);
-      log << pack_log.str ();
-      return packing;
     }
   } // namespace
 
@@ -134,7 +120,7 @@ namespace spall::calibration
     const std::string runs = directory + "/runs";
     std::filesystem::create_directories (runs);
     ElasticCalibration result;
-    const dem::ZonePacking packing = pack_specimen (settings.specimen, runs, "prism.pack", log);
+    const dem::ZonePacking packing = settings.specimen.pack (runs, "prism.pack", log);
     result.n_des = packing.spheres.size ();
     result.lambda = packing.report ? packing.report->lambda : 0.;
     result.compactness = packing.report ? packing.report->compactness : 0.;

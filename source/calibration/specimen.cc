@@ -1,6 +1,7 @@
 #include <spall/base/parameters.h>
 #include <spall/base/text.h>
 #include <spall/calibration/specimen.h>
+#include <spall/scene/pack_command.h>
 #include <spall/scene/scene.h>
 
 #include <chrono>
@@ -56,6 +57,14 @@ namespace spall::calibration
         << "    set File = " << packing_file << "\n";
     s << "  end\n";
     return s.str ();
+  }
+
+  dem::ZonePacking
+  Specimen::pack (const std::string &directory, const std::string &file, std::ostream &log) const
+  {
+    const std::string scene = directory + "/" + file + ".prm";
+    std::ofstream (scene) << scene_head (0., "") << "end\n";
+    return scene::pack_scene (scene::SceneFile (scene), directory + "/" + file, log);
   }
 
   std::string

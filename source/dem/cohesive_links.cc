@@ -160,13 +160,14 @@ namespace spall::dem
     state[l] = LinkState::broken;
     normal_force[l] = 0.;
     shear_force[l] = Vec3{};
-    newly_broken.push_back ({key[l], first[l], second[l]});
+    broken_now.push_back ({key[l], first[l], second[l]});
   }
 
   void
   CohesiveLinks::add_nonlinear_forces (ParticleStore &p, const double dt)
   {
     const CohesiveStrength &law = *strength;
+    broken_now.clear (); // links are in key order, and so is this list
     const std::size_t n = size ();
     for (std::size_t l = 0; l < n; ++l)
       {
@@ -203,14 +204,6 @@ namespace spall::dem
       }
   }
 
-  std::vector<KeyedPair>
-  CohesiveLinks::take_newly_broken ()
-  {
-    std::vector<KeyedPair> pairs;
-    pairs.swap (newly_broken);
-    return pairs;
-  }
-
   double
   CohesiveLinks::elastic_energy (const ParticleStore &p) const
   {
@@ -221,11 +214,8 @@ namespace spall::dem
           // A damaged link in tension sits on its secant, F_N = -K_sec delta.
           double k = normal_stiffness[l];
           if (state[l] == LinkState::damaged && normal_force[l] < 0.)
-            {
-              const double surface = MicroMacro::interaction_surface (p.radius[first[l]], p.radius[second[l]]);
-              CohesiveState s{max_opening[l], false};
-              k = -cohesive_normal_force (max_opening[l], normal_stiffness[l], surface, *strength, s) / max_opening[l];
-            }
+            k = cohesive_tension_stiffness (k, MicroMacro::interaction_surface (p.radius[first[l]], p.radius[second[l]]),
+                                            *strength, {max_opening[l], false});
           // K_S = 0 (r = 0, nu = 1/alpha) holds no shear force and no shear energy.
           energy += (k > 0. ? 0.5 * normal_force[l] * normal_force[l] / k : 0.) +
                     (shear_stiffness[l] > 0. ? 0.5 * norm_square (shear_force[l]) / shear_stiffness[l] : 0.);

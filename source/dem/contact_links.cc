@@ -84,43 +84,39 @@ namespace spall::dem
   }
 
   void
-  ContactLinks::add_candidates (const ParticleStore &p, std::vector<KeyedPair> pairs)
+  ContactLinks::add_candidates (const ParticleStore &p, const std::vector<KeyedPair> &pairs)
   {
-    if (pairs.empty ())
-      return;
-    std::sort (pairs.begin (), pairs.end (), [] (const KeyedPair &a, const KeyedPair &b) { return a.key < b.key; });
-    // Merge the two sorted lists (a pair already listed stays as it is).
-    const std::size_t n = key.size ();
-    std::vector<std::uint64_t> new_key;
-    std::vector<std::uint32_t> new_first, new_second;
-    std::vector<double> new_stiffness, new_normal;
-    std::vector<Vec3> new_shear, new_previous;
-    std::vector<std::uint8_t> new_active;
-    const auto take_old = [&] (const std::size_t c) {
-      new_key.push_back (key[c]), new_first.push_back (first[c]), new_second.push_back (second[c]);
-      new_stiffness.push_back (normal_stiffness[c]), new_normal.push_back (normal_force[c]);
-      new_shear.push_back (shear_force[c]), new_previous.push_back (previous_normal[c]);
-      new_active.push_back (active[c]);
-    };
-    const auto take_new = [&] (const KeyedPair &q) {
-      new_key.push_back (q.key), new_first.push_back (q.first), new_second.push_back (q.second);
-      new_stiffness.push_back (stiffness (p, q.first, q.second)), new_normal.push_back (0.);
-      new_shear.push_back (Vec3{}), new_previous.push_back (Vec3{}), new_active.push_back (0);
-    };
-    std::size_t c = 0;
+    new_candidates.clear ();
     for (const KeyedPair &q : pairs)
+      if (!std::binary_search (key.begin (), key.end (), q.key))
+        new_candidates.push_back (q);
+    if (new_candidates.empty ())
+      return;
+    // Both lists are sorted by key: merge from the back, in place.
+    const std::size_t n = key.size (), m = new_candidates.size ();
+    key.resize (n + m), first.resize (n + m), second.resize (n + m);
+    normal_stiffness.resize (n + m), normal_force.resize (n + m);
+    shear_force.resize (n + m), previous_normal.resize (n + m), active.resize (n + m);
+    std::size_t old = n, added = m, to = n + m;
+    while (added > 0)
       {
-        while (c < n && key[c] < q.key)
-          take_old (c++);
-        if (c < n && key[c] == q.key)
-          continue;
-        take_new (q);
+        --to;
+        if (old > 0 && key[old - 1] > new_candidates[added - 1].key)
+          {
+            --old;
+            key[to] = key[old], first[to] = first[old], second[to] = second[old];
+            normal_stiffness[to] = normal_stiffness[old], normal_force[to] = normal_force[old];
+            shear_force[to] = shear_force[old], previous_normal[to] = previous_normal[old];
+            active[to] = active[old];
+          }
+        else
+          {
+            const KeyedPair &q = new_candidates[--added];
+            key[to] = q.key, first[to] = q.first, second[to] = q.second;
+            normal_stiffness[to] = stiffness (p, q.first, q.second), normal_force[to] = 0.;
+            shear_force[to] = Vec3{}, previous_normal[to] = Vec3{}, active[to] = 0;
+          }
       }
-    while (c < n)
-      take_old (c++);
-    key.swap (new_key), first.swap (new_first), second.swap (new_second);
-    normal_stiffness.swap (new_stiffness), normal_force.swap (new_normal);
-    shear_force.swap (new_shear), previous_normal.swap (new_previous), active.swap (new_active);
   }
 
   std::vector<ContactLinks::State>

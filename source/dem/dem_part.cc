@@ -3,6 +3,7 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/text.h>
 #include <spall/base/parameters.h>
+#include <spall/dem/cohesive_law_settings.h>
 #include <spall/dem/dem_part.h>
 #include <spall/dem/fragments.h>
 #include <spall/dem/test_packings.h>
@@ -60,49 +61,6 @@ namespace spall::dem
       return buffer;
     }
 
-    /** Subsection `DEM/Cohesive law`: MODEL §2.3. */
-    void
-    declare_cohesive_law (dealii::ParameterHandler &prm)
-    {
-      base::declare_double (prm, "Tensile strength", 3e6, 1., 1e10, "Pa",
-                            "Local tensile strength T: a link softens beyond F_N = -S T.");
-      base::declare_double (prm, "Cohesion", 6e6, 0., 1e10, "Pa",
-                            "Local cohesion C0 of the Mohr-Coulomb shear limit F_N tan(phi_i) + S C0.");
-      base::declare_double (prm, "Internal friction angle", 15., 0., 80., "deg", "phi_i.");
-      base::declare_double (prm, "Softening coefficient", 10., 1e-3, 1e3, "-",
-                            "zeta: softening slope K_N / zeta; rupture at (1 + zeta) S T / K_N of "
-                            "elongation.");
-      base::declare_bool (prm, "Cohesion follows damage", false,
-                          "Scale C0 by (1 - damage) while the normal part softens (the thesis "
-                          "keeps it until rupture).");
-      base::declare_double (prm, "Reference radius", 0., 0., 1e3, "m",
-                            "Mean DE radius at which 'Softening coefficient' was identified; "
-                            "when set, zeta is rescaled to this assembly's mean radius so as "
-                            "to keep the fracture energy (MODEL 2.3, eq. 2.12). 0: no rescaling.");
-    }
-
-    CohesiveStrength
-    parse_cohesive_law (dealii::ParameterHandler &prm, const double mean_radius, const std::string &where)
-    {
-      CohesiveStrength s;
-      s.tensile_strength = prm.get_double ("Tensile strength");
-      s.cohesion = prm.get_double ("Cohesion");
-      s.tan_friction = std::tan (prm.get_double ("Internal friction angle") * M_PI / 180.);
-      s.softening = prm.get_double ("Softening coefficient");
-      s.cohesion_follows_damage = prm.get_bool ("Cohesion follows damage");
-      const double reference = prm.get_double ("Reference radius");
-      if (reference > 0.)
-        {
-          const double zeta = rescaled_softening (s.softening, reference, mean_radius);
-          base::check_input (zeta > 0., where + ", entry 'Reference radius': with zeta = " +
-                                          base::exact_text (s.softening) + " at a mean radius of " +
-                                          base::exact_text (reference) + " m, this assembly (mean radius " +
-                                          base::exact_text (mean_radius) +
-                                          " m) would need zeta <= 0: its DEs are too coarse for that fracture energy");
-          s.softening = zeta;
-        }
-      return s;
-    }
   } // namespace
 
   void
@@ -152,7 +110,7 @@ namespace spall::dem
     base::declare_bool (prm, "Write links", false, "Write the links as line cells (links_*.vtu).");
     declare_packing_parameters (prm);
     prm.enter_subsection ("Cohesive law");
-    declare_cohesive_law (prm);
+    declare_cohesive_law_parameters (prm);
     prm.leave_subsection ();
     prm.enter_subsection ("Initial velocity");
     InitialVelocity::declare_parameters (prm);
@@ -213,7 +171,7 @@ namespace spall::dem
     if (contents.has ("DEM/Cohesive law"))
       {
         prm.enter_subsection ("Cohesive law");
-        cohesive.set_strength (parse_cohesive_law (prm, mean_radius, scene_file + ", subsection 'DEM/Cohesive law'"));
+        cohesive.set_strength (parse_cohesive_law_parameters (prm, mean_radius, scene_file + ", subsection 'DEM/Cohesive law'"));
         prm.leave_subsection ();
       }
     bonded_keys = cohesive.bonded_pair_keys ();
@@ -337,11 +295,10 @@ namespace spall::dem
     force_time = time;
     update_distribution ();
     cohesive.add_forces (particles, dt_increment);
-    // A pair whose link broke may touch again before the next rebuild of the list.
-    std::vector<KeyedPair> broken = cohesive.take_newly_broken ();
     if (contacts)
       {
-        contacts->add_candidates (particles, std::move (broken));
+        // A pair whose link broke may touch again before the next rebuild of the list.
+        contacts->add_candidates (particles, cohesive.newly_broken ());
         contacts->add_forces (particles, dt_increment);
       }
     for (auto &wall : walls)

@@ -73,8 +73,7 @@ namespace spall::dem
     const double r = law.stiffness_ratio ();
     total_force = Vec3{};
     elastic = 0.;
-    std::unordered_map<std::uint64_t, Vec3> next;
-    next.reserve (shear.size () + 16);
+    next_contacts.clear ();
     for (std::size_t i = 0; i < p.n_owned; ++i)
       {
         const double distance = dot (p.position[i] - at, normal), overlap = p.radius[i] - distance;
@@ -84,11 +83,12 @@ namespace spall::dem
           continue;
         const double k = stiffness (p.radius[i]), k_s = r * k;
         work_done += k * mean_overlap (overlap_before, overlap) * dot (advance, normal);
-        const auto found = shear.find (p.global_id[i]);
         if (overlap <= 0.)
           continue; // opened during the step
         const double f_n = k * overlap;
-        const Vec3 f_s_before = found != shear.end () ? found->second : Vec3{};
+        const auto found = std::lower_bound (contacts.begin (), contacts.end (), p.global_id[i],
+                                             [] (const Contact &c, const std::uint64_t id) { return c.id < id; });
+        const Vec3 f_s_before = found != contacts.end () && found->id == p.global_id[i] ? found->shear : Vec3{};
         Vec3 f_s = f_s_before;
         const Vec3 arm = -distance * normal; // centre to the contact point on the plane
         if (dt != 0.)
@@ -105,14 +105,16 @@ namespace spall::dem
               }
             work_done += 0.5 * dot (f_s_before + f_s, advance_tangential);
           }
-        next.emplace (p.global_id[i], f_s);
+        next_contacts.push_back ({p.global_id[i], f_s});
         const Vec3 f = f_n * normal + f_s;
         p.force[i] += f;
         p.moment[i] += cross (arm, f);
         total_force += f;
         elastic += 0.5 * f_n * f_n / k + (k_s > 0. ? 0.5 * norm_square (f_s) / k_s : 0.);
       }
-    shear.swap (next);
+    std::sort (next_contacts.begin (), next_contacts.end (),
+               [] (const Contact &a, const Contact &b) { return a.id < b.id; });
+    contacts.swap (next_contacts);
   }
 
   double
@@ -131,24 +133,13 @@ namespace spall::dem
   void
   RigidWall::redistribute (const ParticleStore &p)
   {
-    struct Entry
-    {
-      std::uint64_t id;
-      Vec3 shear;
-    };
-    std::vector<Entry> mine;
-    for (const auto &[id, f] : shear)
-      mine.push_back ({id, f});
-    const std::vector<Entry> all = parallel::all_gather (mine);
-    std::unordered_map<std::uint64_t, Vec3> every;
-    for (const Entry &e : all)
-      every.emplace (e.id, e.shear);
-    shear.clear ();
-    for (std::size_t i = 0; i < p.n_owned; ++i)
-      {
-        const auto found = every.find (p.global_id[i]);
-        if (found != every.end ())
-          shear.emplace (found->first, found->second);
-      }
+    const std::vector<Contact> all = parallel::all_gather (contacts);
+    std::vector<std::uint64_t> owned (p.global_id.begin (), p.global_id.begin () + p.n_owned);
+    std::sort (owned.begin (), owned.end ());
+    contacts.clear ();
+    for (const Contact &c : all)
+      if (std::binary_search (owned.begin (), owned.end (), c.id))
+        contacts.push_back (c);
+    std::sort (contacts.begin (), contacts.end (), [] (const Contact &a, const Contact &b) { return a.id < b.id; });
   }
 } // namespace spall::dem

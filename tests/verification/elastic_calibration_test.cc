@@ -4,7 +4,7 @@
 // §2.4.1.3).
 #include <spall/calibration/cube_shear.h>
 #include <spall/calibration/elastic_calibration.h>
-#include <spall/scene/pack_command.h>
+#include <spall/scene/scene_file.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -43,20 +43,12 @@ namespace
     return s;
   }
 
-  /** Packs @p specimen with `spall pack` into DIR/specimen.pack. */
-  void
-  pack (const Specimen &specimen, const std::string &dir)
-  {
-    std::ofstream (dir + "/pack.prm") << specimen.scene_head (0., "") << "end\n";
-    std::ostringstream log;
-    scene::pack_scene (scene::SceneFile (dir + "/pack.prm"), dir + "/specimen.pack", log);
-  }
-
   CompressionResult
   compress (const Specimen &specimen, const std::string &name)
   {
     const std::string dir = output (name);
-    pack (specimen, dir);
+    std::ostringstream log;
+    specimen.pack (dir, "specimen.pack", log);
     const CompressionResult c = compress_prism (specimen, "specimen.pack", dir, "compression");
     std::cout << name << ": E = " << c.youngs_modulus << " (" << (c.youngs_modulus / target_e - 1.) * 100.
               << " %), nu = " << c.poisson_ratio << " (" << (c.poisson_ratio / target_nu - 1.) * 100.
@@ -131,7 +123,8 @@ namespace
     Specimen cube = prism (4);
     cube.size = {0.06, 0.06, 0.06};
     const std::string dir = output ("shear");
-    pack (cube, dir);
+    std::ostringstream log;
+    cube.pack (dir, "specimen.pack", log);
     const ShearResult s = shear_cube (cube, "specimen.pack", dir, "shear");
     const double expected = target_e / (2. * (1. + target_nu));
     std::cout << "G = " << s.shear_modulus << " (" << (s.shear_modulus / expected - 1.) * 100.

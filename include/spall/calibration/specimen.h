@@ -2,8 +2,10 @@
 
 #include <spall/base/vec3.h>
 #include <spall/dem/micro_macro.h>
+#include <spall/dem/zone_packing.h>
 #include <spall/io/history_writer.h>
 
+#include <ostream>
 #include <string>
 
 namespace spall::calibration
@@ -38,6 +40,12 @@ namespace spall::calibration
      * contacts off (a bonded elastic specimen).
      */
     std::string scene_head (double end_time, const std::string &packing_file) const;
+
+    /**
+     * Packs the specimen once with `spall pack` into DIRECTORY/FILE, which the tests
+     * then read (`scene_head (t, FILE)`); the pack report goes to @p log.
+     */
+    dem::ZonePacking pack (const std::string &directory, const std::string &file, std::ostream &log) const;
   };
 
   /** A box region as scene text. */

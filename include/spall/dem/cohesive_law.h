@@ -44,6 +44,30 @@ namespace spall::dem
     bool broken = false;
   };
 
+  /** Tensile force S T - (K_N / zeta) (delta - delta_e) of the softening line at @p delta. */
+  inline double
+  cohesive_envelope_force (const double delta, const double k_n, const double surface,
+                           const CohesiveStrength &strength)
+  {
+    const double peak = surface * strength.tensile_strength;
+    return peak - (k_n / strength.softening) * (delta - peak / k_n);
+  }
+
+  /**
+   * Stiffness of a link in tension below its largest opening: K_N while undamaged, the
+   * secant to the softening point of the largest opening once damaged, 0 when broken.
+   */
+  inline double
+  cohesive_tension_stiffness (const double k_n, const double surface, const CohesiveStrength &strength,
+                              const CohesiveState &state)
+  {
+    if (state.broken)
+      return 0.;
+    if (state.max_opening <= 0.)
+      return k_n;
+    return cohesive_envelope_force (state.max_opening, k_n, surface, strength) / state.max_opening;
+  }
+
   /**
    * Normal force (compression positive) at elongation @p delta = D - D0 for a link of
    * normal stiffness @p k_n and surface @p surface; updates @p state. With
@@ -60,26 +84,20 @@ namespace spall::dem
   cohesive_normal_force (const double delta, const double k_n, const double surface,
                          const CohesiveStrength &strength, CohesiveState &state)
   {
-    const double peak = surface * strength.tensile_strength, elastic_limit = peak / k_n;
-    const double rupture = (1. + strength.softening) * elastic_limit;
-    if (state.broken || delta >= rupture)
+    const double elastic_limit = surface * strength.tensile_strength / k_n;
+    if (state.broken || delta >= (1. + strength.softening) * elastic_limit)
       {
         state.broken = true;
         return 0.;
       }
     if (delta <= 0.)
       return -k_n * delta;
-    const auto softening_force = [&] (const double d) {
-      return peak - (k_n / strength.softening) * (d - elastic_limit);
-    };
     if (delta > elastic_limit && delta >= state.max_opening)
       {
         state.max_opening = delta;
-        return -softening_force (delta);
+        return -cohesive_envelope_force (delta, k_n, surface, strength);
       }
-    if (state.max_opening > 0.)
-      return -softening_force (state.max_opening) / state.max_opening * delta;
-    return -k_n * delta;
+    return -cohesive_tension_stiffness (k_n, surface, strength, state) * delta;
   }
 
   /** Damage 1 - K_secant / K_N of a link state: 0 undamaged, 1 broken. */
@@ -87,13 +105,7 @@ namespace spall::dem
   cohesive_damage (const double k_n, const double surface, const CohesiveStrength &strength,
                    const CohesiveState &state)
   {
-    if (state.broken)
-      return 1.;
-    if (state.max_opening <= 0.)
-      return 0.;
-    CohesiveState copy = state;
-    const double f = -cohesive_normal_force (state.max_opening, k_n, surface, strength, copy);
-    return 1. - f / (k_n * state.max_opening);
+    return 1. - cohesive_tension_stiffness (k_n, surface, strength, state) / k_n;
   }
 
   /**
@@ -111,7 +123,7 @@ namespace spall::dem
       return 0.5 * peak * (1. + strength.softening) * elastic_limit;
     if (state.max_opening <= 0.)
       return 0.;
-    const double f_m = peak - (k_n / strength.softening) * (state.max_opening - elastic_limit);
+    const double f_m = cohesive_envelope_force (state.max_opening, k_n, surface, strength);
     return 0.5 * (peak * state.max_opening - f_m * elastic_limit);
   }
 

@@ -105,10 +105,10 @@ namespace spall::dem
     /** Links counted here in each state: intact, damaged, broken. */
     std::array<std::size_t, 3> count_states (const ParticleStore &particles) const;
     /**
-     * The pairs whose link broke since the last call (contacts may take over at once);
-     * held on every rank that holds the link.
+     * The pairs whose link broke in the last add_forces(), sorted by key (contacts may
+     * take over at once); held on every rank that holds the link.
      */
-    std::vector<KeyedPair> take_newly_broken ();
+    const std::vector<KeyedPair> &newly_broken () const { return broken_now; }
     /** Largest current distance between the DEs of a link that still bonds. */
     double max_length (const ParticleStore &particles) const;
 
@@ -150,6 +150,6 @@ namespace spall::dem
     std::optional<CohesiveStrength> strength;
     /** Slip work and released shear energy of the links counted here. */
     double slip_work = 0.;
-    std::vector<KeyedPair> newly_broken;
+    std::vector<KeyedPair> broken_now;
   };
 } // namespace spall::dem

@@ -44,10 +44,11 @@ namespace spall::dem
                   const std::vector<State> &carried);
 
     /**
-     * Adds @p pairs (their cohesive link has just broken) as candidates, keeping the list
-     * sorted by key, so that a contact takes over before the next rebuild.
+     * Adds @p pairs, sorted by key (their cohesive link has just broken), as
+     * candidates, keeping the list sorted, so that a contact takes over before the next
+     * rebuild. Merges in place: no allocation once the arrays have grown.
      */
-    void add_candidates (const ParticleStore &particles, std::vector<KeyedPair> pairs);
+    void add_candidates (const ParticleStore &particles, const std::vector<KeyedPair> &pairs);
     /** The pairs in contact now, sorted by key. */
     std::vector<State> active_states () const;
     /** For migration: calls visit(i, j, state) for every pair in contact (local indices). */
@@ -91,6 +92,8 @@ namespace spall::dem
     std::vector<double> normal_stiffness, normal_force;
     std::vector<Vec3> shear_force, previous_normal;
     std::vector<std::uint8_t> active;
+    /** add_candidates()'s pairs not listed yet (kept to reuse its memory). */
+    std::vector<KeyedPair> new_candidates;
     double friction_work = 0.;
   };
 } // namespace spall::dem

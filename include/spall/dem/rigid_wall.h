@@ -5,7 +5,7 @@
 #include <spall/dem/particle_store.h>
 
 #include <string>
-#include <unordered_map>
+#include <vector>
 
 namespace dealii
 {
@@ -64,8 +64,14 @@ namespace spall::dem
     base::TimeFunction function;
     MicroMacro law;
     double tan_friction = 0.;
-    /** Shear force of each DE in contact, by global id. */
-    std::unordered_map<std::uint64_t, Vec3> shear;
+    /** The shear force of a DE in contact. */
+    struct Contact
+    {
+      std::uint64_t id;
+      Vec3 shear;
+    };
+    /** The contacts of the last step sorted by id, and those being made (reused memory). */
+    std::vector<Contact> contacts, next_contacts;
     Vec3 total_force;
     double elastic = 0., friction_work = 0., work_done = 0.;
   };
