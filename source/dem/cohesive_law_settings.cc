@@ -51,4 +51,46 @@ namespace spall::dem
       }
     return s;
   }
+
+  void
+  declare_strain_rate_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_double (prm, "Rate exponent", 0.033, 0., 0.2, "-",
+                          "delta of the CEB formula for the dynamic increase factor of T: "
+                          "0.033 (Hentz); the thesis used 0.026 for Meppen II-4.");
+    base::declare_double (prm, "Filter frequency", 1e5, 1., 1e12, "Hz",
+                          "Cut-off frequency of the low-pass filter on the link strain rate "
+                          "(the rate is noisy under shocks).");
+    base::declare_double (prm, "Shear factor cap", 2., 1., 100., "-",
+                          "Largest dynamic increase factor on the cohesion C0 (Erzar & "
+                          "Forquin 2014).");
+  }
+
+  StrainRateEffect
+  parse_strain_rate_parameters (dealii::ParameterHandler &prm)
+  {
+    StrainRateEffect r;
+    r.exponent = prm.get_double ("Rate exponent");
+    r.filter_frequency = prm.get_double ("Filter frequency");
+    r.shear_cap = prm.get_double ("Shear factor cap");
+    return r;
+  }
+
+  void
+  declare_rolling_resistance_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_double (prm, "Stiffness coefficient", 1., 0., 1e3, "-",
+                          "beta_r: rolling stiffness beta_r K_S R_I R_J.");
+    base::declare_double (prm, "Plastic coefficient", 0.5, 0., 1e3, "-",
+                          "eta_r: the rolling moment is capped at eta_r |F_N| min(R_I, R_J).");
+  }
+
+  RollingResistance
+  parse_rolling_resistance_parameters (dealii::ParameterHandler &prm)
+  {
+    RollingResistance r;
+    r.stiffness_coefficient = prm.get_double ("Stiffness coefficient");
+    r.plastic_coefficient = prm.get_double ("Plastic coefficient");
+    return r;
+  }
 } // namespace spall::dem

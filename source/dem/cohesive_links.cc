@@ -27,8 +27,8 @@ namespace spall::dem
       if (d0 > lambda * (p.radius[i] + p.radius[j]))
         return;
       const double k_n = law.normal_stiffness (p.radius[i], p.radius[j], d0);
-      found.push_back ({pair_key (p.global_id[i], p.global_id[j]), d0, k_n, r_ratio * k_n, 0., 0., Vec3{},
-                        Vec3{}, LinkState::intact});
+      found.push_back ({pair_key (p.global_id[i], p.global_id[j]), d0, k_n, r_ratio * k_n, 0., 0., 1., 0.,
+                        Vec3{}, Vec3{}, Vec3{}, LinkState::intact});
     });
     append (found);
     localize (p);
@@ -45,8 +45,17 @@ namespace spall::dem
   CohesiveLinks::Record
   CohesiveLinks::record (const std::size_t l) const
   {
-    return {key[l],          initial_distance[l], normal_stiffness[l], shear_stiffness[l],
-            normal_force[l], max_opening[l],      shear_force[l],     previous_normal[l],
+    return {key[l],
+            initial_distance[l],
+            normal_stiffness[l],
+            shear_stiffness[l],
+            normal_force[l],
+            max_opening[l],
+            strength_factor[l],
+            filtered_strain_rate[l],
+            shear_force[l],
+            previous_normal[l],
+            rolling_moment[l],
             state[l]};
   }
 
@@ -61,8 +70,11 @@ namespace spall::dem
         shear_stiffness.push_back (r.shear_stiffness);
         normal_force.push_back (r.normal_force);
         max_opening.push_back (r.max_opening);
+        strength_factor.push_back (r.strength_factor);
+        filtered_strain_rate.push_back (r.filtered_strain_rate);
         shear_force.push_back (r.shear_force);
         previous_normal.push_back (r.previous_normal);
+        rolling_moment.push_back (r.rolling_moment);
         state.push_back (r.state);
       }
   }
@@ -105,8 +117,11 @@ namespace spall::dem
     shear_stiffness.clear ();
     normal_force.clear ();
     max_opening.clear ();
+    strength_factor.clear ();
+    filtered_strain_rate.clear ();
     shear_force.clear ();
     previous_normal.clear ();
+    rolling_moment.clear ();
     state.clear ();
     append (kept);
     first.swap (new_first);
@@ -139,8 +154,11 @@ namespace spall::dem
         const double f_n = -normal_stiffness[l] * (g.distance - initial_distance[l]);
         Vec3 f_s = shear_force[l];
         if (dt != 0.)
+          f_s = trial_shear (p, l, g, dt);
+        if (rolling)
+          apply_rolling_moment (p, l, g, f_n, dt);
+        if (dt != 0.)
           {
-            f_s = trial_shear (p, l, g, dt);
             shear_force[l] = f_s;
             previous_normal[l] = g.normal;
           }
@@ -150,24 +168,80 @@ namespace spall::dem
   }
 
   void
+  CohesiveLinks::apply_rolling_moment (ParticleStore &p, const std::size_t l, const LinkGeometry &g,
+                                       const double f_n, const double dt)
+  {
+    const std::size_t i = first[l], j = second[l];
+    if (dt != 0.)
+      {
+        const double k_r = rolling->stiffness (shear_stiffness[l], p.radius[i], p.radius[j]);
+        const double twist = 0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
+        const double work = advance_rolling_moment (
+          rolling_moment[l], previous_normal[l], g.normal, twist,
+          rolling_increment (p.angular_velocity[i], p.angular_velocity[j], g.normal, dt), k_r,
+          rolling->limit (f_n, p.radius[i], p.radius[j]));
+        if (i < p.n_owned)
+          slip_work += work;
+      }
+    p.moment[j] += rolling_moment[l];
+    p.moment[i] -= rolling_moment[l];
+  }
+
+  CohesiveStrength
+  CohesiveLinks::link_strength (const std::size_t l) const
+  {
+    CohesiveStrength s = *strength;
+    if (rate_effect)
+      {
+        s.tensile_strength *= strength_factor[l];
+        s.cohesion *= rate_effect->shear_factor (strength_factor[l]);
+      }
+    return s;
+  }
+
+  void
+  CohesiveLinks::update_strength_factor (const ParticleStore &p, const std::size_t l, const LinkGeometry &g,
+                                         const double dt, const double filter_weight)
+  {
+    // The velocities are those of the half step that led here: the length one step
+    // ago is |d - dt (v_J - v_I)|, and the rate is MODEL §2.5's (l^{n+1} - l^n)/(l^0 dt).
+    const Vec3 dv = p.velocity[second[l]] - p.velocity[first[l]];
+    const double previous_length = norm (g.distance * g.normal - dt * dv);
+    const double rate = (g.distance - previous_length) / (initial_distance[l] * dt);
+    filtered_strain_rate[l] += filter_weight * (rate - filtered_strain_rate[l]);
+    if (state[l] == LinkState::intact)
+      strength_factor[l] = rate_effect->tensile_factor (filtered_strain_rate[l]);
+  }
+
+  void
   CohesiveLinks::break_link (ParticleStore &p, const std::size_t l)
   {
     if (first[l] < p.n_owned && shear_stiffness[l] > 0.)
       slip_work += 0.5 * norm_square (shear_force[l]) / shear_stiffness[l];
+    if (first[l] < p.n_owned && rolling)
+      slip_work += rolling_energy (p, l);
     for (const std::uint32_t i : {first[l], second[l]})
       if (i < p.n_owned)
         --p.n_intact_links[i];
     state[l] = LinkState::broken;
     normal_force[l] = 0.;
     shear_force[l] = Vec3{};
+    rolling_moment[l] = Vec3{};
     broken_now.push_back ({key[l], first[l], second[l]});
+  }
+
+  double
+  CohesiveLinks::rolling_energy (const ParticleStore &p, const std::size_t l) const
+  {
+    const double k_r = rolling->stiffness (shear_stiffness[l], p.radius[first[l]], p.radius[second[l]]);
+    return k_r > 0. ? 0.5 * norm_square (rolling_moment[l]) / k_r : 0.;
   }
 
   void
   CohesiveLinks::add_nonlinear_forces (ParticleStore &p, const double dt)
   {
-    const CohesiveStrength &law = *strength;
     broken_now.clear (); // links are in key order, and so is this list
+    const double filter_weight = rate_effect && dt != 0. ? rate_effect->filter_weight (dt) : 0.;
     const std::size_t n = size ();
     for (std::size_t l = 0; l < n; ++l)
       {
@@ -175,6 +249,9 @@ namespace spall::dem
           continue;
         const std::size_t i = first[l], j = second[l];
         const LinkGeometry g = link_geometry (p, i, j);
+        if (filter_weight > 0.)
+          update_strength_factor (p, l, g, dt, filter_weight);
+        const CohesiveStrength law = rate_effect ? link_strength (l) : *strength;
         const double surface = MicroMacro::interaction_surface (p.radius[i], p.radius[j]);
         CohesiveState s{max_opening[l], false};
         const double f_n = cohesive_normal_force (g.distance - initial_distance[l], normal_stiffness[l], surface, law, s);
@@ -196,6 +273,11 @@ namespace spall::dem
             const double capped = norm (f_s), tried = norm (trial);
             if (first[l] < p.n_owned && tried > capped && shear_stiffness[l] > 0.)
               slip_work += capped * (tried - capped) / shear_stiffness[l];
+          }
+        if (rolling)
+          apply_rolling_moment (p, l, g, f_n, dt);
+        if (dt != 0.)
+          {
             shear_force[l] = f_s;
             previous_normal[l] = g.normal;
           }
@@ -215,7 +297,9 @@ namespace spall::dem
           double k = normal_stiffness[l];
           if (state[l] == LinkState::damaged && normal_force[l] < 0.)
             k = cohesive_tension_stiffness (k, MicroMacro::interaction_surface (p.radius[first[l]], p.radius[second[l]]),
-                                            *strength, {max_opening[l], false});
+                                            link_strength (l), {max_opening[l], false});
+          if (rolling)
+            energy += rolling_energy (p, l);
           // K_S = 0 (r = 0, nu = 1/alpha) holds no shear force and no shear energy.
           energy += (k > 0. ? 0.5 * normal_force[l] * normal_force[l] / k : 0.) +
                     (shear_stiffness[l] > 0. ? 0.5 * norm_square (shear_force[l]) / shear_stiffness[l] : 0.);
@@ -226,14 +310,14 @@ namespace spall::dem
   double
   CohesiveLinks::dissipated_energy (const ParticleStore &p) const
   {
-    if (!strength)
-      return 0.;
     double energy = slip_work;
+    if (!strength)
+      return energy; // plastic rolling only
     for (std::size_t l = 0; l < size (); ++l)
       if (first[l] < p.n_owned && state[l] != LinkState::intact)
         {
           const double surface = MicroMacro::interaction_surface (p.radius[first[l]], p.radius[second[l]]);
-          energy += cohesive_dissipated_energy (normal_stiffness[l], surface, *strength,
+          energy += cohesive_dissipated_energy (normal_stiffness[l], surface, link_strength (l),
                                                 {max_opening[l], state[l] == LinkState::broken});
         }
     return energy;
@@ -275,9 +359,12 @@ namespace spall::dem
   {
     double dt = 1e300;
     for (std::size_t l = 0; l < size (); ++l)
-      dt = std::min (dt, link_critical_time_step (p, first[l], second[l],
-                                                  link_geometry (p, first[l], second[l]),
-                                                  normal_stiffness[l], shear_stiffness[l]));
+      {
+        const std::size_t i = first[l], j = second[l];
+        const double k_r = rolling ? rolling->stiffness (shear_stiffness[l], p.radius[i], p.radius[j]) : 0.;
+        dt = std::min (dt, link_critical_time_step (p, i, j, link_geometry (p, i, j), normal_stiffness[l],
+                                                    shear_stiffness[l], k_r));
+      }
     return dt;
   }
 
@@ -298,6 +385,13 @@ namespace spall::dem
         f[i] -= df;
         m[i] -= cross (g.arm_i, df);
         m[j] += cross (g.arm_j, df);
+        if (rolling)
+          {
+            const Vec3 dm = (-rolling->stiffness (shear_stiffness[l], p.radius[i], p.radius[j])) *
+                            rolling_increment (dtheta[i], dtheta[j], g.normal, 1.);
+            m[j] += dm;
+            m[i] -= dm;
+          }
       }
   }
 

@@ -20,6 +20,14 @@ namespace spall::dem
     return law.normal_stiffness (p.radius[i], p.radius[j], p.radius[i] + p.radius[j]);
   }
 
+  double
+  ContactLinks::rolling_stiffness (const ParticleStore &p, const std::size_t c) const
+  {
+    return rolling ? rolling->stiffness (law.stiffness_ratio () * normal_stiffness[c], p.radius[first[c]],
+                                         p.radius[second[c]])
+                   : 0.;
+  }
+
   void
   ContactLinks::rebuild (const ParticleStore &p, const std::vector<std::uint64_t> &bonded_keys,
                          const std::vector<State> &carried)
@@ -51,7 +59,7 @@ namespace spall::dem
 
     // Carry the states of pairs in contact over to the new list (both sorted by key).
     std::vector<double> new_normal (found.size (), 0.);
-    std::vector<Vec3> new_shear (found.size ()), new_previous (found.size ());
+    std::vector<Vec3> new_shear (found.size ()), new_previous (found.size ()), new_rolling (found.size ());
     std::vector<std::uint8_t> new_active (found.size (), 0);
     std::size_t old = 0;
     for (std::size_t c = 0; c < found.size (); ++c)
@@ -63,6 +71,7 @@ namespace spall::dem
             new_normal[c] = carried[old].normal_force;
             new_shear[c] = carried[old].shear_force;
             new_previous[c] = carried[old].previous_normal;
+            new_rolling[c] = carried[old].rolling_moment;
             new_active[c] = 1;
           }
       }
@@ -80,6 +89,7 @@ namespace spall::dem
     normal_force.swap (new_normal);
     shear_force.swap (new_shear);
     previous_normal.swap (new_previous);
+    rolling_moment.swap (new_rolling);
     active.swap (new_active);
   }
 
@@ -96,7 +106,8 @@ namespace spall::dem
     const std::size_t n = key.size (), m = new_candidates.size ();
     key.resize (n + m), first.resize (n + m), second.resize (n + m);
     normal_stiffness.resize (n + m), normal_force.resize (n + m);
-    shear_force.resize (n + m), previous_normal.resize (n + m), active.resize (n + m);
+    shear_force.resize (n + m), previous_normal.resize (n + m), rolling_moment.resize (n + m);
+    active.resize (n + m);
     std::size_t old = n, added = m, to = n + m;
     while (added > 0)
       {
@@ -107,14 +118,15 @@ namespace spall::dem
             key[to] = key[old], first[to] = first[old], second[to] = second[old];
             normal_stiffness[to] = normal_stiffness[old], normal_force[to] = normal_force[old];
             shear_force[to] = shear_force[old], previous_normal[to] = previous_normal[old];
-            active[to] = active[old];
+            rolling_moment[to] = rolling_moment[old], active[to] = active[old];
           }
         else
           {
             const KeyedPair &q = new_candidates[--added];
             key[to] = q.key, first[to] = q.first, second[to] = q.second;
             normal_stiffness[to] = stiffness (p, q.first, q.second), normal_force[to] = 0.;
-            shear_force[to] = Vec3{}, previous_normal[to] = Vec3{}, active[to] = 0;
+            shear_force[to] = Vec3{}, previous_normal[to] = Vec3{}, rolling_moment[to] = Vec3{};
+            active[to] = 0;
           }
       }
   }
@@ -140,6 +152,7 @@ namespace spall::dem
             active[c] = 0;
             normal_force[c] = 0.;
             shear_force[c] = Vec3{};
+            rolling_moment[c] = Vec3{};
             continue;
           }
         const double k_n = normal_stiffness[c];
@@ -148,11 +161,19 @@ namespace spall::dem
         Vec3 f_s = active[c] ? shear_force[c] : Vec3{};
         if (dt != 0.)
           {
+            const double twist = 0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
             if (active[c])
+              f_s = rotate_shear_force (f_s, previous_normal[c], g.normal, twist);
+            if (rolling)
               {
-                const double twist =
-                  0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
-                f_s = rotate_shear_force (f_s, previous_normal[c], g.normal, twist);
+                if (!active[c])
+                  rolling_moment[c] = Vec3{};
+                const double work = advance_rolling_moment (
+                  rolling_moment[c], active[c] ? previous_normal[c] : g.normal, g.normal, twist,
+                  rolling_increment (p.angular_velocity[i], p.angular_velocity[j], g.normal, dt),
+                  rolling_stiffness (p, c), rolling->limit (f_n, p.radius[i], p.radius[j]));
+                if (i < p.n_owned)
+                  friction_work += work;
               }
             f_s -= (k_s * dt) * tangential_velocity (p, i, j, g, dt);
             const double f_max = tan_friction * f_n;
@@ -171,6 +192,11 @@ namespace spall::dem
           }
         normal_force[c] = f_n;
         apply_link_force (p, i, j, g, f_n * g.normal + f_s);
+        if (rolling && active[c])
+          {
+            p.moment[j] += rolling_moment[c];
+            p.moment[i] -= rolling_moment[c];
+          }
       }
   }
 
@@ -181,8 +207,13 @@ namespace spall::dem
     double energy = 0.;
     for (std::size_t c = 0; c < first.size (); ++c)
       if (active[c] && first[c] < p.n_owned)
-        energy += 0.5 * (normal_force[c] * normal_force[c] +
-                         (r > 0. ? norm_square (shear_force[c]) / r : 0.)) / normal_stiffness[c];
+        {
+          energy += 0.5 * (normal_force[c] * normal_force[c] +
+                           (r > 0. ? norm_square (shear_force[c]) / r : 0.)) / normal_stiffness[c];
+          const double k_r = rolling_stiffness (p, c);
+          if (k_r > 0.)
+            energy += 0.5 * norm_square (rolling_moment[c]) / k_r;
+        }
     return energy;
   }
 
@@ -214,7 +245,8 @@ namespace spall::dem
     for (std::size_t c = 0; c < first.size (); ++c)
       dt = std::min (dt, link_critical_time_step (p, first[c], second[c],
                                                   link_geometry (p, first[c], second[c]),
-                                                  normal_stiffness[c], r * normal_stiffness[c]));
+                                                  normal_stiffness[c], r * normal_stiffness[c],
+                                                  rolling_stiffness (p, c)));
     return dt;
   }
 
@@ -237,6 +269,12 @@ namespace spall::dem
         f[i] -= df;
         m[i] -= cross (g.arm_i, df);
         m[j] += cross (g.arm_j, df);
+        if (rolling)
+          {
+            const Vec3 dm = (-rolling_stiffness (p, c)) * rolling_increment (dtheta[i], dtheta[j], g.normal, 1.);
+            m[j] += dm;
+            m[i] -= dm;
+          }
       }
   }
 } // namespace spall::dem

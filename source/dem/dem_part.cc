@@ -112,6 +112,12 @@ namespace spall::dem
     prm.enter_subsection ("Cohesive law");
     declare_cohesive_law_parameters (prm);
     prm.leave_subsection ();
+    prm.enter_subsection ("Strain rate effect");
+    declare_strain_rate_parameters (prm);
+    prm.leave_subsection ();
+    prm.enter_subsection ("Rolling resistance");
+    declare_rolling_resistance_parameters (prm);
+    prm.leave_subsection ();
     prm.enter_subsection ("Initial velocity");
     InitialVelocity::declare_parameters (prm);
     prm.leave_subsection ();
@@ -174,10 +180,31 @@ namespace spall::dem
         cohesive.set_strength (parse_cohesive_law_parameters (prm, mean_radius, scene_file + ", subsection 'DEM/Cohesive law'"));
         prm.leave_subsection ();
       }
+    if (contents.has ("DEM/Strain rate effect"))
+      {
+        base::check_input (contents.has ("DEM/Cohesive law"),
+                           scene_file + ": subsection 'DEM/Strain rate effect' scales the strengths of "
+                                        "the nonlinear law, which needs subsection 'DEM/Cohesive law'");
+        prm.enter_subsection ("Strain rate effect");
+        cohesive.set_rate_effect (parse_strain_rate_parameters (prm));
+        prm.leave_subsection ();
+      }
+    std::optional<RollingResistance> rolling;
+    if (contents.has ("DEM/Rolling resistance"))
+      {
+        base::check_input (!rotations_blocked, scene_file + ": subsection 'DEM/Rolling resistance' acts on "
+                                                            "rotations, but 'DEM/Rotations' is 'blocked'");
+        prm.enter_subsection ("Rolling resistance");
+        rolling = parse_rolling_resistance_parameters (prm);
+        cohesive.set_rolling_resistance (*rolling);
+        prm.leave_subsection ();
+      }
     bonded_keys = cohesive.bonded_pair_keys ();
     if (prm.get_bool ("Contacts"))
       contacts = std::make_unique<ContactLinks> (
         law, prm.get_double ("Contact friction angle") * M_PI / 180., skin);
+    if (contacts && rolling)
+      contacts->set_rolling_resistance (*rolling);
     // Build the candidate list now, so that its pairs enter the critical time step.
     if (contacts)
       contacts->rebuild (particles, bonded_keys, {});

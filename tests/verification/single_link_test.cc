@@ -3,7 +3,9 @@
 // the force on the DE equals the law replayed on the measured elongations, to 1e-12,
 // and the energy dissipated closes the balance with the work of the support.
 #include <spall/dem/cohesive_law.h>
+#include <spall/base/text.h>
 #include <spall/dem/micro_macro.h>
+#include <spall/dem/strain_rate_effect.h>
 
 #include <gtest/gtest.h>
 
@@ -113,5 +115,90 @@ end
     EXPECT_NEAR (dissipated, 0.5 * peak * 5. * elastic_limit, 1e-12 * peak * elastic_limit);
     const double work = run.column ("external work").back ();
     EXPECT_NEAR (work, dissipated, 0.01 * dissipated);
+  }
+} // namespace
+
+namespace
+{
+  /**
+   * The single-link scene with B pulled out at a constant speed @p speed [m/s] and the
+   * strain-rate effect on, filter cut-off @p cutoff [Hz].
+   */
+  std::string
+  pulled_at (const double speed, const double cutoff, const double end_time)
+  {
+    using spall::testing::with_entry;
+    std::string text = with_entry (scene, "Time function", "constant");
+    text = with_entry (text, "Velocity", spall::base::exact_text (speed) + ", 0, 0");
+    text = with_entry (text, "End time", spall::base::exact_text (end_time));
+    const std::string rate = "  subsection Strain rate effect\n    set Filter frequency = " +
+                             spall::base::exact_text (cutoff) + "\n  end\n";
+    return text.insert (text.find ("  subsection Imposed velocity\n"), rate);
+  }
+
+  /**
+   * Replays the law with T and C0 scaled by the dynamic increase factor of the filtered
+   * rate, which for a constant rate V / D0 from the first step is V / D0 (1 - (1 - a)^n)
+   * after n steps; returns the worst force error and the peak tension.
+   */
+  std::pair<double, double>
+  replay_with_rate (const spall::testing::SceneRun &run, const double speed, const double cutoff)
+  {
+    const auto a = run.column ("dem: A x"), b = run.column ("dem: B x"), force = run.column ("dem: B force");
+    const auto time = run.column ("time");
+    const double d0 = b[0] - a[0], radius = 0.005, dt = time[1] - time[0];
+    const double k_n = spall::dem::MicroMacro{30e9, 0.2}.normal_stiffness (radius, radius, d0);
+    const double surface = M_PI * radius * radius;
+    spall::dem::StrainRateEffect effect;
+    effect.filter_frequency = cutoff;
+    const double weight = effect.filter_weight (dt);
+    spall::dem::CohesiveState state;
+    double worst = 0., peak = 0., factor = 1.;
+    for (std::size_t row = 1; row < force.size (); ++row)
+      {
+        spall::dem::CohesiveStrength strength;
+        strength.tensile_strength = 3e6;
+        strength.softening = 4.;
+        if (state.max_opening <= 0.) // frozen once the link softens
+          factor = effect.tensile_factor (speed / d0 * (1. - std::pow (1. - weight, static_cast<double> (row))));
+        strength.tensile_strength *= factor;
+        const double delta = (b[row] - a[row]) - d0;
+        const double expected = spall::dem::cohesive_normal_force (delta, k_n, surface, strength, state);
+        worst = std::max (worst, std::abs (force[row] - expected));
+        peak = std::max (peak, -force[row]); // B is pulled back in tension
+      }
+    return {worst, peak};
+  }
+
+  TEST (SingleLink, StrainRateRaisesTheTensileStrength)
+  {
+    // 1 mm/s on D0 = 1 cm: 0.1 /s, DIF (1e5)^0.033 = 1.462; the filter settles in microseconds.
+    const double radius = 0.005, peak_static = M_PI * radius * radius * 3e6;
+    spall::testing::SceneRun slow ("single_link_rate_slow", pulled_at (1e-3, 1e5, 2.5e-3));
+    slow.run ();
+    const auto [worst, peak] = replay_with_rate (slow, 1e-3, 1e5);
+    const double dif = spall::dem::StrainRateEffect{}.tensile_factor (0.1);
+    std::cout << "0.1/s: peak " << peak / peak_static << " T S (DIF " << dif << "), replay error " << worst << " N\n";
+    // The rate is a difference of lengths of 1 cm over one step's 1e-10 m: its round-off
+    // (1e-8 relative) reaches the force through the DIF's exponent.
+    EXPECT_LT (worst, 1e-9 * peak_static * dif);
+    EXPECT_NEAR (peak / peak_static, dif, 2e-3 * dif);
+    EXPECT_GT (slow.column ("dem: intact links").back (), 0.); // not broken yet
+  }
+
+  TEST (SingleLink, FilteredStrainRateLagsAShock)
+  {
+    // 0.2 m/s: 20 /s, DIF 4.28; a filter at 20 kHz still lags over the 20 us to the peak,
+    // so the peak stays a little below S T DIF (and the replay follows the lag exactly).
+    const double radius = 0.005, peak_static = M_PI * radius * radius * 3e6;
+    spall::testing::SceneRun fast ("single_link_rate_fast", pulled_at (0.2, 2e4, 6e-5));
+    fast.run ();
+    const auto [worst, peak] = replay_with_rate (fast, 0.2, 2e4);
+    std::cout << "20/s, filtered at 20 kHz: peak " << peak / peak_static << " T S, replay error " << worst
+              << " N\n";
+    const double dif = spall::dem::StrainRateEffect{}.tensile_factor (20.);
+    EXPECT_LT (worst, 1e-9 * peak_static * dif);
+    EXPECT_LT (peak, dif * peak_static);
+    EXPECT_GT (peak, 0.9 * dif * peak_static);
   }
 } // namespace

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <spall/dem/cohesive_law.h>
+#include <spall/dem/rolling_resistance.h>
+#include <spall/dem/strain_rate_effect.h>
 
 #include <string>
 
@@ -20,4 +22,12 @@ namespace spall::dem
    */
   CohesiveStrength parse_cohesive_law_parameters (dealii::ParameterHandler &prm, double mean_radius,
                                                   const std::string &where);
+
+  /** Declares the entries of subsection `DEM/Strain rate effect` (MODEL §2.5). */
+  void declare_strain_rate_parameters (dealii::ParameterHandler &prm);
+  StrainRateEffect parse_strain_rate_parameters (dealii::ParameterHandler &prm);
+
+  /** Declares the entries of subsection `DEM/Rolling resistance` (MODEL §2.4). */
+  void declare_rolling_resistance_parameters (dealii::ParameterHandler &prm);
+  RollingResistance parse_rolling_resistance_parameters (dealii::ParameterHandler &prm);
 } // namespace spall::dem

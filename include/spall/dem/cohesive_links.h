@@ -5,6 +5,8 @@
 #include <spall/dem/micro_macro.h>
 #include <spall/dem/pair_key.h>
 #include <spall/dem/particle_store.h>
+#include <spall/dem/rolling_resistance.h>
+#include <spall/dem/strain_rate_effect.h>
 
 #include <array>
 #include <cstdint>
@@ -58,7 +60,8 @@ namespace spall::dem
     {
       std::uint64_t key;
       double initial_distance, normal_stiffness, shear_stiffness, normal_force, max_opening;
-      Vec3 shear_force, previous_normal;
+      double strength_factor, filtered_strain_rate;
+      Vec3 shear_force, previous_normal, rolling_moment;
       LinkState state;
     };
 
@@ -68,6 +71,15 @@ namespace spall::dem
      */
     void set_strength (const CohesiveStrength &s) { strength = s; }
     bool is_nonlinear () const { return strength.has_value (); }
+    /**
+     * Scales T and C0 of the nonlinear law by the dynamic increase factor of each
+     * link's filtered strain rate (MODEL §2.5). A link's factor follows its rate while
+     * it is intact and is frozen when it starts to soften, so that the softening branch
+     * it is on, its secant and its dissipated energy stay those of one strength.
+     */
+    void set_rate_effect (const StrainRateEffect &r) { rate_effect = r; }
+    /** Adds the rolling moments of MODEL §2.4 to the bonded links. */
+    void set_rolling_resistance (const RollingResistance &r) { rolling = r; }
     Record record (std::size_t l) const;
     /** Adds links (duplicates of held ones are ignored by localize()). */
     void append (const std::vector<Record> &records);
@@ -89,15 +101,15 @@ namespace spall::dem
     void add_forces (ParticleStore &particles, double dt_increment);
 
     /**
-     * Elastic energy ½ F_N²/K + ½ |F_S|²/K_S of the links counted here, K the normal
-     * stiffness of the branch the link is on (K_N, or the secant of a damaged link in
-     * tension).
+     * Elastic energy ½ F_N²/K + ½ |F_S|²/K_S (+ ½ |M_r|²/k_r with rolling resistance)
+     * of the links counted here, K the normal stiffness of the branch the link is on
+     * (K_N, or the secant of a damaged link in tension).
      */
     double elastic_energy (const ParticleStore &particles) const;
     /**
      * Energy dissipated by the links counted here since t = 0: damage of the normal
-     * parts (cohesive_dissipated_energy), Mohr–Coulomb slip, and the shear energy a link
-     * held when it broke.
+     * parts (cohesive_dissipated_energy), Mohr–Coulomb slip, plastic rolling, and the
+     * shear and rolling energy a link held when it broke.
      */
     double dissipated_energy (const ParticleStore &particles) const;
     /** Links that still bond, counted here (first DE owned). */
@@ -137,18 +149,36 @@ namespace spall::dem
     std::vector<double> normal_force;
     /** Largest elongation beyond the elastic limit (CohesiveState::max_opening). */
     std::vector<double> max_opening;
-    std::vector<Vec3> shear_force, previous_normal;
+    /** Dynamic increase factor on T (1 without rate effect) and the filtered strain rate. */
+    std::vector<double> strength_factor, filtered_strain_rate;
+    /** Rolling moment on the second DE (zero without rolling resistance). */
+    std::vector<Vec3> shear_force, previous_normal, rolling_moment;
     std::vector<LinkState> state;
 
   private:
     /** The stored shear force carried into the current plane plus the increment of the step. */
     Vec3 trial_shear (const ParticleStore &particles, std::size_t l, const LinkGeometry &g, double dt) const;
     void add_nonlinear_forces (ParticleStore &particles, double dt);
+    /** The law of link l: the scene's, with T and C0 scaled by its strength factor. */
+    CohesiveStrength link_strength (std::size_t l) const;
+    /** Updates the filtered strain rate and, while intact, the strength factor of link l. */
+    void update_strength_factor (const ParticleStore &particles, std::size_t l, const LinkGeometry &g,
+                                 double dt, double filter_weight);
+    /** ½ |M_r|² / k_r of link l. */
+    double rolling_energy (const ParticleStore &particles, std::size_t l) const;
+    /**
+     * Advances the rolling moment of link l over @p dt (before previous_normal moves on)
+     * and adds it to the DEs' moments.
+     */
+    void apply_rolling_moment (ParticleStore &particles, std::size_t l, const LinkGeometry &g,
+                               double normal_force, double dt);
     /** Breaks link l: no force from now on; the shear energy it held is dissipated. */
     void break_link (ParticleStore &particles, std::size_t l);
 
     std::optional<CohesiveStrength> strength;
-    /** Slip work and released shear energy of the links counted here. */
+    std::optional<StrainRateEffect> rate_effect;
+    std::optional<RollingResistance> rolling;
+    /** Slip and plastic rolling work, and released shear and rolling energy, of the links counted here. */
     double slip_work = 0.;
     std::vector<KeyedPair> broken_now;
   };

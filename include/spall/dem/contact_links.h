@@ -3,8 +3,10 @@
 #include <spall/dem/micro_macro.h>
 #include <spall/dem/pair_key.h>
 #include <spall/dem/particle_store.h>
+#include <spall/dem/rolling_resistance.h>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace spall::dem
@@ -33,8 +35,11 @@ namespace spall::dem
     {
       std::uint64_t key;
       double normal_force;
-      Vec3 shear_force, previous_normal;
+      Vec3 shear_force, previous_normal, rolling_moment;
     };
+
+    /** Adds the rolling moments of MODEL §2.4, capped by the contact force. */
+    void set_rolling_resistance (const RollingResistance &r) { rolling = r; }
 
     /**
      * Rebuilds the candidate list. @p bonded_keys: sorted pair keys of the intact
@@ -57,14 +62,15 @@ namespace spall::dem
     {
       for (std::size_t c = 0; c < first.size (); ++c)
         if (active[c])
-          visit (first[c], second[c], State{key[c], normal_force[c], shear_force[c], previous_normal[c]});
+          visit (first[c], second[c],
+                 State{key[c], normal_force[c], shear_force[c], previous_normal[c], rolling_moment[c]});
     }
 
     /** Adds contact forces; see CohesiveLinks::add_forces for @p dt_increment. */
     void add_forces (ParticleStore &particles, double dt_increment);
 
     double elastic_energy (const ParticleStore &particles) const;
-    /** Energy dissipated by friction since the start. */
+    /** Energy dissipated by friction (and plastic rolling) since the start. */
     double dissipated_energy () const { return friction_work; }
     double critical_time_step (const ParticleStore &particles) const;
     void add_stiffness_action (const ParticleStore &particles, const std::vector<Vec3> &du,
@@ -84,14 +90,16 @@ namespace spall::dem
 
   private:
     double stiffness (const ParticleStore &p, std::size_t i, std::size_t j) const;
+    double rolling_stiffness (const ParticleStore &p, std::size_t c) const;
 
     MicroMacro law;
     double tan_friction, skin;
     std::vector<std::uint32_t> first, second;
     std::vector<std::uint64_t> key;
     std::vector<double> normal_stiffness, normal_force;
-    std::vector<Vec3> shear_force, previous_normal;
+    std::vector<Vec3> shear_force, previous_normal, rolling_moment;
     std::vector<std::uint8_t> active;
+    std::optional<RollingResistance> rolling;
     /** add_candidates()'s pairs not listed yet (kept to reuse its memory). */
     std::vector<KeyedPair> new_candidates;
     double friction_work = 0.;

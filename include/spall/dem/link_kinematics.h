@@ -76,12 +76,16 @@ namespace spall::dem
    */
   inline double
   link_critical_time_step (const ParticleStore &p, const std::size_t i, const std::size_t j,
-                           const LinkGeometry &g, const double k_n, const double k_s)
+                           const LinkGeometry &g, const double k_n, const double k_s,
+                           const double k_rolling = 0.)
   {
     const double inv_m = p.inv_mass[i] + p.inv_mass[j];
     const double inv_m_shear = inv_m + norm_square (g.arm_i) * p.inv_inertia[i] +
                                norm_square (g.arm_j) * p.inv_inertia[j];
-    const double omega_square = std::max (k_n * inv_m, k_s * inv_m_shear);
+    // The rolling stiffness acts on the same rotations as the shear one: adding the
+    // two bounds the frequency of the coupled mode from above.
+    const double omega_square =
+      std::max (k_n * inv_m, k_s * inv_m_shear + k_rolling * (p.inv_inertia[i] + p.inv_inertia[j]));
     return omega_square > 0. ? 2. / std::sqrt (omega_square) : 1e300;
   }
 } // namespace spall::dem
