@@ -1,6 +1,7 @@
 #include <spall/dem/cell_grid.h>
 #include <spall/dem/cohesive_links.h>
 #include <spall/dem/link_kinematics.h>
+#include <spall/dem/radial_return.h>
 #include <spall/dem/shear_rotation.h>
 
 #include <algorithm>
@@ -130,12 +131,12 @@ namespace spall::dem
 
   Vec3
   CohesiveLinks::trial_shear (const ParticleStore &p, const std::size_t l, const LinkGeometry &g,
-                              const double dt) const
+                              const double dt, Vec3 &carried) const
   {
     const std::size_t i = first[l], j = second[l];
     const double twist = 0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
-    return rotate_shear_force (shear_force[l], previous_normal[l], g.normal, twist) -
-           (shear_stiffness[l] * dt) * tangential_velocity (p, i, j, g, dt);
+    carried = rotate_shear_force (shear_force[l], previous_normal[l], g.normal, twist);
+    return carried - (shear_stiffness[l] * dt) * tangential_velocity (p, i, j, g, dt);
   }
 
   void
@@ -152,9 +153,9 @@ namespace spall::dem
         const std::size_t i = first[l], j = second[l];
         const LinkGeometry g = link_geometry (p, i, j);
         const double f_n = -normal_stiffness[l] * (g.distance - initial_distance[l]);
-        Vec3 f_s = shear_force[l];
+        Vec3 f_s = shear_force[l], carried;
         if (dt != 0.)
-          f_s = trial_shear (p, l, g, dt);
+          f_s = trial_shear (p, l, g, dt, carried);
         if (rolling)
           apply_rolling_moment (p, l, g, f_n, dt);
         if (dt != 0.)
@@ -266,13 +267,13 @@ namespace spall::dem
         Vec3 f_s = shear_force[l];
         if (dt != 0.)
           {
-            const Vec3 trial = trial_shear (p, l, g, dt);
+            Vec3 carried;
+            f_s = trial_shear (p, l, g, dt, carried);
             const double damage = law.cohesion_follows_damage ? cohesive_damage (normal_stiffness[l], surface, law, s) : 0.;
-            f_s = cohesive_shear_force (trial, f_n, surface, law, damage);
-            // Radial return: the slip (|trial| - |F_S|) / K_S at the force |F_S| is dissipated.
-            const double capped = norm (f_s), tried = norm (trial);
-            if (first[l] < p.n_owned && tried > capped && shear_stiffness[l] > 0.)
-              slip_work += capped * (tried - capped) / shear_stiffness[l];
+            const double slip = radial_return (f_s, carried, cohesive_shear_capacity (f_n, surface, law, damage),
+                                               shear_stiffness[l]);
+            if (first[l] < p.n_owned)
+              slip_work += slip;
           }
         if (rolling)
           apply_rolling_moment (p, l, g, f_n, dt);

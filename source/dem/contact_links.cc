@@ -2,6 +2,7 @@
 #include <spall/dem/contact_links.h>
 #include <spall/dem/link_kinematics.h>
 #include <spall/dem/pair_key.h>
+#include <spall/dem/radial_return.h>
 #include <spall/dem/shear_rotation.h>
 
 #include <algorithm>
@@ -164,6 +165,7 @@ namespace spall::dem
             const double twist = 0.5 * dot (p.angular_velocity[i] + p.angular_velocity[j], g.normal) * dt;
             if (active[c])
               f_s = rotate_shear_force (f_s, previous_normal[c], g.normal, twist);
+            const Vec3 carried = f_s;
             if (rolling)
               {
                 if (!active[c])
@@ -176,16 +178,9 @@ namespace spall::dem
                   friction_work += work;
               }
             f_s -= (k_s * dt) * tangential_velocity (p, i, j, g, dt);
-            const double f_max = tan_friction * f_n;
-            const double f_trial = norm (f_s);
-            if (f_trial > f_max)
-              {
-                // Radial return; the work of the slip (f_trial - f_max)/K_S at the force
-                // f_max is dissipated by friction.
-                if (i < p.n_owned)
-                  friction_work += f_max * (f_trial - f_max) / k_s;
-                f_s *= f_max / f_trial;
-              }
+            const double slip = radial_return (f_s, carried, tan_friction * f_n, k_s);
+            if (i < p.n_owned)
+              friction_work += slip;
             shear_force[c] = f_s;
             previous_normal[c] = g.normal;
             active[c] = 1;

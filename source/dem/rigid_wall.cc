@@ -2,6 +2,7 @@
 
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
+#include <spall/dem/radial_return.h>
 #include <spall/dem/rigid_wall.h>
 #include <spall/parallel/exchange.h>
 
@@ -96,13 +97,7 @@ namespace spall::dem
             const Vec3 v_c = p.velocity[i] + cross (p.angular_velocity[i], arm) - wall_velocity;
             f_s -= (k_s * dt) * (v_c - dot (v_c, normal) * normal);
             f_s -= dot (f_s, normal) * normal;
-            const double cap = tan_friction * f_n, magnitude = norm (f_s);
-            if (magnitude > cap)
-              {
-                if (k_s > 0.)
-                  friction_work += cap * (magnitude - cap) / k_s;
-                f_s *= cap / magnitude;
-              }
+            friction_work += radial_return (f_s, f_s_before, tan_friction * f_n, k_s);
             work_done += 0.5 * dot (f_s_before + f_s, advance_tangential);
           }
         next_contacts.push_back ({p.global_id[i], f_s});

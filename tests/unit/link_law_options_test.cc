@@ -98,19 +98,26 @@ namespace
     BondedPair pair (1e-6, law);
     const double dt = 1e-7, w = 5.;
     const double k_r = law.stiffness (pair.links.shear_stiffness[0], 0.01, 0.01);
-    // Only DE 1 turns, about z: the shear force acts too, so compare to the cap directly.
+    // Only DE 1 turns, about z. Each step the DEs do the work ½ (|M_old| + |M_new|) w dt
+    // on the rolling spring (trapezoidal); what it does not store is dissipated, so
+    // work = dissipated + ½ |M|² / k_r (the linear law never slips in shear).
+    const double turn = w * dt;
+    double work = 0.;
     for (int n = 0; n < 2000; ++n)
-      pair.step ({}, {0., 0., w}, dt);
+      {
+        const double before = norm (pair.links.rolling_moment[0]);
+        pair.step ({}, {0., 0., w}, dt);
+        work += 0.5 * (before + norm (pair.links.rolling_moment[0])) * turn;
+      }
     const double f_n = pair.links.normal_force[0], limit = 0.05 * f_n * 0.01;
     ASSERT_GT (f_n, 0.);
     EXPECT_NEAR (norm (pair.links.rolling_moment[0]), limit, 1e-12 * limit);
     EXPECT_LT (pair.links.rolling_moment[0].z, 0.);
-    // Past the elastic turn limit / k_r, each step's turn w dt slips at the limit.
-    const double turned = 2000. * w * dt;
-    ASSERT_GT (turned, 2. * limit / k_r);
-    // The shear spring slips too (no cohesive law: never), so all dissipation is rolling.
-    EXPECT_NEAR (pair.links.dissipated_energy (pair.p), limit * (turned - limit / k_r),
-                 1e-9 * limit * turned);
+    ASSERT_GT (2000. * turn, 2. * limit / k_r); // well into the plastic range
+    const double dissipated = pair.links.dissipated_energy (pair.p);
+    EXPECT_NEAR (dissipated + 0.5 * limit * limit / k_r, work, 1e-12 * work);
+    // Nearly all of it at the cap: limit (turned - limit / k_r), up to ½ k_r turn² per step.
+    EXPECT_NEAR (dissipated, limit * (2000. * turn - limit / k_r), 2000. * k_r * turn * turn);
   }
 
   TEST (RollingResistance, CriticalStepAndStiffnessActionIncludeIt)

@@ -15,6 +15,7 @@ namespace
 {
   using spall::testing::read_scene;
   using spall::testing::SceneRun;
+  using spall::testing::with_block;
   using spall::testing::with_entry;
 
   const spall::dem::DemPart &
@@ -32,16 +33,20 @@ namespace
     return m;
   }
 
-  /** Largest |E(t) - E(0)| of the mechanical energy over the history, and E(0). */
+  /**
+   * Largest |E(t) - E(0)| over the history of the mechanical energy plus the energy
+   * dissipated (by contact friction and plastic rolling: with rolling resistance the
+   * cap eta_r |F_N| min(R_I, R_J) is small in links near zero force), and E(0).
+   */
   std::pair<double, double>
   energy_drift (const SceneRun &run)
   {
     const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
-               el = run.column ("elastic");
+               el = run.column ("elastic"), lost = run.column ("dissipated");
     const double e0 = kt[0] + kr[0] + el[0];
     double drift = 0.;
     for (std::size_t n = 0; n < kt.size (); ++n)
-      drift = std::max (drift, std::abs (kt[n] + kr[n] + el[n] - e0));
+      drift = std::max (drift, std::abs (kt[n] + kr[n] + el[n] + lost[n] - e0));
     return {drift, e0};
   }
 
@@ -59,12 +64,16 @@ namespace
     EXPECT_LT (*std::max_element (force.begin (), force.end ()), 1e-9 * scale);
   }
 
-  TEST (RigidMotion, TenRevolutionsAboutAnObliqueAxis)
+  const char *rolling_resistance = "  subsection Rolling resistance\n    set Plastic coefficient = 1000\n  end\n";
+
+  /** @p revolutions about an oblique axis of bonded_block.prm with @p block added to DEM. */
+  void
+  check_revolutions (const std::string &name, const double revolutions, const std::string &block)
   {
     // omega = 4000 rad/s about (1, 2, 3)/sqrt(14) through the centre of the cube.
     const double omega = 4000., s = std::sqrt (14.);
     const double wx = omega / s, wy = 2. * omega / s, wz = 3. * omega / s;
-    const double end_time = 10. * 2. * M_PI / omega;
+    const double end_time = revolutions * 2. * M_PI / omega;
     std::ostringstream w;
     w.precision (17);
     w << wx << ", " << wy << ", " << wz;
@@ -74,7 +83,7 @@ namespace
     // The test is about the cohesive links; a loosely held boundary DE may swing into a
     // neighbour and its frictional contact would dissipate energy.
     text = with_entry (text, "Contacts", "false");
-    SceneRun run ("rigid_rotation", text);
+    SceneRun run (name, with_block (text, "DEM", block));
     run.run ();
     const auto &dem = dem_of (run);
     const auto &p = dem.store ();
@@ -115,24 +124,50 @@ namespace
     const double max_strain = *std::max_element (strain.begin (), strain.end ());
     EXPECT_LT (max_strain, stretch_scale);
     EXPECT_GT (max_strain, 0.01 * stretch_scale);
-    RecordProperty ("max_link_strain_over_scale", std::to_string (max_strain / stretch_scale));
-    std::cout << "rotation: max link strain " << max_strain << " = " << max_strain / stretch_scale
+    std::cout << name << ": max link strain " << max_strain << " = " << max_strain / stretch_scale
               << " rho omega^2 L^2 / E; energy drift " << drift / e0 << "\n";
+  }
+
+  TEST (RigidMotion, TenRevolutionsAboutAnObliqueAxis)
+  {
+    check_revolutions ("rigid_rotation", 10., "");
+  }
+
+  // A rigid rotation gives no relative rolling; the moments only damp the DEs' spin
+  // oscillations (their plastic part enters the energy balance). Three revolutions: the
+  // rolling stiffness shortens the step.
+  TEST (RigidMotion, RevolutionsWithRollingResistance)
+  {
+    check_revolutions ("rigid_rotation_rolling", 3., rolling_resistance);
+  }
+
+  /** 10^4 steps at c_stab = 0.2 of bonded_block.prm with random velocities, @p block added to DEM. */
+  void
+  check_energy_drift (const std::string &name, const std::string &block)
+  {
+    std::string text = with_entry (read_scene ("bonded_block.prm"), "Random amplitude", "1.0");
+    text = with_block (text, "DEM", block);
+    text = with_entry (text, "History interval", "1e-6");
+    SceneRun probe (name + "_probe", text);
+    // 10^4 steps at c_stab = 0.2.
+    const double dt = 0.2 * dem_of (probe).critical_time_step ();
+    SceneRun run (name, with_entry (text, "End time", spall::base::exact_text (1.0001e4 * dt)));
+    run.run ();
+    ASSERT_GE (run.scene->integrator ().n_steps_done (), 10000u);
+    const auto [drift, e0] = energy_drift (run);
+    std::cout << name << ": energy drift over " << run.scene->integrator ().n_steps_done ()
+              << " steps: " << drift / e0 << " of the initial energy\n";
+    EXPECT_LT (drift, 1e-3 * e0);
   }
 
   TEST (ElasticBlock, EnergyDriftWithRandomVelocities)
   {
-    std::string text = with_entry (read_scene ("bonded_block.prm"), "Random amplitude", "1.0");
-    text = with_entry (text, "History interval", "1e-6");
-    SceneRun probe ("energy_drift_probe", text);
-    // 10^4 steps at c_stab = 0.2.
-    const double dt = 0.2 * dem_of (probe).critical_time_step ();
-    SceneRun run ("energy_drift", with_entry (text, "End time", spall::base::exact_text (1.0001e4 * dt)));
-    run.run ();
-    ASSERT_GE (run.scene->integrator ().n_steps_done (), 10000u);
-    const auto [drift, e0] = energy_drift (run);
-    std::cout << "energy drift over " << run.scene->integrator ().n_steps_done ()
-              << " steps: " << drift / e0 << " of the initial energy\n";
-    EXPECT_LT (drift, 1e-3 * e0);
+    check_energy_drift ("energy_drift", "");
+  }
+
+  // The elastic rolling moments store energy ½ |M|² / k_r and shorten the critical step.
+  TEST (ElasticBlock, EnergyDriftWithRollingResistance)
+  {
+    check_energy_drift ("energy_drift_rolling", rolling_resistance);
   }
 } // namespace

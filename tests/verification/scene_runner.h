@@ -32,6 +32,17 @@ namespace spall::testing
     return text.replace (eq + 1, eol - eq - 1, " " + value);
   }
 
+  /** Inserts @p block (whole lines) right after the first line `subsection PARENT`. */
+  inline std::string
+  with_block (std::string text, const std::string &parent, const std::string &block)
+  {
+    const std::string line = "subsection " + parent + "\n";
+    const auto at = text.find (line);
+    if (at == std::string::npos)
+      throw std::logic_error ("no subsection " + parent);
+    return text.insert (at + line.size (), block);
+  }
+
   /** A scene written to a file, built and run; its history read back. */
   struct SceneRun
   {

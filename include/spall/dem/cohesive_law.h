@@ -128,17 +128,25 @@ namespace spall::dem
   }
 
   /**
-   * The shear force after the Mohr–Coulomb check: the trial force if |F_S| <= F_N tan(phi_i)
-   * + S C0 (C0 times 1 - @p damage if the cohesion follows the damage), else returned
-   * radially to that capacity (direction kept); zero when the capacity is not positive
-   * (strong tension).
+   * The Mohr–Coulomb shear capacity F_N tan(phi_i) + S C0 (C0 times 1 - @p damage if the
+   * cohesion follows the damage). The shear force is the trial force if |F_S| is within
+   * it, else returned radially to it (direction kept); zero when the capacity is not
+   * positive (strong tension).
    */
+  inline double
+  cohesive_shear_capacity (const double normal_force, const double surface, const CohesiveStrength &strength,
+                           const double damage = 0.)
+  {
+    const double cohesion = strength.cohesion_follows_damage ? (1. - damage) * strength.cohesion : strength.cohesion;
+    return normal_force * strength.tan_friction + surface * cohesion;
+  }
+
+  /** The trial shear force capped at cohesive_shear_capacity. */
   inline base::Vec3
   cohesive_shear_force (const base::Vec3 &trial, const double normal_force, const double surface,
                         const CohesiveStrength &strength, const double damage = 0.)
   {
-    const double cohesion = strength.cohesion_follows_damage ? (1. - damage) * strength.cohesion : strength.cohesion;
-    const double capacity = normal_force * strength.tan_friction + surface * cohesion;
+    const double capacity = cohesive_shear_capacity (normal_force, surface, strength, damage);
     if (capacity <= 0.)
       return {};
     const double magnitude = norm (trial);

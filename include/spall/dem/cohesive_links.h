@@ -156,8 +156,12 @@ namespace spall::dem
     std::vector<LinkState> state;
 
   private:
-    /** The stored shear force carried into the current plane plus the increment of the step. */
-    Vec3 trial_shear (const ParticleStore &particles, std::size_t l, const LinkGeometry &g, double dt) const;
+    /**
+     * The stored shear force carried into the current plane (returned in @p carried)
+     * plus the increment of the step.
+     */
+    Vec3 trial_shear (const ParticleStore &particles, std::size_t l, const LinkGeometry &g, double dt,
+                      Vec3 &carried) const;
     void add_nonlinear_forces (ParticleStore &particles, double dt);
     /** The law of link l: the scene's, with T and C0 scaled by its strength factor. */
     CohesiveStrength link_strength (std::size_t l) const;

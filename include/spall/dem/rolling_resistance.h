@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/dem/radial_return.h>
 #include <spall/dem/shear_rotation.h>
 
 #include <algorithm>
@@ -46,18 +47,15 @@ namespace spall::dem
   /**
    * Advances the rolling moment on J (-moment on I) by one step: carried into the new
    * contact plane as the shear force is (rotate_shear_force), incremented by
-   * -k_r @p increment, and returned radially to @p limit. Returns the work dissipated
-   * by the plastic rolling, limit (|trial| - limit) / k_r.
+   * -k_r @p increment, and returned radially to @p limit. Returns the energy dissipated
+   * by the plastic rolling (radial_return).
    */
   inline double
   advance_rolling_moment (Vec3 &moment, const Vec3 &n_old, const Vec3 &n_new, const double twist,
                           const Vec3 &increment, const double k_r, const double limit)
   {
-    moment = rotate_shear_force (moment, n_old, n_new, twist) - k_r * increment;
-    const double trial = norm (moment);
-    if (trial <= limit)
-      return 0.;
-    moment = trial > 0. ? (limit / trial) * moment : Vec3{};
-    return k_r > 0. ? limit * (trial - limit) / k_r : 0.;
+    const Vec3 carried = rotate_shear_force (moment, n_old, n_new, twist);
+    moment = carried - k_r * increment;
+    return radial_return (moment, carried, limit, k_r);
   }
 } // namespace spall::dem
