@@ -22,6 +22,9 @@ namespace
     "  spall calibrate elastic FILE.prm --output DIR\n"
     "                                       identify the micro-macro constants of the\n"
     "                                       dense packings (writes DIR/calibration.prm)\n"
+    "  spall calibrate fracture FILE.prm --output DIR\n"
+    "                                       identify T, C0 (and zeta) of the cohesive law\n"
+    "                                       from f_t, f_c (and G_F) (writes DIR/fracture.prm)\n"
     "  spall info --parameters              every scene parameter: documentation, type,\n"
     "                                       range and default\n"
     "  spall --help | --version\n"
@@ -100,9 +103,14 @@ main (int argc, char **argv)
         }
       if (args[0] == "calibrate")
         {
-          spall::base::check_input (args.size () == 5 && args[1] == "elastic" && args[3] == "--output",
-                                    std::string ("usage: spall calibrate elastic FILE.prm --output DIR\n") + usage);
-          spall::calibration::calibrate_elastic_command (args[2], args[4], std::cout);
+          spall::base::check_input (args.size () == 5 && (args[1] == "elastic" || args[1] == "fracture") &&
+                                      args[3] == "--output",
+                                    std::string ("usage: spall calibrate elastic|fracture FILE.prm --output DIR\n") +
+                                      usage);
+          if (args[1] == "elastic")
+            spall::calibration::calibrate_elastic_command (args[2], args[4], std::cout);
+          else
+            spall::calibration::calibrate_fracture_command (args[2], args[4], std::cout);
           return 0;
         }
       if (args[0] == "run" || args[0] == "check")

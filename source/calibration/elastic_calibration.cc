@@ -61,25 +61,13 @@ namespace spall::calibration
   ElasticCalibrationSettings::declare_parameters (dealii::ParameterHandler &prm)
   {
     prm.enter_subsection ("Elastic calibration");
-    base::declare_double (prm, "Young's modulus", 35e9, 1e3, 1e13, "Pa", "Target E.");
-    base::declare_double (prm, "Poisson's ratio", 0.2, 0., 0.499, "-", "Target nu.");
-    base::declare_double (prm, "Density", 2400., 1., 1e5, "kg/m^3", "Density (sets the time scale only).");
-    base::declare_vec3 (prm, "Prism size", {0.04, 0.04, 0.08}, 1e-6, 1e3, "m",
-                        "Sides of the prism; compressed along z.");
-    base::declare_integer (prm, "Layers", 4, 2, 40,
-                           "Resolution: the mean DE radius is the smallest side / (5 layers), "
-                           "i.e. 2.5 mean diameters per layer (4 layers: 10 diameters across, "
-                           "as in the thesis's 4-tetrahedra samples, MODEL 2).");
-    base::declare_double (prm, "Radius ratio", 3., 1., 10., "-", "R_max / R_min of the packing.");
-    base::declare_double (prm, "Target compactness", 0.62, 0.3, 0.7, "-", "Of the dense packing.");
-    base::declare_integer (prm, "Seed", 1, 0, 2147483647, "Seed of the packing.");
+    Specimen::declare_parameters (prm);
     base::declare_string (prm, "Stiffness ratios", "0, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1",
                           "[-] The ratios r = K_S / K_N of the sweep, each in [0, 1], three or more.");
     base::declare_double (prm, "Axial strain", 2e-4, 1e-7, 1e-2, "-", "Nominal strain of each compression.");
     base::declare_double (prm, "Loading transits", 30., 2., 1e4, "-",
                           "Loading time in wave transits along the prism (quasi-static when "
                           "the modulus at half load agrees with the one at full load).");
-    base::declare_double (prm, "Time step factor", 0.3, 1e-3, 1., "-", "c_stab of the runs.");
     prm.leave_subsection ();
   }
 
@@ -87,15 +75,7 @@ namespace spall::calibration
   ElasticCalibrationSettings::parse_parameters (dealii::ParameterHandler &prm, const std::string &where)
   {
     prm.enter_subsection ("Elastic calibration");
-    specimen.law.youngs_modulus = prm.get_double ("Young's modulus");
-    specimen.law.poisson_ratio = prm.get_double ("Poisson's ratio");
-    specimen.density = prm.get_double ("Density");
-    specimen.size = base::get_vec3 (prm, "Prism size");
-    layers = static_cast<unsigned int> (prm.get_integer ("Layers"));
-    specimen.radius = std::min ({specimen.size.x, specimen.size.y, specimen.size.z}) / (5. * layers);
-    specimen.radius_ratio = prm.get_double ("Radius ratio");
-    specimen.target_compactness = prm.get_double ("Target compactness");
-    specimen.seed = static_cast<unsigned int> (prm.get_integer ("Seed"));
+    layers = specimen.parse_parameters (prm);
     stiffness_ratios.clear ();
     for (const std::string &item : dealii::Utilities::split_string_list (prm.get ("Stiffness ratios"), ','))
       {
@@ -108,7 +88,6 @@ namespace spall::calibration
                        where + ", entry 'Stiffness ratios': give three ratios or more");
     axial_strain = prm.get_double ("Axial strain");
     specimen.loading_transits = prm.get_double ("Loading transits");
-    specimen.time_step_factor = prm.get_double ("Time step factor");
     prm.leave_subsection ();
   }
 

@@ -1,3 +1,5 @@
+#include <deal.II/base/parameter_handler.h>
+
 #include <spall/base/parameters.h>
 #include <spall/base/text.h>
 #include <spall/calibration/specimen.h>
@@ -19,6 +21,40 @@ namespace spall::calibration
   {
     const double longest = std::max ({size.x, size.y, size.z});
     return longest / std::sqrt (law.youngs_modulus / density);
+  }
+
+  void
+  Specimen::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_double (prm, "Young's modulus", 35e9, 1e3, 1e13, "Pa", "Target E.");
+    base::declare_double (prm, "Poisson's ratio", 0.2, 0., 0.499, "-", "Target nu.");
+    base::declare_double (prm, "Density", 2400., 1., 1e5, "kg/m^3", "Density (sets the time scale only).");
+    base::declare_vec3 (prm, "Prism size", {0.04, 0.04, 0.08}, 1e-6, 1e3, "m",
+                        "Sides of the prism; loaded along z.");
+    base::declare_integer (prm, "Layers", 4, 2, 40,
+                           "Resolution: the mean DE radius is the smallest side / (5 layers), "
+                           "i.e. 2.5 mean diameters per layer (4 layers: 10 diameters across, "
+                           "as in the thesis's 4-tetrahedra samples, MODEL 2).");
+    base::declare_double (prm, "Radius ratio", 3., 1., 10., "-", "R_max / R_min of the packing.");
+    base::declare_double (prm, "Target compactness", 0.62, 0.3, 0.7, "-", "Of the dense packing.");
+    base::declare_integer (prm, "Seed", 1, 0, 2147483647, "Seed of the packing.");
+    base::declare_double (prm, "Time step factor", 0.3, 1e-3, 1., "-", "c_stab of the runs.");
+  }
+
+  unsigned int
+  Specimen::parse_parameters (dealii::ParameterHandler &prm)
+  {
+    law.youngs_modulus = prm.get_double ("Young's modulus");
+    law.poisson_ratio = prm.get_double ("Poisson's ratio");
+    density = prm.get_double ("Density");
+    size = base::get_vec3 (prm, "Prism size");
+    const auto layers = static_cast<unsigned int> (prm.get_integer ("Layers"));
+    radius = std::min ({size.x, size.y, size.z}) / (5. * layers);
+    radius_ratio = prm.get_double ("Radius ratio");
+    target_compactness = prm.get_double ("Target compactness");
+    seed = static_cast<unsigned int> (prm.get_integer ("Seed"));
+    time_step_factor = prm.get_double ("Time step factor");
+    return layers;
   }
 
   std::string
@@ -43,9 +79,13 @@ namespace spall::calibration
       << "end\n"
       << "subsection DEM\n"
       << "  set Interaction coefficient = auto\n"
-      << "  set Compactness             = auto\n"
-      << "  set Contacts                = false\n"
-      << "  subsection Packing\n";
+      << "  set Compactness             = auto\n";
+    if (contact_friction_angle < 0.)
+      s << "  set Contacts                = false\n";
+    else
+      s << "  set Contacts                = true\n"
+        << "  set Contact friction angle  = " << exact_text (contact_friction_angle) << "\n";
+    s << "  subsection Packing\n";
     if (packing_file.empty ())
       s << "    set Type               = dense\n"
         << "    set Radius             = " << exact_text (radius) << "\n"

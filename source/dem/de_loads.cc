@@ -1,9 +1,11 @@
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
 
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
 #include <spall/dem/de_loads.h>
 #include <spall/mesh/region.h>
+#include <spall/parallel/reductions.h>
 
 #include <random>
 
@@ -122,6 +124,14 @@ namespace spall::dem
                         "Point c where the gradient term vanishes.");
     base::declare_string (prm, "Time function", "constant",
                           "Multiplier f(t) of the velocity: " + base::TimeFunction::syntax () + ".");
+    base::declare_string (prm, "Free components", "none",
+                          "'none', or some of x, y, z (comma-separated): along them the group "
+                          "is a rigid platen moved by the assembly's force and 'Applied force' "
+                          "(force control); V f(0) is its initial velocity there.");
+    base::declare_vec3 (prm, "Applied force", {}, -1e12, 1e12, "N",
+                        "Force P on the platen along its free components.");
+    base::declare_string (prm, "Force function", "constant",
+                          "Multiplier g(t) of P: " + base::TimeFunction::syntax () + ".");
   }
 
   void
@@ -139,6 +149,43 @@ namespace spall::dem
       }
     gradient_origin = base::get_vec3 (prm, "Gradient origin");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
+    const std::string components_text = prm.get ("Free components");
+    if (components_text != "none")
+      for (const std::string &item : dealii::Utilities::split_string_list (components_text, ','))
+        {
+          base::check_input (item == "x" || item == "y" || item == "z",
+                             where + ", entry 'Free components': '" + item +
+                               "' is not x, y or z (allowed: 'none' or a list of x, y, z)");
+          free[item[0] - 'x'] = true;
+        }
+    applied_force = base::get_vec3 (prm, "Applied force");
+    force_function = base::TimeFunction::parse (prm.get ("Force function"), where + ", entry 'Force function'");
+    const Vec3 initial = function.value (0.) * velocity;
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        base::check_input (free[c] || applied_force[c] == 0.,
+                           where + ", entry 'Applied force': it acts along free components only; add " +
+                             std::string (1, char ('x' + c)) + " to 'Free components'");
+        free_velocity[c] = free[c] ? initial[c] : 0.;
+      }
+  }
+
+  void
+  ImposedMotion::advance_free_velocity (const ParticleStore &p, const double time, const double dt)
+  {
+    // Force on the group and its mass, over the ranks.
+    std::vector<double> sums (4, 0.);
+    for (const std::uint32_t i : group.members)
+      {
+        for (unsigned int c = 0; c < 3; ++c)
+          sums[c] += p.force[i][c];
+        sums[3] += p.mass[i];
+      }
+    parallel::sum_in_place (sums);
+    const Vec3 load = force_function.value (time) * applied_force;
+    for (unsigned int c = 0; c < 3; ++c)
+      if (free[c])
+        free_velocity[c] += dt * (sums[c] + load[c]) / sums[3];
   }
 
   void
@@ -158,6 +205,8 @@ namespace spall::dem
   void
   ImposedMotion::add_reactions (ParticleStore &p, const double time, const double dt)
   {
+    if (has_free_component () && dt > 0.)
+      advance_free_velocity (p, time, dt);
     double power = 0.;
     total_reaction = Vec3{};
     for (const std::uint32_t i : group.members)

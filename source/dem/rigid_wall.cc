@@ -14,23 +14,56 @@ namespace spall::dem
   void
   RigidWall::declare_parameters (dealii::ParameterHandler &prm)
   {
-    base::declare_vec3 (prm, "Point", {}, -1e4, 1e4, "m", "A point of the plane at t = 0.");
+    base::declare_choice (prm, "Shape", "plane", "plane|box|cylinder",
+                          "plane: through Point, normal Normal; box: a rigid block centred at "
+                          "Point with half sides Half size, the DEs outside; cylinder: infinite, "
+                          "axis Axis through Point, radius Radius, the DEs on its Side.");
+    base::declare_vec3 (prm, "Point", {}, -1e4, 1e4, "m", "Reference point of the shape at t = 0.");
     base::declare_vec3 (prm, "Normal", {0., 0., 1.}, -1e4, 1e4, "-",
-                        "Normal of the plane, towards the DEs it holds back (normalised).");
-    base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Velocity V of the plane.");
+                        "Plane: its normal, towards the DEs it holds back (normalised).");
+    base::declare_vec3 (prm, "Half size", {0.01, 0.01, 0.01}, 0., 1e4, "m", "Box: half its sides along x, y, z.");
+    base::declare_vec3 (prm, "Axis", {0., 0., 1.}, -1e4, 1e4, "-", "Cylinder: direction of its axis.");
+    base::declare_double (prm, "Radius", 0.01, 0., 1e4, "m", "Cylinder: its radius.");
+    base::declare_choice (prm, "Side", "outside", "outside|inside",
+                          "Cylinder: the DEs stay outside it (a roller) or inside (a tube).");
+    base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Velocity V of the wall.");
     base::declare_string (prm, "Time function", "constant",
                           "Multiplier f(t) of V: " + base::TimeFunction::syntax () + ".");
     base::declare_double (prm, "Friction angle", 15., 0., 89., "deg",
                           "Coulomb friction between the wall and the DEs.");
   }
 
+  namespace
+  {
+    Vec3
+    unit (const Vec3 &v, const std::string &where, const std::string &entry)
+    {
+      base::check_input (norm (v) > 0., where + ", entry '" + entry + "': the direction must not be zero");
+      return (1. / norm (v)) * v;
+    }
+  } // namespace
+
   void
   RigidWall::parse_parameters (dealii::ParameterHandler &prm, const std::string &where, const MicroMacro &link_law)
   {
     point = base::get_vec3 (prm, "Point");
-    normal = base::get_vec3 (prm, "Normal");
-    base::check_input (norm (normal) > 0., where + ", entry 'Normal': the normal must not be zero");
-    normal *= 1. / norm (normal);
+    const std::string kind = prm.get ("Shape");
+    if (kind == "plane")
+      shape.direction = unit (base::get_vec3 (prm, "Normal"), where, "Normal");
+    else if (kind == "box")
+      {
+        shape.kind = WallShape::Kind::box;
+        shape.half_size = base::get_vec3 (prm, "Half size");
+      }
+    else
+      {
+        shape.kind = WallShape::Kind::cylinder;
+        shape.direction = unit (base::get_vec3 (prm, "Axis"), where, "Axis");
+        shape.radius = prm.get_double ("Radius");
+        shape.inside = prm.get ("Side") == "inside";
+        base::check_input (shape.radius > 0. || !shape.inside,
+                           where + ", entry 'Radius': a cylinder with the DEs inside needs a radius > 0");
+      }
     velocity = base::get_vec3 (prm, "Velocity");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
     tan_friction = std::tan (prm.get_double ("Friction angle") * M_PI / 180.);
@@ -40,7 +73,10 @@ namespace spall::dem
   double
   RigidWall::normal_displacement (const double time) const
   {
-    return dot (point_at (time) - point, normal);
+    const Vec3 moved = point_at (time) - point;
+    if (shape.kind == WallShape::Kind::plane)
+      return dot (moved, shape.direction);
+    return norm (velocity) > 0. ? dot (moved, (1. / norm (velocity)) * velocity) : 0.;
   }
 
   namespace
@@ -68,7 +104,6 @@ namespace spall::dem
   RigidWall::add_forces (ParticleStore &p, const double time, const double dt)
   {
     const Vec3 at = point_at (time), advance = at - point_at (time - dt);
-    const Vec3 advance_tangential = advance - dot (advance, normal) * normal;
     // The DEs' velocities are those of the half step before: compare with the wall's.
     const Vec3 wall_velocity = function.value (time - 0.5 * dt) * velocity;
     const double r = law.stiffness_ratio ();
@@ -77,7 +112,9 @@ namespace spall::dem
     next_contacts.clear ();
     for (std::size_t i = 0; i < p.n_owned; ++i)
       {
-        const double distance = dot (p.position[i] - at, normal), overlap = p.radius[i] - distance;
+        const SurfacePoint surface = shape.locate (p.position[i], at);
+        const double distance = surface.distance, overlap = p.radius[i] - distance;
+        const Vec3 &normal = surface.normal;
         // Over the step the DE moved by dt v (its half-step velocity), the wall by advance.
         const double overlap_before = overlap + dt * dot (p.velocity[i], normal) - dot (advance, normal);
         if (overlap <= 0. && overlap_before <= 0.)
@@ -91,14 +128,14 @@ namespace spall::dem
                                              [] (const Contact &c, const std::uint64_t id) { return c.id < id; });
         const Vec3 f_s_before = found != contacts.end () && found->id == p.global_id[i] ? found->shear : Vec3{};
         Vec3 f_s = f_s_before;
-        const Vec3 arm = -distance * normal; // centre to the contact point on the plane
+        const Vec3 arm = -distance * normal; // centre to the contact point on the surface
         if (dt != 0.)
           {
             const Vec3 v_c = p.velocity[i] + cross (p.angular_velocity[i], arm) - wall_velocity;
             f_s -= (k_s * dt) * (v_c - dot (v_c, normal) * normal);
             f_s -= dot (f_s, normal) * normal;
             friction_work += radial_return (f_s, f_s_before, tan_friction * f_n, k_s);
-            work_done += 0.5 * dot (f_s_before + f_s, advance_tangential);
+            work_done += 0.5 * dot (f_s_before + f_s, advance - dot (advance, normal) * normal);
           }
         next_contacts.push_back ({p.global_id[i], f_s});
         const Vec3 f = f_n * normal + f_s;

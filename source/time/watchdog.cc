@@ -27,6 +27,12 @@ namespace spall::time
                        std::abs (ledger.dissipated)});
     const bool finite = state_finite && std::isfinite (error);
     const double relative = scale > 0. ? std::abs (error) / scale : 0.;
+    // The first steps of a run that starts from rest carry a start-up offset of the
+    // balance (the first half step of an imposed motion), constant in size while the
+    // energies grow, so that its relative size falls as 1/n^2: judge it from step
+    // start_up_steps on. A real instability takes longer to show, and NaN is caught at once.
+    if (finite && step < start_up_steps)
+      return;
     if (finite)
       worst = std::max (worst, relative);
     if (finite && relative <= tolerance)

@@ -134,3 +134,43 @@ namespace
     EXPECT_NEAR ((m[0] - m0[0]).y, k_r * eps, 1e-12 * k_r * eps);
   }
 } // namespace
+
+#include <spall/dem/wall_shape.h>
+
+namespace
+{
+  using namespace spall::dem;
+
+  void
+  expect_point (const SurfacePoint &s, const double distance, const Vec3 &normal)
+  {
+    EXPECT_NEAR (s.distance, distance, 1e-15);
+    EXPECT_NEAR (norm (s.normal - normal), 0., 1e-15);
+  }
+
+  TEST (WallShape, DistancesAndNormalsByHand)
+  {
+    const Vec3 c{1., 2., 3.};
+    WallShape plane;
+    plane.direction = {0., 1., 0.};
+    expect_point (plane.locate ({5., 2.25, -7.}, c), 0.25, {0., 1., 0.});
+
+    WallShape box;
+    box.kind = WallShape::Kind::box;
+    box.half_size = {0.5, 1., 2.};
+    expect_point (box.locate ({1.8, 2.5, 3.}, c), 0.3, {1., 0., 0.});            // off a face
+    expect_point (box.locate ({1.8, 3.4, 3.}, c), 0.5, {0.6, 0.8, 0.});          // off an edge: (0.3, 0.4)
+    expect_point (box.locate ({1., 2., 4.9}, c), -0.1, {0., 0., 1.});            // inside, nearest face z
+    expect_point (box.locate ({0.6, 2., 3.}, c), -0.1, {-1., 0., 0.});           // inside, nearest face -x
+
+    WallShape roller;
+    roller.kind = WallShape::Kind::cylinder;
+    roller.direction = {0., 0., 1.};
+    roller.radius = 0.5;
+    expect_point (roller.locate ({1.6, 2.8, 40.}, c), 0.5, {0.6, 0.8, 0.});       // rho = 1
+    WallShape tube = roller;
+    tube.inside = true;
+    tube.radius = 2.;
+    expect_point (tube.locate ({1.6, 2.8, -9.}, c), 1., {-0.6, -0.8, 0.});
+  }
+} // namespace

@@ -27,8 +27,8 @@ namespace
     const SceneRun free = ramp ("rotations_free", "free"), blocked = ramp ("rotations_blocked", "blocked");
     const auto spin = blocked.column ("kinetic rotational");
     EXPECT_EQ (*std::max_element (spin.begin (), spin.end ()), 0.);
-    EXPECT_GT (*std::max_element (free.column ("kinetic rotational").begin (),
-                                  free.column ("kinetic rotational").end ()), 0.);
+    const auto free_spin = free.column ("kinetic rotational");
+    EXPECT_GT (*std::max_element (free_spin.begin (), free_spin.end ()), 0.);
     // Same imposed motion: the reaction of the blocked assembly is larger (measured:
     // 1.3 % in this elastic ramp; at coordination 12 the rotations matter little
     // elastically, much more for the strength, Hentz 2003).

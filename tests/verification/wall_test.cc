@@ -2,6 +2,9 @@
 // frictional wall bounces off; the impulse of the wall force equals the change of
 // momentum (central differences make it exact), and the energy ledger closes with the
 // friction dissipated. A moving wall's work is what it gives the DEs.
+#include <spall/base/text.h>
+#include <spall/dem/dem_part.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,9 +28,20 @@ namespace
     return worst;
   }
 
-  TEST (Wall, ObliqueBounceConservesImpulseAndEnergy)
+  /**
+   * The bounce of wall_impact.prm with its wall's Point and Normal lines replaced by
+   * @p shape; @p flat: the block meets a flat face and bounces back along x.
+   */
+  void
+  check_bounce (const std::string &name, const std::string &shape, const bool flat = true)
   {
-    SceneRun run ("wall_impact", read_scene ("wall_impact.prm"));
+    std::string text = read_scene ("wall_impact.prm");
+    if (!shape.empty ())
+      {
+        const auto at = text.find ("    set Point");
+        text.replace (at, text.find ('\n', text.find ("    set Normal")) + 1 - at, shape);
+      }
+    SceneRun run (name, text);
     run.run ();
     const auto t = run.column ("time");
     const auto px = run.column ("dem: momentum x"), py = run.column ("dem: momentum y");
@@ -42,9 +56,14 @@ namespace
     const double scale = std::abs (px[0]);
     std::cout << "momentum x " << px[0] << " -> " << px.back () << ", y " << py[0] << " -> " << py.back ()
               << "; wall impulse " << impulse_x << ", " << impulse_y << "\n";
-    EXPECT_GT (px.back (), 0.2 * scale);  // bounced off
-    EXPECT_LT (px.back (), scale);        // not faster than it came
-    EXPECT_LT (py.back (), py[0]);         // friction slowed the sliding
+    if (flat)
+      {
+        EXPECT_GT (px.back (), 0.2 * scale); // bounced off
+        EXPECT_LT (px.back (), scale);       // not faster than it came
+        EXPECT_LT (py.back (), py[0]);       // friction slowed the sliding
+      }
+    else // deflected
+      EXPECT_GT (std::hypot (px.back () - px[0], py.back () - py[0]), 0.2 * scale);
     EXPECT_NEAR (px.back () - px[0], impulse_x, 1e-9 * scale);
     EXPECT_NEAR (py.back () - py[0], impulse_y, 1e-9 * scale);
 
@@ -52,6 +71,45 @@ namespace
     const double e0 = run.column ("kinetic translational")[0];
     EXPECT_GT (dissipated, 1e-3 * e0); // friction worked
     EXPECT_LT (worst_energy_drift (run), 1e-2 * e0); // [fracture]: the balance closes to 1 %
+  }
+
+  TEST (Wall, ObliqueBounceConservesImpulseAndEnergy)
+  {
+    check_bounce ("wall_impact", "");
+  }
+
+  // The same block thrown at a rigid box whose face is where the plane was.
+  TEST (Wall, BounceOffABox)
+  {
+    check_bounce ("wall_impact_box", "    set Shape     = box\n"
+                                     "    set Point     = -0.0505, 0.027, 0.027\n"
+                                     "    set Half size = 0.05, 0.1, 0.1\n");
+  }
+
+  // ... at a rigid cylinder (axis z) whose nearest line is where the plane was ...
+  TEST (Wall, BounceOffACylinder)
+  {
+    check_bounce ("wall_impact_cylinder", "    set Shape  = cylinder\n"
+                                          "    set Point  = -0.0505, 0.027, 0\n"
+                                          "    set Axis   = 0, 0, 1\n"
+                                          "    set Radius = 0.05\n");
+  }
+
+  // ... and inside a tube (axis z through the block's centre), 0.3 mm wider than the
+  // block's farthest DE.
+  TEST (Wall, BounceInsideATube)
+  {
+    const SceneRun block ("wall_impact_tube_probe", read_scene ("wall_impact.prm"));
+    const auto &p = dynamic_cast<const spall::dem::DemPart &> (*block.scene->parts ()[0]).store ();
+    double reach = 0.;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      reach = std::max (reach, std::hypot (p.position[i].x - 0.027, p.position[i].y - 0.027) + p.radius[i]);
+    check_bounce ("wall_impact_tube", "    set Shape  = cylinder\n"
+                                      "    set Point  = 0.027, 0.027, 0\n"
+                                      "    set Axis   = 0, 0, 1\n"
+                                      "    set Radius = " + spall::base::exact_text (reach + 3e-4) + "\n"
+                                      "    set Side   = inside\n",
+                  false);
   }
 
   TEST (Wall, MovingWallGivesItsWorkToTheBlock)

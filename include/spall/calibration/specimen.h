@@ -8,6 +8,11 @@
 #include <ostream>
 #include <string>
 
+namespace dealii
+{
+  class ParameterHandler;
+}
+
 namespace spall::calibration
 {
   /**
@@ -28,6 +33,20 @@ namespace spall::calibration
     double time_step_factor = 0.3;
     /** Loading time in transits of a compression wave along the longest side. */
     double loading_transits = 30.;
+    /** Friction angle [deg] of the contacts between DEs; negative: no contacts. */
+    double contact_friction_angle = -1.;
+
+    /**
+     * Declares, in the current subsection, the entries that describe a specimen: the
+     * target E and nu, density, prism size, layers, radius ratio, compactness, seed and
+     * time step factor.
+     */
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    /**
+     * Reads them; returns the layers across the smallest side, which set the mean radius
+     * (that side / (5 layers)).
+     */
+    unsigned int parse_parameters (dealii::ParameterHandler &prm);
 
     /** Longest side / sqrt(E / rho): the time a wave takes to cross the specimen. */
     double transit_time () const;
@@ -37,7 +56,7 @@ namespace spall::calibration
      * The scene text from `subsection Simulation` to the packing inside `subsection
      * DEM`, which it leaves open: the dense packing, or @p packing_file (relative to
      * the scene) when not empty. Interaction coefficient and compactness are 'auto',
-     * contacts off (a bonded elastic specimen).
+     * contacts as contact_friction_angle says.
      */
     std::string scene_head (double end_time, const std::string &packing_file) const;
 

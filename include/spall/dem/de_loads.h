@@ -58,6 +58,12 @@ namespace spall::dem
    * displacement field on the group (a homogeneous strain, for virtual material tests).
    * The reaction force (what the supports must push) is recorded for probes and its
    * work for the ledger.
+   *
+   * `Free components` turns the group into a rigid platen along them: there the DEs
+   * share one velocity, driven by the force of the rest of the assembly on them plus
+   * an applied force P g(t) (force control, as in a mixed test that holds a shear force
+   * while it pulls), with the group's mass; V f(0) gives its initial value. The other
+   * components stay imposed, so the platen does not rotate.
    */
   struct ImposedMotion
   {
@@ -72,18 +78,31 @@ namespace spall::dem
     Vec3 velocity_at (double time, const Vec3 &initial_position) const
     {
       const Vec3 d = initial_position - gradient_origin;
-      const Vec3 v = velocity + d.x * gradient_columns[0] + d.y * gradient_columns[1] + d.z * gradient_columns[2];
-      return function.value (time) * v;
+      Vec3 v = function.value (time) *
+               (velocity + d.x * gradient_columns[0] + d.y * gradient_columns[1] + d.z * gradient_columns[2]);
+      for (unsigned int c = 0; c < 3; ++c)
+        if (free[c])
+          v[c] = free_velocity[c];
+      return v;
     }
+    bool has_free_component () const { return free[0] || free[1] || free[2]; }
 
     std::string name, region_spec, where;
     Vec3 velocity, gradient_origin;
     /** Columns of L: gradient_columns[j][i] = dv_i / dx_j. */
     Vec3 gradient_columns[3];
     base::TimeFunction function;
+    /** The free components, the applied force P g(t) on them and their velocity (half step). */
+    bool free[3] = {false, false, false};
+    Vec3 applied_force, free_velocity;
+    base::TimeFunction force_function;
     DeGroup group;
     Vec3 total_reaction;
     double work = 0.;
+
+  private:
+    /** Advances the velocity of the free components over @p dt from the forces at @p time. Collective. */
+    void advance_free_velocity (const ParticleStore &particles, double time, double dt);
   };
 
   /** Subsection `Point load` (repeatable): a total force F f(t) shared by a group. */

@@ -3,6 +3,7 @@
 #include <spall/base/time_function.h>
 #include <spall/dem/micro_macro.h>
 #include <spall/dem/particle_store.h>
+#include <spall/dem/wall_shape.h>
 
 #include <string>
 #include <vector>
@@ -15,16 +16,17 @@ namespace dealii
 namespace spall::dem
 {
   /**
-   * Subsection `Wall` (repeatable: `Wall 2`, ...): a rigid plane with imposed motion, a
-   * platen or a support, in frictional contact with the DEs on the side its normal
-   * points to. A DE of radius R whose centre is at distance d < R from the plane is
+   * Subsection `Wall` (repeatable: `Wall 2`, ...): a rigid plane, box or cylinder
+   * (WallShape) with imposed motion, a platen, a support or an impactor, in frictional
+   * contact with the DEs on its side. A DE of radius R whose centre is at distance
+   * d < R from the surface is
    * pushed back with F_N = K_w (R - d), K_w the link stiffness of the micro-macro
    * relations with D0 = R (the DE's half of a link to its mirror image: the wall does
    * not deform); the shear force is incremental with K_S = r K_w and capped by
    * F_N tan(phi) (radial return, the slip work dissipated), and is lost when the
    * contact opens.
    *
-   * The plane moves with velocity V f(t), its point at p0 + V ∫ f. Its force on the
+   * The wall translates with velocity V f(t), its reference point at p0 + V ∫ f. Its force on the
    * DEs, summed over the ranks, is a history column; its work on them, the elastic
    * energy of its contacts and the friction work enter the energy ledger. The work of
    * the normal springs is integrated exactly over each step (the overlap is linear in
@@ -48,7 +50,7 @@ namespace spall::dem
     double work () const { return work_done; }
     /** This rank's share of the force of the wall on the DEs. */
     const Vec3 &force () const { return total_force; }
-    /** Displacement of the plane since t = 0 along its normal. */
+    /** Displacement since t = 0 along the normal of a plane, along V for a box or a cylinder. */
     double normal_displacement (double time) const;
 
     /** After DEs have changed rank: each rank keeps the contact states of its DEs. Collective. */
@@ -60,7 +62,8 @@ namespace spall::dem
     double stiffness (double radius) const { return law.normal_stiffness (radius, radius, radius); }
     Vec3 point_at (double time) const { return point + function.integral (time) * velocity; }
 
-    Vec3 point, normal, velocity;
+    WallShape shape;
+    Vec3 point, velocity;
     base::TimeFunction function;
     MicroMacro law;
     double tan_friction = 0.;

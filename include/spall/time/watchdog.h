@@ -29,5 +29,6 @@ namespace spall::time
   private:
     double tolerance, time_step_factor;
     double initial = 0., scale = 0., worst = 0.;
+    static constexpr unsigned long start_up_steps = 20;
   };
 } // namespace spall::time
