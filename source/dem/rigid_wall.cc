@@ -26,9 +26,14 @@ namespace spall::dem
     base::declare_double (prm, "Radius", 0.01, 0., 1e4, "m", "Cylinder: its radius.");
     base::declare_choice (prm, "Side", "outside", "outside|inside",
                           "Cylinder: the DEs stay outside it (a roller) or inside (a tube).");
-    base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Velocity V of the wall.");
+    base::declare_choice (prm, "Motion", "velocity", "velocity|displacement",
+                          "velocity: the wall moves at V f(t); displacement: it is displaced by "
+                          "D f(t) (a displacement history).");
+    base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Velocity V of the wall (Motion = velocity).");
+    base::declare_vec3 (prm, "Displacement", {}, -1e4, 1e4, "m",
+                        "Displacement D of the wall (Motion = displacement).");
     base::declare_string (prm, "Time function", "constant",
-                          "Multiplier f(t) of V: " + base::TimeFunction::syntax () + ".");
+                          "Multiplier f(t) of V or D: " + base::TimeFunction::syntax () + ".");
     base::declare_double (prm, "Friction angle", 15., 0., 89., "deg",
                           "Coulomb friction between the wall and the DEs.");
   }
@@ -64,7 +69,8 @@ namespace spall::dem
         base::check_input (shape.radius > 0. || !shape.inside,
                            where + ", entry 'Radius': a cylinder with the DEs inside needs a radius > 0");
       }
-    velocity = base::get_vec3 (prm, "Velocity");
+    by_displacement = prm.get ("Motion") == "displacement";
+    motion = base::get_vec3 (prm, by_displacement ? "Displacement" : "Velocity");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
     tan_friction = std::tan (prm.get_double ("Friction angle") * M_PI / 180.);
     law = link_law;
@@ -76,7 +82,7 @@ namespace spall::dem
     const Vec3 moved = point_at (time) - point;
     if (shape.kind == WallShape::Kind::plane)
       return dot (moved, shape.direction);
-    return norm (velocity) > 0. ? dot (moved, (1. / norm (velocity)) * velocity) : 0.;
+    return norm (motion) > 0. ? dot (moved, (1. / norm (motion)) * motion) : 0.;
   }
 
   namespace
@@ -104,8 +110,9 @@ namespace spall::dem
   RigidWall::add_forces (ParticleStore &p, const double time, const double dt)
   {
     const Vec3 at = point_at (time), advance = at - point_at (time - dt);
-    // The DEs' velocities are those of the half step before: compare with the wall's.
-    const Vec3 wall_velocity = function.value (time - 0.5 * dt) * velocity;
+    // The DEs' velocities are those of the half step before: compare with the wall's
+    // over the same step.
+    const Vec3 wall_velocity = dt > 0. ? (1. / dt) * advance : Vec3{};
     const double r = law.stiffness_ratio ();
     total_force = Vec3{};
     elastic = 0.;

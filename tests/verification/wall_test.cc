@@ -128,5 +128,23 @@ namespace
     EXPECT_GT (work, 0.);
     EXPECT_GT (run.column ("dem: momentum x").back (), 0.); // pushed along +x
     EXPECT_LT (worst_energy_drift (run), 1e-2 * work);
+
+    // The same motion as a displacement history D f(t), f a ramp from 0 to 1 over the
+    // run: the same wall, the same forces.
+    std::string by_displacement = with_entry (read_scene ("wall_impact.prm"), "Velocity", "0, 0, 0");
+    const double end = run.column ("time").back ();
+    by_displacement.insert (by_displacement.find ("set Friction angle"),
+                            "set Motion        = displacement\n    set Displacement  = " +
+                              spall::base::exact_text (end) + ", 0, 0\n    set Time function = table 0:0, " +
+                              spall::base::exact_text (end) + ":1\n    ");
+    SceneRun history ("wall_push_displacement", by_displacement);
+    history.run ();
+    const auto f = run.column ("dem: Wall force x"), g = history.column ("dem: Wall force x");
+    ASSERT_EQ (f.size (), g.size ());
+    double worst = 0., scale = 0.;
+    for (std::size_t k = 0; k < f.size (); ++k)
+      worst = std::max (worst, std::abs (f[k] - g[k])), scale = std::max (scale, std::abs (f[k]));
+    EXPECT_LT (worst, 1e-9 * scale);
+    EXPECT_NEAR (history.column ("dem: Wall displacement").back (), end, 1e-12);
   }
 } // namespace

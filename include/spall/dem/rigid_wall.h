@@ -26,7 +26,8 @@ namespace spall::dem
    * F_N tan(phi) (radial return, the slip work dissipated), and is lost when the
    * contact opens.
    *
-   * The wall translates with velocity V f(t), its reference point at p0 + V ∫ f. Its force on the
+   * The wall translates with velocity V f(t), its reference point at p0 + V ∫ f, or
+   * follows a displacement history p0 + D f(t). Its force on the
    * DEs, summed over the ranks, is a history column; its work on them, the elastic
    * energy of its contacts and the friction work enter the energy ledger. The work of
    * the normal springs is integrated exactly over each step (the overlap is linear in
@@ -50,7 +51,7 @@ namespace spall::dem
     double work () const { return work_done; }
     /** This rank's share of the force of the wall on the DEs. */
     const Vec3 &force () const { return total_force; }
-    /** Displacement since t = 0 along the normal of a plane, along V for a box or a cylinder. */
+    /** Displacement since t = 0 along the normal of a plane, along V (or D) for a box or a cylinder. */
     double normal_displacement (double time) const;
 
     /** After DEs have changed rank: each rank keeps the contact states of its DEs. Collective. */
@@ -60,10 +61,16 @@ namespace spall::dem
 
   private:
     double stiffness (double radius) const { return law.normal_stiffness (radius, radius, radius); }
-    Vec3 point_at (double time) const { return point + function.integral (time) * velocity; }
+    Vec3
+    point_at (const double time) const
+    {
+      return point + (by_displacement ? function.value (time) : function.integral (time)) * motion;
+    }
 
     WallShape shape;
-    Vec3 point, velocity;
+    /** V [m/s], or D [m] when the wall follows a displacement history. */
+    Vec3 point, motion;
+    bool by_displacement = false;
     base::TimeFunction function;
     MicroMacro law;
     double tan_friction = 0.;
