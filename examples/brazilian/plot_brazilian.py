@@ -25,7 +25,7 @@ DIAMETER, LENGTH = 0.06, 0.03
 def main(directory):
     with open(directory + "/history.csv") as f:
         rows = list(csv.DictReader(f))
-    displacement = [-float(r["dem: Wall 2 displacement"]) * 1e3 for r in rows]
+    displacement = [abs(float(r["dem: Wall 2 displacement"])) * 1e3 for r in rows]
     stress = [2. * abs(float(r["dem: Wall 2 force z"])) / (math.pi * DIAMETER * LENGTH) * 1e-6 for r in rows]
     print("peak splitting stress %.3f MPa (thesis: 3.4 MPa, f_t 3.3 MPa)" % max(stress))
     figure, (left, right) = plt.subplots(1, 2, figsize=(11, 4.8))

@@ -54,10 +54,7 @@ namespace spall::calibration
       << gauge_band (number, "z high", box_region ({core_low.x, core_low.y, core_high.z - w}, core_high), "x", "z")
       << gauge_band (number, "x low", box_region (core_low, {core_low.x + w, core_high.y, core_high.z}), "z", "x")
       << gauge_band (number, "x high", box_region ({core_high.x - w, core_low.y, core_low.z}, core_high), "z", "x")
-      << "end\n"
-      << "subsection Output\n"
-      << "  set History interval = " << exact_text (t / 20.) << "\n"
-      << "end\n";
+      << scene_tail (t / 20.);
 
     const GeneratedRun run = run_generated_scene (s.str (), directory, name);
     const io::History &h = run.history;

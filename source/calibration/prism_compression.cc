@@ -41,10 +41,7 @@ namespace spall::calibration
       << gauge_band (number, "x high", box_region ({l.x - w, -far, z0}, {far, far, z1}), "x", "x")
       << gauge_band (number, "y low", box_region ({-far, -far, z0}, {far, w, z1}), "y", "y")
       << gauge_band (number, "y high", box_region ({-far, l.y - w, z0}, {far, far, z1}), "y", "y");
-    s << "end\n"
-      << "subsection Output\n"
-      << "  set History interval = " << base::exact_text (t / 20.) << "\n"
-      << "end\n";
+    s << scene_tail (t / 20.);
 
     const GeneratedRun run = run_generated_scene (s.str (), directory, name);
     const io::History &h = run.history;

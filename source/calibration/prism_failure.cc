@@ -45,10 +45,7 @@ namespace spall::calibration
       << "    set Velocity      = 0, 0, " << exact_text (sign * speed) << "\n"
       << "    set Time function = table 0:0, " << exact_text (ramp) << ":1\n"
       << "  end\n"
-      << probe_text (1, "top", top, "displacement", "z") << "end\n"
-      << "subsection Output\n"
-      << "  set History interval = " << exact_text (end_time / 200.) << "\n"
-      << "end\n";
+      << probe_text (1, "top", top, "displacement", "z") << scene_tail (end_time / 200.);
 
     const GeneratedRun run = run_generated_scene (s.str (), directory, name);
     const io::History &h = run.history;

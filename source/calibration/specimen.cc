@@ -108,6 +108,12 @@ namespace spall::calibration
   }
 
   std::string
+  scene_tail (const double history_interval)
+  {
+    return "end\nsubsection Output\n  set History interval = " + exact_text (history_interval) + "\nend\n";
+  }
+
+  std::string
   box_region (const base::Vec3 &lower, const base::Vec3 &upper)
   {
     std::ostringstream s;

@@ -3,6 +3,7 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/version.h>
 #include <spall/dem/dem_part.h>
+#include <spall/fem/solid_part.h>
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
 #include <spall/scene/output_observers.h>
@@ -21,6 +22,7 @@ namespace spall::scene
     mesh::HostMesh::declare_parameters (prm);
     parallel::LoadBalanceSettings::declare_parameters (prm);
     dem::DemPart::declare_parameters (prm, contents);
+    fem::SolidPart::declare_parameters (prm, contents);
   }
 
   Scene::Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log)
@@ -45,8 +47,10 @@ namespace spall::scene
     if (file.contents ().has ("DEM"))
       all_parts.push_back (std::make_unique<dem::DemPart> (prm, file.contents (), *host,
                                                            scene_file, balance));
+    if (file.contents ().has ("Solid"))
+      all_parts.push_back (std::make_unique<fem::SolidPart> (prm, file.contents (), *host, scene_file));
     base::check_input (!all_parts.empty (),
-                       scene_file + ": the scene has no part; add a subsection 'DEM'");
+                       scene_file + ": the scene has no part; add a subsection 'DEM' or 'Solid'");
     stepper = std::make_unique<time::ExplicitIntegrator> (simulation, all_parts, all_interactions,
                                                           log, is_root);
   }

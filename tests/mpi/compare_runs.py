@@ -32,8 +32,13 @@ def compare_histories(a, b, tolerance):
         return ["%d rows vs %d rows" % (len(rows_a), len(rows_b))]
     worst = 0.
     energy = [head_a.index(n) for n in ENERGY_TERMS if n in head_a]
+    largest = [max([abs(r[c]) for r in rows_a] + [1e-300]) for c in range(len(head_a))]
     for c, name in enumerate(head_a):
-        scale = max(max(abs(r[c]) for r in rows_a), 1e-300)
+        # The components of a vector (columns "... x", "... y", "... z") share its scale:
+        # a component that stays zero differs only by round-off of the others.
+        stem = name[:-2] if name[-2:] in (" x", " y", " z") else name
+        scale = max(largest[k] for k, other in enumerate(head_a)
+                    if other == name or (other[-2:] in (" x", " y", " z") and other[:-2] == stem))
         if name == "energy balance error":
             # A difference of the energy terms: its round-off is relative to them.
             scale = max([scale] + [abs(r[e]) for r in rows_a for e in energy])

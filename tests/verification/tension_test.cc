@@ -21,7 +21,7 @@ namespace
     std::cout << "peak stress " << *peak * 1e-6 << " MPa at row " << peak - stress.begin () << " of "
               << stress.size () << ", final " << stress.back () * 1e-6 << " MPa\n";
     // The macroscopic strength follows the local one, T = 3 MPa: the thesis's sets give
-    // f_t / T from 1.17 to 1.43 (MODEL §2.3 table); [fracture]'s calibration will fit T.
+    // f_t / T from 1.17 to 1.43 (MODEL §2.3 table); spall calibrate fracture fits T.
     EXPECT_GT (*peak, 0.5 * 3e6);
     EXPECT_LT (*peak, 2. * 3e6);
     EXPECT_LT (stress.back (), 0.2 * *peak); // softening: the strength is lost after the peak

@@ -67,6 +67,9 @@ namespace spall::calibration
     dem::ZonePacking pack (const std::string &directory, const std::string &file, std::ostream &log) const;
   };
 
+  /** Closes the `subsection DEM` of scene_head() and sets the history interval [s]: the end of a generated scene. */
+  std::string scene_tail (double history_interval);
+
   /** A box region as scene text. */
   std::string box_region (const base::Vec3 &lower, const base::Vec3 &upper);
 

@@ -1,0 +1,414 @@
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <spall/base/exceptions.h>
+#include <spall/base/parameters.h>
+#include <spall/fem/solid_part.h>
+#include <spall/fem/stress_postprocessor.h>
+#include <spall/io/json_writer.h>
+#include <spall/io/vtu_writer.h>
+#include <spall/mesh/host_mesh.h>
+#include <spall/parallel/exchange.h>
+#include <spall/parallel/reductions.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+namespace spall::fem
+{
+  namespace
+  {
+    template <typename Item>
+    void
+    declare_instances (dealii::ParameterHandler &prm, const base::SceneContents &contents, const std::string &prefix)
+    {
+      auto names = contents.instances ("Solid", prefix);
+      if (names.empty ())
+        names.push_back (prefix); // so that `spall info --parameters` documents it
+      for (const auto &name : names)
+        {
+          prm.enter_subsection (name);
+          Item::declare_parameters (prm);
+          prm.leave_subsection ();
+        }
+    }
+  } // namespace
+
+  void
+  SolidPart::declare_parameters (dealii::ParameterHandler &prm, const base::SceneContents &contents)
+  {
+    prm.enter_subsection ("Solid");
+    base::declare_integer (prm, "Degree", 1, 1, 2, "Polynomial degree of the FE_Q elements.");
+    base::declare_double (prm, "Density", 2400., 1., 1e5, "kg/m^3", "Density rho.");
+    base::declare_double (prm, "Young's modulus", 30e9, 1e3, 1e13, "Pa", "E.");
+    base::declare_double (prm, "Poisson's ratio", 0.2, 0., 0.499, "-", "nu.");
+    base::declare_vec3 (prm, "Initial velocity", {}, -1e5, 1e5, "m/s", "Uniform initial velocity.");
+    declare_instances<SolidImposedVelocity> (prm, contents, "Imposed velocity");
+    declare_instances<SolidProbe> (prm, contents, "Probe");
+    prm.leave_subsection ();
+  }
+
+  SolidPart::SolidPart (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+                        const mesh::HostMesh &mesh, const std::string &scene_file)
+    : host (&mesh), dof_handler (mesh.triangulation ())
+  {
+    prm.enter_subsection ("Solid");
+    degree = static_cast<unsigned int> (prm.get_integer ("Degree"));
+    material.density = prm.get_double ("Density");
+    material.youngs_modulus = prm.get_double ("Young's modulus");
+    material.poisson_ratio = prm.get_double ("Poisson's ratio");
+    const base::Vec3 initial_velocity = base::get_vec3 (prm, "Initial velocity");
+    fe = std::make_unique<dealii::FESystem<3>> (dealii::FE_Q<3> (degree), 3);
+    dof_handler.distribute_dofs (*fe);
+    elasticity.reinit (dof_handler, degree, material);
+    for (Vector *w : {&u, &v, &force, &internal, &mass, &inverse_mass})
+      elasticity.initialize_vector (*w);
+    compute_lumped_mass ();
+
+    for (const auto &name : contents.instances ("Solid", "Imposed velocity"))
+      {
+        const std::string where = scene_file + ", subsection 'Solid/" + name + "'";
+        prm.enter_subsection (name);
+        imposed.emplace_back ();
+        imposed.back ().name = name;
+        imposed.back ().parse_parameters (prm, where);
+        imposed.back ().group = DofGroup::select (dof_handler, imposed.back ().region, mesh, where);
+        prm.leave_subsection ();
+        for (const auto dof : imposed.back ().group.dofs)
+          {
+            base::check_input (inverse_mass[dof] != 0., where + ": a node is already driven by another imposed "
+                                                                "velocity; their regions must not overlap");
+            inverse_mass[dof] = 0.;
+          }
+      }
+    for (const auto &name : contents.instances ("Solid", "Probe"))
+      {
+        prm.enter_subsection (name);
+        probes.emplace_back ();
+        probes.back ().parse_parameters (prm, name);
+        probes.back ().select (dof_handler, mesh, scene_file + ", subsection 'Solid/" + name + "'");
+        prm.leave_subsection ();
+      }
+    prm.leave_subsection ();
+
+    // The initial velocity on the free nodes; imposed ones take theirs in start_half_step.
+    const auto owned = dof_handler.locally_owned_dofs ();
+    std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
+    for (const auto &cell : dof_handler.active_cell_iterators ())
+      if (cell->is_locally_owned ())
+        {
+          cell->get_dof_indices (cell_dofs);
+          for (unsigned int k = 0; k < cell_dofs.size (); ++k)
+            if (owned.is_element (cell_dofs[k]))
+              v[cell_dofs[k]] = initial_velocity[fe->system_to_component_index (k).first];
+        }
+    element_time_step = compute_element_time_step ();
+  }
+
+  SolidPart::~SolidPart () = default;
+
+  void
+  SolidPart::compute_lumped_mass ()
+  {
+    // Gauss-Lobatto points are the nodes of FE_Q(1) and FE_Q(2): the mass matrix
+    // integrated with them is diagonal, and its diagonal is the row sum.
+    const dealii::QGaussLobatto<3> nodes (degree + 1);
+    const dealii::MappingQ1<3> mapping;
+    dealii::FEValues<3> values (mapping, *fe, nodes, dealii::update_values | dealii::update_JxW_values);
+    std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
+    mass = 0.;
+    for (const auto &cell : dof_handler.active_cell_iterators ())
+      if (cell->is_locally_owned ())
+        {
+          values.reinit (cell);
+          cell->get_dof_indices (cell_dofs);
+          for (unsigned int i = 0; i < cell_dofs.size (); ++i)
+            {
+              double m = 0.;
+              for (unsigned int q = 0; q < nodes.size (); ++q)
+                m += material.density * values.shape_value (i, q) * values.JxW (q);
+              mass[cell_dofs[i]] += m;
+            }
+        }
+    mass.compress (dealii::VectorOperation::add);
+    for (unsigned int i = 0; i < mass.locally_owned_size (); ++i)
+      inverse_mass.local_element (i) = 1. / mass.local_element (i);
+  }
+
+  double
+  SolidPart::compute_element_time_step () const
+  {
+    // 2 / omega_max of each element with its lumped mass, cached by the shape of the
+    // element (a generated mesh has few): the assembly's omega_max is below the
+    // largest element's (Irons' theorem).
+    const dealii::QGauss<3> gauss (degree + 1);
+    const dealii::QGaussLobatto<3> nodes (degree + 1);
+    const dealii::MappingQ1<3> mapping;
+    dealii::FEValues<3> stiffness_values (mapping, *fe, gauss,
+                                          dealii::update_gradients | dealii::update_JxW_values);
+    dealii::FEValues<3> mass_values (mapping, *fe, nodes,
+                                     dealii::update_values | dealii::update_JxW_values);
+    const unsigned int n = fe->n_dofs_per_cell ();
+    const double lambda = material.lame_lambda (), mu = material.shear_modulus ();
+    std::map<std::vector<long long>, double> by_shape;
+    double dt = 1e300;
+    for (const auto &cell : dof_handler.active_cell_iterators ())
+      if (cell->is_locally_owned ())
+        {
+          std::vector<long long> shape;
+          const double unit = cell->diameter () * 1e-9;
+          for (unsigned int k = 1; k < cell->n_vertices (); ++k)
+            for (unsigned int d = 0; d < 3; ++d)
+              shape.push_back (std::llround ((cell->vertex (k)[d] - cell->vertex (0)[d]) / unit));
+          auto found = by_shape.find (shape);
+          if (found == by_shape.end ())
+            {
+              stiffness_values.reinit (cell);
+              mass_values.reinit (cell);
+              std::vector<double> m (n, 0.);
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int q = 0; q < nodes.size (); ++q)
+                  m[i] += material.density * mass_values.shape_value (i, q) * mass_values.JxW (q);
+              dealii::LAPACKFullMatrix<double> scaled (n, n);
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  {
+                    const unsigned int ci = fe->system_to_component_index (i).first,
+                                       cj = fe->system_to_component_index (j).first;
+                    double k = 0.;
+                    for (unsigned int q = 0; q < gauss.size (); ++q)
+                      {
+                        const auto gi = stiffness_values.shape_grad (i, q), gj = stiffness_values.shape_grad (j, q);
+                        // lambda div(phi_i) div(phi_j) + 2 mu eps(phi_i) : eps(phi_j), phi = N e_c
+                        k += (lambda * gi[ci] * gj[cj] + mu * ((ci == cj ? gi * gj : 0.) + gi[cj] * gj[ci])) *
+                             stiffness_values.JxW (q);
+                      }
+                    scaled (i, j) = k / std::sqrt (m[i] * m[j]);
+                  }
+              scaled.compute_eigenvalues ();
+              double omega_square = 0.;
+              for (unsigned int i = 0; i < n; ++i)
+                omega_square = std::max (omega_square, scaled.eigenvalue (i).real ());
+              found = by_shape.emplace (shape, 2. / std::sqrt (omega_square)).first;
+            }
+          dt = std::min (dt, found->second);
+        }
+    return dt;
+  }
+
+  void
+  SolidPart::predict_positions (const double dt)
+  {
+    u.add (dt, v);
+  }
+
+  void
+  SolidPart::zero_forces ()
+  {
+    force = 0.;
+  }
+
+  void
+  SolidPart::add_internal_forces (double, double)
+  {
+    elasticity.vmult (internal, u);
+    force.add (-1., internal);
+  }
+
+  double
+  SolidPart::imposed_velocity (const std::size_t g, const std::size_t k, const double time) const
+  {
+    return imposed[g].velocity_at (imposed[g].group.components[k], time);
+  }
+
+  void
+  SolidPart::add_external_forces (const double time, const double dt)
+  {
+    for (std::size_t g = 0; g < imposed.size (); ++g)
+      {
+        SolidImposedVelocity &motion = imposed[g];
+        motion.reaction = base::Vec3{};
+        double power = 0.;
+        for (std::size_t k = 0; k < motion.group.dofs.size (); ++k)
+          {
+            const auto dof = motion.group.dofs[k];
+            // What must be added to the force to give the imposed acceleration.
+            const double r = dt > 0. ? mass[dof] / dt * (imposed_velocity (g, k, time + 0.5 * dt) - v[dof]) - force[dof]
+                                     : -force[dof];
+            power += r * v[dof];
+            motion.reaction[motion.group.components[k]] += r;
+          }
+        // Trapezoidal in time, as the DEM's: the reaction before and after the step.
+        motion.work += 0.5 * dt * (power + motion.last_power);
+        motion.last_power = power;
+      }
+  }
+
+  void
+  SolidPart::update_velocities (const double time_mid, const double dt)
+  {
+    // ½ m v_old·v_new, the kinetic energy that central differences conserve. Imposed
+    // dofs have no inverse mass: the loop leaves them, the next one sets them.
+    double twice_kinetic = 0.;
+    for (unsigned int i = 0; i < v.locally_owned_size (); ++i)
+      {
+        const double v_new = v.local_element (i) + dt * inverse_mass.local_element (i) * force.local_element (i);
+        twice_kinetic += mass.local_element (i) * v.local_element (i) * v_new;
+        v.local_element (i) = v_new;
+      }
+    for (std::size_t g = 0; g < imposed.size (); ++g)
+      for (std::size_t k = 0; k < imposed[g].group.dofs.size (); ++k)
+        {
+          const auto dof = imposed[g].group.dofs[k];
+          const double v_new = imposed_velocity (g, k, time_mid);
+          twice_kinetic += mass[dof] * v[dof] * (v_new - v[dof]);
+          v[dof] = v_new;
+        }
+    kinetic = 0.5 * twice_kinetic;
+  }
+
+  void
+  SolidPart::start_half_step (const double dt)
+  {
+    for (unsigned int i = 0; i < v.locally_owned_size (); ++i)
+      v.local_element (i) -= 0.5 * dt * inverse_mass.local_element (i) * force.local_element (i);
+    for (std::size_t g = 0; g < imposed.size (); ++g)
+      for (std::size_t k = 0; k < imposed[g].group.dofs.size (); ++k)
+        v[imposed[g].group.dofs[k]] = imposed_velocity (g, k, -0.5 * dt);
+  }
+
+  void
+  SolidPart::add_energies (time::EnergyLedger &ledger) const
+  {
+    ledger.kinetic_translational += kinetic;
+    double twice_elastic = 0.;
+    for (unsigned int i = 0; i < u.locally_owned_size (); ++i)
+      twice_elastic += u.local_element (i) * internal.local_element (i);
+    ledger.elastic += 0.5 * twice_elastic;
+    for (const auto &motion : imposed)
+      ledger.external_work += motion.work;
+  }
+
+  bool
+  SolidPart::state_is_finite () const
+  {
+    for (unsigned int i = 0; i < u.locally_owned_size (); ++i)
+      if (!std::isfinite (u.local_element (i)) || !std::isfinite (v.local_element (i)))
+        return false;
+    return true;
+  }
+
+  std::size_t
+  SolidPart::n_dofs () const
+  {
+    return u.locally_owned_size ();
+  }
+
+  void
+  SolidPart::apply_scaled_stiffness (const std::vector<double> &x, std::vector<double> &y) const
+  {
+    Vector in, out;
+    elasticity.initialize_vector (in);
+    elasticity.initialize_vector (out);
+    for (unsigned int i = 0; i < in.locally_owned_size (); ++i)
+      in.local_element (i) = std::sqrt (inverse_mass.local_element (i)) * x[i];
+    elasticity.vmult (out, in);
+    for (unsigned int i = 0; i < out.locally_owned_size (); ++i)
+      y[i] = std::sqrt (inverse_mass.local_element (i)) * out.local_element (i);
+  }
+
+  void
+  SolidPart::power_iteration_start (std::vector<double> &x) const
+  {
+    const auto owned = dof_handler.locally_owned_dofs ();
+    for (unsigned int i = 0; i < owned.n_elements (); ++i)
+      {
+        std::mt19937_64 random (0x9E3779B97F4A7C15ULL + owned.nth_index_in_set (i));
+        x[i] = std::uniform_real_distribution<double> (-1., 1.) (random);
+      }
+  }
+
+  void
+  SolidPart::write_output (const std::string &directory, const unsigned int index, const double time)
+  {
+    const StressPostprocessor stress (material);
+    dealii::DataOut<3> out;
+    out.attach_dof_handler (dof_handler);
+    const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> vector (
+      3, dealii::DataComponentInterpretation::component_is_part_of_vector);
+    u.update_ghost_values ();
+    v.update_ghost_values ();
+    out.add_data_vector (u, std::vector<std::string> (3, "displacement"), dealii::DataOut<3>::type_dof_data, vector);
+    out.add_data_vector (v, std::vector<std::string> (3, "velocity"), dealii::DataOut<3>::type_dof_data, vector);
+    out.add_data_vector (u, stress);
+    out.build_patches (degree);
+    const std::string record =
+      out.write_vtu_with_pvtu_record (directory + "/", "solid", index, MPI_COMM_WORLD, 5);
+    u.zero_out_ghost_values ();
+    v.zero_out_ghost_values ();
+    if (parallel::this_rank () == 0)
+      {
+        if (!pvd)
+          pvd = std::make_unique<io::PvdRecord> (directory + "/solid.pvd");
+        pvd->add (time, record);
+      }
+  }
+
+  std::vector<std::string>
+  SolidPart::history_columns () const
+  {
+    std::vector<std::string> columns;
+    for (const auto &motion : imposed)
+      for (const char *c : {" reaction x", " reaction y", " reaction z"})
+        columns.push_back (motion.name + c);
+    for (const auto &probe : probes)
+      columns.push_back (probe.name);
+    return columns;
+  }
+
+  void
+  SolidPart::add_history_values (std::vector<double> &values) const
+  {
+    std::vector<double> sums;
+    for (const auto &motion : imposed)
+      for (unsigned int d = 0; d < 3; ++d)
+        sums.push_back (motion.reaction[d]);
+    for (const auto &probe : probes)
+      {
+        const auto [sum, count] = probe.local_sum (u, v);
+        sums.push_back (sum);
+        sums.push_back (count);
+      }
+    parallel::sum_in_place (sums);
+    const std::size_t n_reactions = 3 * imposed.size ();
+    values.insert (values.end (), sums.begin (), sums.begin () + n_reactions);
+    for (std::size_t p = 0; p < probes.size (); ++p)
+      values.push_back (sums[n_reactions + 2 * p] / sums[n_reactions + 2 * p + 1]);
+  }
+
+  void
+  SolidPart::add_summary (io::JsonObject &summary) const
+  {
+    io::JsonObject &s = summary.child ("solid");
+    s.set ("degree", static_cast<double> (degree));
+    s.set ("cells", static_cast<double> (host->triangulation ().n_global_active_cells ()));
+    s.set ("dofs", static_cast<double> (dof_handler.n_dofs ()));
+    s.set ("element critical time step", parallel::min (element_time_step));
+  }
+
+  void
+  SolidPart::describe (std::ostream &out) const
+  {
+    out << "solid: " << host->triangulation ().n_global_active_cells () << " cells of FE_Q(" << degree << "), "
+        << dof_handler.n_dofs () << " dofs, E = " << material.youngs_modulus << " Pa, nu = " << material.poisson_ratio
+        << ", rho = " << material.density << " kg/m^3; element critical step "
+        << parallel::min (element_time_step) << " s\n";
+  }
+} // namespace spall::fem

@@ -1,0 +1,40 @@
+// A long bar of finite elements hit at one end ([fem], tests/verification/bar_wave.prm):
+// behind the front, the mid-length displacement grows as V (t - x / c) with the 1D wave
+// speed c = sqrt(E / rho) and the particle velocity V, the support pushes rho c V A,
+// and the energy ledger closes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene_runner.h"
+
+namespace
+{
+  TEST (BarWave, FrontArrivesAtTheBarSpeed)
+  {
+    spall::testing::SceneRun run ("bar_wave", spall::testing::read_scene ("bar_wave.prm"));
+    run.run ();
+    const double c = std::sqrt (30e9 / 2400.), x = 0.5, area = 0.02 * 0.02;
+    const auto t = run.column ("time"), u = run.column ("solid: middle");
+    // Least squares line u = V (t - t0) over the rows 40 us behind the front, before
+    // the reflection from the free end returns (3 x / c).
+    double n = 0., mt = 0., mu = 0.;
+    for (std::size_t k = 0; k < t.size (); ++k)
+      if (t[k] > x / c + 40e-6)
+        n += 1., mt += t[k], mu += u[k];
+    mt /= n, mu /= n;
+    double stt = 0., stu = 0.;
+    for (std::size_t k = 0; k < t.size (); ++k)
+      if (t[k] > x / c + 40e-6)
+        stt += (t[k] - mt) * (t[k] - mt), stu += (t[k] - mt) * (u[k] - mu);
+    const double slope = stu / stt, arrival = mt - mu / slope;
+    const double reaction = run.column ("solid: Imposed velocity reaction x").back ();
+    std::cout << "wave speed " << x / arrival << " m/s (c = " << c << "), particle velocity " << slope
+              << " m/s, support force " << reaction << " N (rho c V A = " << 2400. * c * area << ")\n";
+    EXPECT_NEAR (x / arrival, c, 0.01 * c);
+    EXPECT_NEAR (slope, 1., 0.01);
+    EXPECT_NEAR (reaction, 2400. * c * area, 0.01 * 2400. * c * area);
+    const double work = run.column ("external work").back ();
+    EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-9 * work);
+  }
+} // namespace
