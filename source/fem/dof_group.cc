@@ -42,21 +42,4 @@ namespace spall::fem
     return group;
   }
 
-  void
-  SolidImposedVelocity::declare_parameters (dealii::ParameterHandler &prm)
-  {
-    base::declare_string (prm, "Region", "all", "The nodes whose position lies in this region (" +
-                                                  mesh::Region::syntax () + ").");
-    base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Imposed velocity V (0 clamps the nodes).");
-    base::declare_string (prm, "Time function", "constant",
-                          "Multiplier f(t) of V: " + base::TimeFunction::syntax () + ".");
-  }
-
-  void
-  SolidImposedVelocity::parse_parameters (dealii::ParameterHandler &prm, const std::string &where)
-  {
-    region = prm.get ("Region");
-    velocity = base::get_vec3 (prm, "Velocity");
-    function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
-  }
 } // namespace spall::fem

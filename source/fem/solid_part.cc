@@ -17,6 +17,7 @@
 #include <spall/parallel/exchange.h>
 #include <spall/parallel/reductions.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -51,6 +52,7 @@ namespace spall::fem
     base::declare_double (prm, "Poisson's ratio", 0.2, 0., 0.499, "-", "nu.");
     base::declare_vec3 (prm, "Initial velocity", {}, -1e5, 1e5, "m/s", "Uniform initial velocity.");
     declare_instances<SolidImposedVelocity> (prm, contents, "Imposed velocity");
+    declare_instances<SolidPointLoad> (prm, contents, "Point load");
     declare_instances<SolidProbe> (prm, contents, "Probe");
     prm.leave_subsection ();
   }
@@ -80,6 +82,7 @@ namespace spall::fem
         imposed.back ().name = name;
         imposed.back ().parse_parameters (prm, where);
         imposed.back ().group = DofGroup::select (dof_handler, imposed.back ().region, mesh, where);
+        imposed.back ().last_reaction.assign (imposed.back ().group.dofs.size (), 0.);
         prm.leave_subsection ();
         for (const auto dof : imposed.back ().group.dofs)
           {
@@ -87,6 +90,22 @@ namespace spall::fem
                                                                 "velocity; their regions must not overlap");
             inverse_mass[dof] = 0.;
           }
+      }
+    for (const auto &name : contents.instances ("Solid", "Point load"))
+      {
+        const std::string where = scene_file + ", subsection 'Solid/" + name + "'";
+        prm.enter_subsection (name);
+        SolidPointLoad load;
+        load.name = name;
+        load.parse_parameters (prm, where);
+        load.group = DofGroup::select (dof_handler, load.region, mesh, where);
+        prm.leave_subsection ();
+        std::vector<double> counts (3, 0.);
+        for (const unsigned int c : load.group.components)
+          counts[c] += 1.;
+        parallel::sum_in_place (counts);
+        std::copy (counts.begin (), counts.end (), load.count);
+        point_loads.push_back (load);
       }
     for (const auto &name : contents.instances ("Solid", "Probe"))
       {
@@ -231,6 +250,22 @@ namespace spall::fem
   void
   SolidPart::add_external_forces (const double time, const double dt)
   {
+    // Work by the trapezoidal rule ½ (F^n + F^{n+1})·(x^{n+1} - x^n), as the DEM's loads.
+    for (auto &load : point_loads)
+      {
+        const base::Vec3 total = load.function.value (time) * load.force;
+        double power = 0.;
+        for (std::size_t k = 0; k < load.group.dofs.size (); ++k)
+          {
+            const unsigned int c = load.group.components[k];
+            const double f = total[c] / load.count[c];
+            force[load.group.dofs[k]] += f;
+            power += (f + load.last[c]) * v[load.group.dofs[k]];
+          }
+        for (unsigned int c = 0; c < 3; ++c)
+          load.last[c] = total[c] / std::max (load.count[c], 1.);
+        load.work += 0.5 * dt * power;
+      }
     for (std::size_t g = 0; g < imposed.size (); ++g)
       {
         SolidImposedVelocity &motion = imposed[g];
@@ -242,12 +277,11 @@ namespace spall::fem
             // What must be added to the force to give the imposed acceleration.
             const double r = dt > 0. ? mass[dof] / dt * (imposed_velocity (g, k, time + 0.5 * dt) - v[dof]) - force[dof]
                                      : -force[dof];
-            power += r * v[dof];
+            power += (r + motion.last_reaction[k]) * v[dof];
+            motion.last_reaction[k] = r;
             motion.reaction[motion.group.components[k]] += r;
           }
-        // Trapezoidal in time, as the DEM's: the reaction before and after the step.
-        motion.work += 0.5 * dt * (power + motion.last_power);
-        motion.last_power = power;
+        motion.work += 0.5 * dt * power;
       }
   }
 
@@ -294,6 +328,8 @@ namespace spall::fem
     ledger.elastic += 0.5 * twice_elastic;
     for (const auto &motion : imposed)
       ledger.external_work += motion.work;
+    for (const auto &load : point_loads)
+      ledger.external_work += load.work;
   }
 
   bool

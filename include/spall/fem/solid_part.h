@@ -4,7 +4,7 @@
 #include <deal.II/fe/fe_system.h>
 
 #include <spall/base/scene_contents.h>
-#include <spall/fem/dof_group.h>
+#include <spall/fem/solid_loads.h>
 #include <spall/fem/elastic_material.h>
 #include <spall/fem/elasticity_operator.h>
 #include <spall/fem/solid_probe.h>
@@ -91,6 +91,7 @@ namespace spall::fem
     /** Displacement (with ghosts), half-step velocity, force, lumped mass and its inverse (0 where imposed). */
     Vector u, v, force, internal, mass, inverse_mass;
     std::vector<SolidImposedVelocity> imposed;
+    std::vector<SolidPointLoad> point_loads;
     std::vector<SolidProbe> probes;
     double element_time_step = 0., kinetic = 0.;
     std::unique_ptr<io::PvdRecord> pvd;

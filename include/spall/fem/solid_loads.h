@@ -1,0 +1,62 @@
+#pragma once
+
+#include <spall/base/time_function.h>
+#include <spall/base/vec3.h>
+#include <spall/fem/dof_group.h>
+
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace spall::fem
+{
+  /**
+   * Subsection `Solid/Imposed velocity [N]`: the dofs of a region move at V f(t) (V = 0
+   * clamps them). Their reaction (what the support must push) is recorded, and its work.
+   */
+  struct SolidImposedVelocity
+  {
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &where);
+
+    double velocity_at (const unsigned int component, const double time) const
+    {
+      return function.value (time) * velocity[component];
+    }
+
+    std::string name, region;
+    base::Vec3 velocity;
+    base::TimeFunction function;
+    DofGroup group;
+    /** This rank's share of the reaction, and the work of the reactions so far (this rank). */
+    base::Vec3 reaction;
+    /** Reaction of each dof at the last step, for the trapezoidal work; the work so far (this rank). */
+    std::vector<double> last_reaction;
+    double work = 0.;
+  };
+
+  /**
+   * Subsection `Solid/Point load [N]`: a total force F g(t) shared equally by the nodes
+   * of a region, per component (a load at a point when the region holds one node).
+   * Its work is integrated with the trapezoidal rule, as the DEM's.
+   */
+  struct SolidPointLoad
+  {
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &where);
+
+    std::string name, region;
+    base::Vec3 force;
+    base::TimeFunction function;
+    DofGroup group;
+    /** Nodes of the group per component, over the ranks (each shares F_c / count). */
+    double count[3] = {0., 0., 0.};
+    /** Force per node at the last step, for the trapezoidal work; the work so far (this rank). */
+    double last[3] = {0., 0., 0.};
+    double work = 0.;
+  };
+} // namespace spall::fem

@@ -1,0 +1,43 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <spall/base/parameters.h>
+#include <spall/fem/solid_loads.h>
+#include <spall/mesh/region.h>
+
+namespace spall::fem
+{
+  void
+  SolidImposedVelocity::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_string (prm, "Region", "all", "The nodes whose position lies in this region (" +
+                                                  mesh::Region::syntax () + ").");
+    base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Imposed velocity V (0 clamps the nodes).");
+    base::declare_string (prm, "Time function", "constant",
+                          "Multiplier f(t) of V: " + base::TimeFunction::syntax () + ".");
+  }
+
+  void
+  SolidImposedVelocity::parse_parameters (dealii::ParameterHandler &prm, const std::string &where)
+  {
+    region = prm.get ("Region");
+    velocity = base::get_vec3 (prm, "Velocity");
+    function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
+  }
+  void
+  SolidPointLoad::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_string (prm, "Region", "all", "The nodes whose position lies in this region (" +
+                                                  mesh::Region::syntax () + ").");
+    base::declare_vec3 (prm, "Force", {}, -1e12, 1e12, "N", "Total force F, shared equally by the nodes.");
+    base::declare_string (prm, "Time function", "constant",
+                          "Multiplier g(t) of F: " + base::TimeFunction::syntax () + ".");
+  }
+
+  void
+  SolidPointLoad::parse_parameters (dealii::ParameterHandler &prm, const std::string &where)
+  {
+    region = prm.get ("Region");
+    force = base::get_vec3 (prm, "Force");
+    function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
+  }
+} // namespace spall::fem
