@@ -34,3 +34,8 @@ deal_ii_setup_target(spall)
 
 enable_testing()
 add_subdirectory(tests)
+
+# Benchmarks (bench/): built with the rest, run by hand; figures in doc/performance.md.
+add_executable(fem_operator_bench bench/fem/operator_throughput.cc)
+target_link_libraries(fem_operator_bench spall_lib)
+deal_ii_setup_target(fem_operator_bench)

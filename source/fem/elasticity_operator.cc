@@ -1,7 +1,13 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/matrix_free/fe_evaluation.h>
 
 #include <spall/fem/elasticity_operator.h>
+#include <spall/fem/element_stiffness.h>
 
 #include <stdexcept>
 
@@ -9,9 +15,10 @@ namespace spall::fem
 {
   void
   ElasticityOperator::reinit (const dealii::DoFHandler<3> &dofs, const unsigned int fe_degree,
-                              const ElasticMaterial &material)
+                              const ElasticMaterial &material, const Kind kind)
   {
     degree = fe_degree;
+    chosen = kind != Kind::automatic ? kind : degree == 1 ? Kind::assembled : Kind::matrix_free;
     lambda = material.lame_lambda ();
     mu = material.shear_modulus ();
     no_constraints.clear ();
@@ -19,7 +26,35 @@ namespace spall::fem
     typename dealii::MatrixFree<3, double>::AdditionalData settings;
     settings.tasks_parallel_scheme = dealii::MatrixFree<3, double>::AdditionalData::none;
     settings.mapping_update_flags = dealii::update_gradients | dealii::update_JxW_values;
+    // The MatrixFree object also sets the vectors' parallel layout for both kinds.
     data.reinit (mapping, dofs, no_constraints, dealii::QGauss<1> (degree + 1), settings);
+    if (chosen == Kind::assembled)
+      assemble (dofs, material);
+  }
+
+  void
+  ElasticityOperator::assemble (const dealii::DoFHandler<3> &dofs, const ElasticMaterial &material)
+  {
+    const dealii::IndexSet &owned = dofs.locally_owned_dofs ();
+    dealii::IndexSet relevant;
+    dealii::DoFTools::extract_locally_relevant_dofs (dofs, relevant);
+    dealii::DynamicSparsityPattern pattern (relevant);
+    dealii::DoFTools::make_sparsity_pattern (dofs, pattern);
+    dealii::SparsityTools::distribute_sparsity_pattern (pattern, owned, dofs.get_communicator (), relevant);
+    matrix.reinit (owned, owned, pattern, dofs.get_communicator ());
+    const dealii::QGauss<3> gauss (degree + 1);
+    dealii::FEValues<3> values (mapping, dofs.get_fe (), gauss, dealii::update_gradients | dealii::update_JxW_values);
+    dealii::FullMatrix<double> cell_matrix;
+    std::vector<dealii::types::global_dof_index> indices (dofs.get_fe ().n_dofs_per_cell ());
+    for (const auto &cell : dofs.active_cell_iterators ())
+      if (cell->is_locally_owned ())
+        {
+          values.reinit (cell);
+          element_stiffness_matrix (values, material, cell_matrix);
+          cell->get_dof_indices (indices);
+          matrix.add (indices, cell_matrix);
+        }
+    matrix.compress (dealii::VectorOperation::add);
   }
 
   template <int fe_degree>
@@ -48,6 +83,11 @@ namespace spall::fem
   void
   ElasticityOperator::vmult (Vector &y, const Vector &x) const
   {
+    if (chosen == Kind::assembled)
+      {
+        matrix.vmult (y, x);
+        return;
+      }
     switch (degree)
       {
         case 1:

@@ -9,6 +9,7 @@
 
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
+#include <spall/fem/element_stiffness.h>
 #include <spall/fem/solid_part.h>
 #include <spall/fem/stress_postprocessor.h>
 #include <spall/io/json_writer.h>
@@ -47,6 +48,10 @@ namespace spall::fem
   {
     prm.enter_subsection ("Solid");
     base::declare_integer (prm, "Degree", 1, 1, 2, "Polynomial degree of the FE_Q elements.");
+    base::declare_choice (prm, "Operator", "auto", "auto|matrix-free|assembled",
+                          "How K u is computed: matrix-free (deal.II MatrixFree) or an assembled "
+                          "Trilinos matrix; auto takes the faster on this build, measured by "
+                          "bench/fem: assembled for degree 1, matrix-free for degree 2.");
     base::declare_double (prm, "Density", 2400., 1., 1e5, "kg/m^3", "Density rho.");
     base::declare_double (prm, "Young's modulus", 30e9, 1e3, 1e13, "Pa", "E.");
     base::declare_double (prm, "Poisson's ratio", 0.2, 0., 0.499, "-", "nu.");
@@ -69,7 +74,11 @@ namespace spall::fem
     const base::Vec3 initial_velocity = base::get_vec3 (prm, "Initial velocity");
     fe = std::make_unique<dealii::FESystem<3>> (dealii::FE_Q<3> (degree), 3);
     dof_handler.distribute_dofs (*fe);
-    elasticity.reinit (dof_handler, degree, material);
+    const std::string kind = prm.get ("Operator");
+    elasticity.reinit (dof_handler, degree, material,
+                       kind == "auto"          ? ElasticityOperator::Kind::automatic
+                       : kind == "matrix-free" ? ElasticityOperator::Kind::matrix_free
+                                               : ElasticityOperator::Kind::assembled);
     for (Vector *w : {&u, &v, &force, &internal, &mass, &inverse_mass})
       elasticity.initialize_vector (*w);
     compute_lumped_mass ();
@@ -175,7 +184,6 @@ namespace spall::fem
     dealii::FEValues<3> mass_values (mapping, *fe, nodes,
                                      dealii::update_values | dealii::update_JxW_values);
     const unsigned int n = fe->n_dofs_per_cell ();
-    const double lambda = material.lame_lambda (), mu = material.shear_modulus ();
     std::map<std::vector<long long>, double> by_shape;
     double dt = 1e300;
     for (const auto &cell : dof_handler.active_cell_iterators ())
@@ -195,22 +203,12 @@ namespace spall::fem
               for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int q = 0; q < nodes.size (); ++q)
                   m[i] += material.density * mass_values.shape_value (i, q) * mass_values.JxW (q);
+              dealii::FullMatrix<double> k;
+              element_stiffness_matrix (stiffness_values, material, k);
               dealii::LAPACKFullMatrix<double> scaled (n, n);
               for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int j = 0; j < n; ++j)
-                  {
-                    const unsigned int ci = fe->system_to_component_index (i).first,
-                                       cj = fe->system_to_component_index (j).first;
-                    double k = 0.;
-                    for (unsigned int q = 0; q < gauss.size (); ++q)
-                      {
-                        const auto gi = stiffness_values.shape_grad (i, q), gj = stiffness_values.shape_grad (j, q);
-                        // lambda div(phi_i) div(phi_j) + 2 mu eps(phi_i) : eps(phi_j), phi = N e_c
-                        k += (lambda * gi[ci] * gj[cj] + mu * ((ci == cj ? gi * gj : 0.) + gi[cj] * gj[ci])) *
-                             stiffness_values.JxW (q);
-                      }
-                    scaled (i, j) = k / std::sqrt (m[i] * m[j]);
-                  }
+                  scaled (i, j) = k (i, j) / std::sqrt (m[i] * m[j]);
               scaled.compute_eigenvalues ();
               double omega_square = 0.;
               for (unsigned int i = 0; i < n; ++i)
@@ -443,6 +441,7 @@ namespace spall::fem
   SolidPart::describe (std::ostream &out) const
   {
     out << "solid: " << host->triangulation ().n_global_active_cells () << " cells of FE_Q(" << degree << "), "
+        << (elasticity.kind () == ElasticityOperator::Kind::assembled ? "assembled" : "matrix-free") << " K, "
         << dof_handler.n_dofs () << " dofs, E = " << material.youngs_modulus << " Pa, nu = " << material.poisson_ratio
         << ", rho = " << material.density << " kg/m^3; element critical step "
         << parallel::min (element_time_step) << " s\n";

@@ -1,7 +1,7 @@
 // The uniform-strain patch test of the FE solid's operator ([fem]): on randomly
 // distorted hexahedra, a displacement linear in x gives a constant strain, whose
 // stress is in equilibrium: K u vanishes at every interior node to round-off, for
-// FE_Q(1) and FE_Q(2).
+// FE_Q(1) and FE_Q(2), matrix-free and assembled.
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
@@ -34,7 +34,7 @@ namespace
   };
 
   void
-  check_patch (const unsigned int degree)
+  check_patch (const unsigned int degree, const ElasticityOperator::Kind kind)
   {
     dealii::parallel::distributed::Triangulation<3> tria (MPI_COMM_WORLD);
     dealii::GridGenerator::subdivided_hyper_cube (tria, 3, 0., 1.);
@@ -44,7 +44,7 @@ namespace
     dofs.distribute_dofs (fe);
     ElasticMaterial material;
     ElasticityOperator k;
-    k.reinit (dofs, degree, material);
+    k.reinit (dofs, degree, material, kind);
     Vector u, f;
     k.initialize_vector (u);
     k.initialize_vector (f);
@@ -58,12 +58,17 @@ namespace
         if (!boundary.is_element (dof))
           interior = std::max (interior, std::abs (f[dof]));
       }
-    std::cout << "FE_Q(" << degree << "): largest interior force " << interior << " N, largest boundary force "
+    std::cout << "FE_Q(" << degree << (kind == ElasticityOperator::Kind::assembled ? "), assembled" : "), matrix-free")
+              << ": largest interior force " << interior << " N, largest boundary force "
               << largest << " N\n";
     EXPECT_GT (largest, 1e3);
     EXPECT_LT (interior, 1e-12 * largest);
   }
 
-  TEST (FemPatch, UniformStrainOnDistortedHexahedraQ1) { check_patch (1); }
-  TEST (FemPatch, UniformStrainOnDistortedHexahedraQ2) { check_patch (2); }
+  TEST (FemPatch, UniformStrainOnDistortedHexahedra)
+  {
+    for (const unsigned int degree : {1u, 2u})
+      for (const auto kind : {ElasticityOperator::Kind::matrix_free, ElasticityOperator::Kind::assembled})
+        check_patch (degree, kind);
+  }
 } // namespace

@@ -5,6 +5,7 @@
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/la_parallel_vector.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/matrix_free/matrix_free.h>
 
 #include <spall/fem/elastic_material.h>
@@ -15,16 +16,29 @@ namespace spall::fem
 
   /**
    * The stiffness action y = K x of small-strain isotropic elasticity on a vector-valued
-   * FE_Q(degree) space, matrix-free (deal.II MatrixFree / FEEvaluation, sum
-   * factorisation with degree + 1 Gauss points per direction): stress
-   * sigma = lambda tr(eps) I + 2 mu eps from eps = sym(grad x) at each quadrature point,
-   * tested with sym(grad v). Nothing is assembled; the cost per step is a few passes
-   * over the cells.
+   * FE_Q(degree) space, degree + 1 Gauss points per direction, in one of two ways:
+   * - matrix-free (deal.II MatrixFree / FEEvaluation, sum factorisation): stress
+   *   sigma = lambda tr(eps) I + 2 mu eps from eps = sym(grad x) at each quadrature
+   *   point, tested with sym(grad v); nothing stored but the geometry;
+   * - assembled: a Trilinos sparse matrix (element_stiffness_matrix), built once.
+   * Both give the same K x to round-off. Which is faster depends on the degree and on
+   * the SIMD width deal.II was built with (bench/fem, doc/performance.md): `auto` takes
+   * the assembled matrix for FE_Q(1) and matrix-free for FE_Q(2).
    */
   class ElasticityOperator
   {
   public:
-    void reinit (const dealii::DoFHandler<3> &dofs, unsigned int degree, const ElasticMaterial &material);
+    enum class Kind
+    {
+      automatic,
+      matrix_free,
+      assembled
+    };
+
+    void reinit (const dealii::DoFHandler<3> &dofs, unsigned int degree, const ElasticMaterial &material,
+                 Kind kind = Kind::automatic);
+    /** What reinit chose. */
+    Kind kind () const { return chosen; }
 
     /** y = K x; @p x must have its ghost values up to date (it is read only). */
     void vmult (Vector &y, const Vector &x) const;
@@ -39,8 +53,12 @@ namespace spall::fem
     void cell_loop (const dealii::MatrixFree<3, double> &data, Vector &y, const Vector &x,
                     const std::pair<unsigned int, unsigned int> &cells) const;
 
+    void assemble (const dealii::DoFHandler<3> &dofs, const ElasticMaterial &material);
+
     dealii::MappingQ1<3> mapping;
     dealii::MatrixFree<3, double> data;
+    dealii::TrilinosWrappers::SparseMatrix matrix;
+    Kind chosen = Kind::matrix_free;
     dealii::AffineConstraints<double> no_constraints;
     unsigned int degree = 1;
     double lambda = 0., mu = 0.;
