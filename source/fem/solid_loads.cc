@@ -40,4 +40,25 @@ namespace spall::fem
     force = base::get_vec3 (prm, "Force");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
   }
+
+  void
+  SolidSurfaceLoad::declare_parameters (dealii::ParameterHandler &prm)
+  {
+    base::declare_string (prm, "Region", "all", "The boundary faces whose centre lies in this region (" +
+                                                  mesh::Region::syntax () + ").");
+    base::declare_vec3 (prm, "Traction", {}, -1e12, 1e12, "Pa", "Traction vector T on the faces.");
+    base::declare_double (prm, "Pressure", 0., -1e12, 1e12, "Pa",
+                          "Pressure p on the faces (positive pushes into the body), added to T.");
+    base::declare_string (prm, "Time function", "constant",
+                          "Multiplier g(t): " + base::TimeFunction::syntax () + ".");
+  }
+
+  void
+  SolidSurfaceLoad::parse_parameters (dealii::ParameterHandler &prm, const std::string &where)
+  {
+    region = prm.get ("Region");
+    traction = base::get_vec3 (prm, "Traction");
+    pressure = prm.get_double ("Pressure");
+    function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
+  }
 } // namespace spall::fem

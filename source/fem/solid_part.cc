@@ -15,6 +15,7 @@
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
 #include <spall/mesh/host_mesh.h>
+#include <spall/mesh/region.h>
 #include <spall/parallel/exchange.h>
 #include <spall/parallel/reductions.h>
 
@@ -58,6 +59,9 @@ namespace spall::fem
     base::declare_vec3 (prm, "Initial velocity", {}, -1e5, 1e5, "m/s", "Uniform initial velocity.");
     declare_instances<SolidImposedVelocity> (prm, contents, "Imposed velocity");
     declare_instances<SolidPointLoad> (prm, contents, "Point load");
+    declare_instances<SolidSurfaceLoad> (prm, contents, "Surface load");
+    base::declare_double (prm, "Rayleigh alpha", 0., 0., 1e9, "1/s", "Mass-proportional damping: C = alpha M + beta K.");
+    base::declare_double (prm, "Rayleigh beta", 0., 0., 1., "s", "Stiffness-proportional damping.");
     declare_instances<SolidProbe> (prm, contents, "Probe");
     prm.leave_subsection ();
   }
@@ -72,6 +76,8 @@ namespace spall::fem
     material.youngs_modulus = prm.get_double ("Young's modulus");
     material.poisson_ratio = prm.get_double ("Poisson's ratio");
     const base::Vec3 initial_velocity = base::get_vec3 (prm, "Initial velocity");
+    rayleigh_alpha = prm.get_double ("Rayleigh alpha");
+    rayleigh_beta = prm.get_double ("Rayleigh beta");
     fe = std::make_unique<dealii::FESystem<3>> (dealii::FE_Q<3> (degree), 3);
     dof_handler.distribute_dofs (*fe);
     const std::string kind = prm.get ("Operator");
@@ -82,6 +88,8 @@ namespace spall::fem
     for (Vector *w : {&u, &v, &force, &internal, &mass, &inverse_mass})
       elasticity.initialize_vector (*w);
     compute_lumped_mass ();
+    if (rayleigh_alpha > 0. || rayleigh_beta > 0.)
+      elasticity.initialize_vector (damping_force);
 
     for (const auto &name : contents.instances ("Solid", "Imposed velocity"))
       {
@@ -116,6 +124,17 @@ namespace spall::fem
         std::copy (counts.begin (), counts.end (), load.count);
         point_loads.push_back (load);
       }
+    for (const auto &name : contents.instances ("Solid", "Surface load"))
+      {
+        const std::string where = scene_file + ", subsection 'Solid/" + name + "'";
+        prm.enter_subsection (name);
+        SolidSurfaceLoad load;
+        load.name = name;
+        load.parse_parameters (prm, where);
+        prm.leave_subsection ();
+        integrate_surface_load (load, where);
+        surface_loads.push_back (load);
+      }
     for (const auto &name : contents.instances ("Solid", "Probe"))
       {
         prm.enter_subsection (name);
@@ -138,6 +157,13 @@ namespace spall::fem
               v[cell_dofs[k]] = initial_velocity[fe->system_to_component_index (k).first];
         }
     element_time_step = compute_element_time_step ();
+    if (rayleigh_beta > 0.)
+      {
+        // Stiffness-proportional damping shortens the stable step: with xi = beta omega / 2,
+        // dt <= 2 / omega (sqrt(1 + xi^2) - xi).
+        const double omega = 2. / element_time_step, xi = 0.5 * rayleigh_beta * omega;
+        element_time_step *= std::sqrt (1. + xi * xi) - xi;
+      }
   }
 
   SolidPart::~SolidPart () = default;
@@ -168,6 +194,50 @@ namespace spall::fem
     mass.compress (dealii::VectorOperation::add);
     for (unsigned int i = 0; i < mass.locally_owned_size (); ++i)
       inverse_mass.local_element (i) = 1. / mass.local_element (i);
+  }
+
+  void
+  SolidPart::integrate_surface_load (SolidSurfaceLoad &load, const std::string &where) const
+  {
+    const mesh::Region region = mesh::Region::parse (load.region, where + ", entry 'Region'", *host);
+    const dealii::QGauss<2> gauss (degree + 1);
+    const dealii::MappingQ1<3> mapping;
+    dealii::FEFaceValues<3> values (mapping, *fe, gauss,
+                                    dealii::update_values | dealii::update_normal_vectors | dealii::update_JxW_values);
+    Vector nodal;
+    elasticity.initialize_vector (nodal);
+    std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
+    std::size_t n_faces = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators ())
+      if (cell->is_locally_owned ())
+        for (const unsigned int f : cell->face_indices ())
+          if (cell->face (f)->at_boundary ())
+            {
+              const auto centre = cell->face (f)->center ();
+              if (!region.contains (base::Vec3{centre[0], centre[1], centre[2]}))
+                continue;
+              ++n_faces;
+              values.reinit (cell, f);
+              cell->get_dof_indices (cell_dofs);
+              for (unsigned int i = 0; i < cell_dofs.size (); ++i)
+                {
+                  const unsigned int c = fe->system_to_component_index (i).first;
+                  double sum = 0.;
+                  for (unsigned int q = 0; q < gauss.size (); ++q)
+                    sum += (load.traction[c] - load.pressure * values.normal_vector (q)[c]) *
+                           values.shape_value (i, q) * values.JxW (q);
+                  nodal[cell_dofs[i]] += sum;
+                }
+            }
+    nodal.compress (dealii::VectorOperation::add);
+    base::check_input (parallel::sum (n_faces) > 0,
+                       where + ": region '" + load.region + "' holds the centre of no boundary face of the solid");
+    for (const auto dof : dof_handler.locally_owned_dofs ())
+      if (nodal[dof] != 0.)
+        {
+          load.dofs.push_back (dof);
+          load.nodal_force.push_back (nodal[dof]);
+        }
   }
 
   double
@@ -237,6 +307,15 @@ namespace spall::fem
   {
     elasticity.vmult (internal, u);
     force.add (-1., internal);
+    if (damping_force.size () > 0)
+      {
+        // -C v with the half-step velocity (explicit, as the central-difference scheme).
+        elasticity.vmult (damping_force, v);
+        damping_force *= -rayleigh_beta;
+        for (unsigned int i = 0; i < v.locally_owned_size (); ++i)
+          damping_force.local_element (i) -= rayleigh_alpha * mass.local_element (i) * v.local_element (i);
+        force += damping_force;
+      }
   }
 
   double
@@ -249,6 +328,18 @@ namespace spall::fem
   SolidPart::add_external_forces (const double time, const double dt)
   {
     // Work by the trapezoidal rule ½ (F^n + F^{n+1})·(x^{n+1} - x^n), as the DEM's loads.
+    for (auto &load : surface_loads)
+      {
+        const double factor = load.function.value (time);
+        double power = 0.;
+        for (std::size_t k = 0; k < load.dofs.size (); ++k)
+          {
+            force[load.dofs[k]] += factor * load.nodal_force[k];
+            power += load.nodal_force[k] * v[load.dofs[k]];
+          }
+        load.work += 0.5 * dt * (factor + load.last_factor) * power;
+        load.last_factor = factor;
+      }
     for (auto &load : point_loads)
       {
         const base::Vec3 total = load.function.value (time) * load.force;
@@ -293,6 +384,8 @@ namespace spall::fem
       {
         const double v_new = v.local_element (i) + dt * inverse_mass.local_element (i) * force.local_element (i);
         twice_kinetic += mass.local_element (i) * v.local_element (i) * v_new;
+        if (damping_force.size () > 0 && inverse_mass.local_element (i) > 0.)
+          damped -= 0.5 * dt * damping_force.local_element (i) * (v.local_element (i) + v_new);
         v.local_element (i) = v_new;
       }
     for (std::size_t g = 0; g < imposed.size (); ++g)
@@ -328,6 +421,9 @@ namespace spall::fem
       ledger.external_work += motion.work;
     for (const auto &load : point_loads)
       ledger.external_work += load.work;
+    for (const auto &load : surface_loads)
+      ledger.external_work += load.work;
+    ledger.dissipated += damped;
   }
 
   bool

@@ -38,3 +38,46 @@ namespace
     EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-9 * work);
   }
 } // namespace
+
+namespace
+{
+  using spall::testing::read_scene;
+  using spall::testing::SceneRun;
+  using spall::testing::with_block;
+  using spall::testing::with_entry;
+
+  // The same bar, free, under a pressure step of 1 MPa on its end x = 0 (a surface load):
+  // the matter behind the front moves at p / (rho c), and the pressure's work is in the
+  // balance.
+  TEST (BarWave, PressureStepDrivesTheBarAtPOverRhoC)
+  {
+    std::string text = read_scene ("bar_wave.prm");
+    const auto from = text.find ("  subsection Imposed velocity\n");
+    text.erase (from, text.find ("  end\n", from) + 6 - from);
+    text = with_block (text, "Solid", "  subsection Surface load\n"
+                                      "    set Region   = box -1 -1 -1 1e-6 1 1\n"
+                                      "    set Pressure = 1e6\n"
+                                      "  end\n"
+                                      "  subsection Probe 2\n"
+                                      "    set Name     = middle velocity\n"
+                                      "    set Region   = box 0.499 -1 -1 0.501 1 1\n"
+                                      "    set Quantity = velocity\n"
+                                      "  end\n");
+    SceneRun run ("bar_pressure", text);
+    run.run ();
+    const double c = std::sqrt (30e9 / 2400.), expected = 1e6 / (2400. * c);
+    const auto t = run.column ("time"), velocity = run.column ("solid: middle velocity");
+    double mean = 0., n = 0.;
+    for (std::size_t k = 0; k < t.size (); ++k)
+      if (t[k] > 0.5 / c + 40e-6)
+        mean += velocity[k], n += 1.;
+    mean /= n;
+    const double work = run.column ("external work").back ();
+    std::cout << "particle velocity behind the front " << mean << " m/s (p / (rho c) = " << expected
+              << "); pressure work " << work << " J, balance error " << run.column ("energy balance error").back ()
+              << " J\n";
+    EXPECT_NEAR (mean, expected, 0.01 * expected);
+    EXPECT_GT (work, 0.);
+    EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-6 * work);
+  }
+} // namespace

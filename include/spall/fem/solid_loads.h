@@ -59,4 +59,26 @@ namespace spall::fem
     double last[3] = {0., 0., 0.};
     double work = 0.;
   };
+
+  /**
+   * Subsection `Solid/Surface load [N]`: a traction T g(t) [Pa], or a pressure p g(t)
+   * (t = -p n, pushing into the body), on the boundary faces whose centre lies in a
+   * region. The consistent nodal forces ∫ t phi_i dA are integrated once on the
+   * reference configuration (small strains) and scaled by g(t) each step.
+   */
+  struct SolidSurfaceLoad
+  {
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &where);
+
+    std::string name, region;
+    base::Vec3 traction;
+    double pressure = 0.;
+    base::TimeFunction function;
+    /** The owned dofs loaded and their nodal forces at g = 1. */
+    std::vector<dealii::types::global_dof_index> dofs;
+    std::vector<double> nodal_force;
+    /** g at the last step, for the trapezoidal work; the work so far (this rank). */
+    double last_factor = 0., work = 0.;
+  };
 } // namespace spall::fem

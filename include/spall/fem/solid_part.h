@@ -38,7 +38,9 @@ namespace spall::fem
    * internal forces by the matrix-free ElasticityOperator, distributed vectors. Its
    * critical step is the smallest over the elements of 2 / omega_e, omega_e the largest
    * frequency of the element with its lumped mass: an upper bound of the assembly's
-   * (Irons' theorem), which the integrator's power iteration can check.
+   * (Irons' theorem), which the integrator's power iteration can check. Loads: imposed
+   * velocities, point and surface loads on node and face regions; optional Rayleigh
+   * damping.
    *
    * It covers every cell of the host mesh; sharing the mesh with the DEM zone comes
    * with the DEM–FE coupling.
@@ -78,6 +80,8 @@ namespace spall::fem
 
   private:
     void compute_lumped_mass ();
+    /** The nodal forces of @p load at g = 1, on this rank's faces. */
+    void integrate_surface_load (SolidSurfaceLoad &load, const std::string &where) const;
     double compute_element_time_step () const;
     /** Velocity of dof @p k of imposed group @p g at @p time. */
     double imposed_velocity (std::size_t g, std::size_t k, double time) const;
@@ -92,7 +96,11 @@ namespace spall::fem
     Vector u, v, force, internal, mass, inverse_mass;
     std::vector<SolidImposedVelocity> imposed;
     std::vector<SolidPointLoad> point_loads;
+    std::vector<SolidSurfaceLoad> surface_loads;
     std::vector<SolidProbe> probes;
+    /** Rayleigh damping C = alpha M + beta K, its force (allocated only when on) and the energy it took (this rank). */
+    double rayleigh_alpha = 0., rayleigh_beta = 0., damped = 0.;
+    Vector damping_force;
     double element_time_step = 0., kinetic = 0.;
     std::unique_ptr<io::PvdRecord> pvd;
   };
