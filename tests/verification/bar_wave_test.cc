@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "scene_runner.h"
 
@@ -36,6 +38,14 @@ namespace
     EXPECT_NEAR (reaction, 2400. * c * area, 0.01 * 2400. * c * area);
     const double work = run.column ("external work").back ();
     EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-9 * work);
+
+    // The last DataOut frame names every field of the solid.
+    std::ifstream pvtu (run.scene->output_directory () + "/solid_00001.pvtu");
+    ASSERT_TRUE (pvtu.good ());
+    std::ostringstream text;
+    text << pvtu.rdbuf ();
+    for (const char *field : {"displacement", "velocity", "strain_xx", "stress_xy", "von_Mises_stress"})
+      EXPECT_NE (text.str ().find (std::string ("Name=\"") + field + "\""), std::string::npos) << field;
   }
 } // namespace
 
