@@ -1,5 +1,6 @@
 #include <deal.II/base/parameter_handler.h>
 
+#include <spall/base/declare_instances.h>
 #include <spall/base/exceptions.h>
 #include <spall/base/text.h>
 #include <spall/base/parameters.h>
@@ -22,22 +23,6 @@ namespace spall::dem
 {
   namespace
   {
-    template <typename Load>
-    void
-    declare_instances (dealii::ParameterHandler &prm, const base::SceneContents &contents,
-                       const std::string &prefix)
-    {
-      auto names = contents.instances ("DEM", prefix);
-      if (names.empty ())
-        names.push_back (prefix); // so that `spall info --parameters` documents it
-      for (const auto &name : names)
-        {
-          prm.enter_subsection (name);
-          Load::declare_parameters (prm);
-          prm.leave_subsection ();
-        }
-    }
-
     /** An entry that holds a number in [lo, hi] or 'auto' (then: nullopt). */
     std::optional<double>
     number_or_auto (dealii::ParameterHandler &prm, const std::string &entry, const double lo,
@@ -124,10 +109,10 @@ namespace spall::dem
     prm.enter_subsection ("Gravity");
     Gravity::declare_parameters (prm);
     prm.leave_subsection ();
-    declare_instances<ImposedMotion> (prm, contents, "Imposed velocity");
-    declare_instances<PointLoad> (prm, contents, "Point load");
-    declare_instances<DemProbe> (prm, contents, "Probe");
-    declare_instances<RigidWall> (prm, contents, "Wall");
+    base::declare_instances<ImposedMotion> (prm, contents, "DEM", "Imposed velocity");
+    base::declare_instances<PointLoad> (prm, contents, "DEM", "Point load");
+    base::declare_instances<DemProbe> (prm, contents, "DEM", "Probe");
+    base::declare_instances<RigidWall> (prm, contents, "DEM", "Wall");
     prm.leave_subsection ();
   }
 

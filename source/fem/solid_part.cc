@@ -7,6 +7,7 @@
 #include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <spall/base/declare_instances.h>
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
 #include <spall/fem/element_stiffness.h>
@@ -26,24 +27,6 @@
 
 namespace spall::fem
 {
-  namespace
-  {
-    template <typename Item>
-    void
-    declare_instances (dealii::ParameterHandler &prm, const base::SceneContents &contents, const std::string &prefix)
-    {
-      auto names = contents.instances ("Solid", prefix);
-      if (names.empty ())
-        names.push_back (prefix); // so that `spall info --parameters` documents it
-      for (const auto &name : names)
-        {
-          prm.enter_subsection (name);
-          Item::declare_parameters (prm);
-          prm.leave_subsection ();
-        }
-    }
-  } // namespace
-
   void
   SolidPart::declare_parameters (dealii::ParameterHandler &prm, const base::SceneContents &contents)
   {
@@ -57,12 +40,12 @@ namespace spall::fem
     base::declare_double (prm, "Young's modulus", 30e9, 1e3, 1e13, "Pa", "E.");
     base::declare_double (prm, "Poisson's ratio", 0.2, 0., 0.499, "-", "nu.");
     base::declare_vec3 (prm, "Initial velocity", {}, -1e5, 1e5, "m/s", "Uniform initial velocity.");
-    declare_instances<SolidImposedVelocity> (prm, contents, "Imposed velocity");
-    declare_instances<SolidPointLoad> (prm, contents, "Point load");
-    declare_instances<SolidSurfaceLoad> (prm, contents, "Surface load");
+    base::declare_instances<SolidImposedVelocity> (prm, contents, "Solid", "Imposed velocity");
+    base::declare_instances<SolidPointLoad> (prm, contents, "Solid", "Point load");
+    base::declare_instances<SolidSurfaceLoad> (prm, contents, "Solid", "Surface load");
     base::declare_double (prm, "Rayleigh alpha", 0., 0., 1e9, "1/s", "Mass-proportional damping: C = alpha M + beta K.");
     base::declare_double (prm, "Rayleigh beta", 0., 0., 1., "s", "Stiffness-proportional damping.");
-    declare_instances<SolidProbe> (prm, contents, "Probe");
+    base::declare_instances<SolidProbe> (prm, contents, "Solid", "Probe");
     prm.leave_subsection ();
   }
 
@@ -91,6 +74,43 @@ namespace spall::fem
     if (rayleigh_alpha > 0. || rayleigh_beta > 0.)
       elasticity.initialize_vector (damping_force);
 
+    read_loads_and_probes (prm, contents, scene_file);
+    prm.leave_subsection ();
+
+    set_initial_velocity (initial_velocity);
+    element_time_step = compute_element_time_step ();
+    if (rayleigh_beta > 0.)
+      {
+        // Stiffness-proportional damping shortens the stable step: with xi = beta omega / 2,
+        // dt <= 2 / omega (sqrt(1 + xi^2) - xi).
+        const double omega = 2. / element_time_step, xi = 0.5 * rayleigh_beta * omega;
+        element_time_step *= std::sqrt (1. + xi * xi) - xi;
+      }
+  }
+
+  SolidPart::~SolidPart () = default;
+
+  void
+  SolidPart::set_initial_velocity (const base::Vec3 &initial_velocity)
+  {
+    // Imposed nodes take theirs in start_half_step.
+    const auto owned = dof_handler.locally_owned_dofs ();
+    std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
+    for (const auto &cell : dof_handler.active_cell_iterators ())
+      if (cell->is_locally_owned ())
+        {
+          cell->get_dof_indices (cell_dofs);
+          for (unsigned int k = 0; k < cell_dofs.size (); ++k)
+            if (owned.is_element (cell_dofs[k]))
+              v[cell_dofs[k]] = initial_velocity[fe->system_to_component_index (k).first];
+        }
+  }
+
+  void
+  SolidPart::read_loads_and_probes (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+                                    const std::string &scene_file)
+  {
+    const mesh::HostMesh &mesh = *host;
     for (const auto &name : contents.instances ("Solid", "Imposed velocity"))
       {
         const std::string where = scene_file + ", subsection 'Solid/" + name + "'";
@@ -143,30 +163,7 @@ namespace spall::fem
         probes.back ().select (dof_handler, mesh, scene_file + ", subsection 'Solid/" + name + "'");
         prm.leave_subsection ();
       }
-    prm.leave_subsection ();
-
-    // The initial velocity on the free nodes; imposed ones take theirs in start_half_step.
-    const auto owned = dof_handler.locally_owned_dofs ();
-    std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
-    for (const auto &cell : dof_handler.active_cell_iterators ())
-      if (cell->is_locally_owned ())
-        {
-          cell->get_dof_indices (cell_dofs);
-          for (unsigned int k = 0; k < cell_dofs.size (); ++k)
-            if (owned.is_element (cell_dofs[k]))
-              v[cell_dofs[k]] = initial_velocity[fe->system_to_component_index (k).first];
-        }
-    element_time_step = compute_element_time_step ();
-    if (rayleigh_beta > 0.)
-      {
-        // Stiffness-proportional damping shortens the stable step: with xi = beta omega / 2,
-        // dt <= 2 / omega (sqrt(1 + xi^2) - xi).
-        const double omega = 2. / element_time_step, xi = 0.5 * rayleigh_beta * omega;
-        element_time_step *= std::sqrt (1. + xi * xi) - xi;
-      }
   }
-
-  SolidPart::~SolidPart () = default;
 
   void
   SolidPart::compute_lumped_mass ()

@@ -79,7 +79,11 @@ namespace spall::fem
     const ElasticityOperator &stiffness () const { return elasticity; }
 
   private:
+    /** Reads the imposed velocities, point and surface loads and probes under `Solid`. */
+    void read_loads_and_probes (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+                                const std::string &scene_file);
     void compute_lumped_mass ();
+    void set_initial_velocity (const base::Vec3 &velocity);
     /** The nodal forces of @p load at g = 1, on this rank's faces. */
     void integrate_surface_load (SolidSurfaceLoad &load, const std::string &where) const;
     double compute_element_time_step () const;

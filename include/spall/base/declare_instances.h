@@ -1,0 +1,32 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <spall/base/scene_contents.h>
+
+#include <string>
+
+namespace spall::base
+{
+  /**
+   * Declares, in the current subsection of @p prm, the instances of a repeatable
+   * subsection (`PREFIX`, `PREFIX 2`, ...) that the scene has under @p parent, each with
+   * Item::declare_parameters. With none in the scene, one is declared anyway, so that
+   * `spall info --parameters` documents it.
+   */
+  template <typename Item>
+  void
+  declare_instances (dealii::ParameterHandler &prm, const SceneContents &contents, const std::string &parent,
+                     const std::string &prefix)
+  {
+    auto names = contents.instances (parent, prefix);
+    if (names.empty ())
+      names.push_back (prefix);
+    for (const auto &name : names)
+      {
+        prm.enter_subsection (name);
+        Item::declare_parameters (prm);
+        prm.leave_subsection ();
+      }
+  }
+} // namespace spall::base
