@@ -1,5 +1,6 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/text.h>
+#include <spall/scene/name_suggestion.h>
 #include <spall/scene/scene_file.h>
 
 #include <filesystem>
@@ -89,7 +90,7 @@ namespace spall::scene
         std::string message = info.str ();
         while (!message.empty () && (message.back () == '\n' || message.back () == ' '))
           message.pop_back ();
-        throw base::InputError (file + ": " + message +
+        throw base::InputError (file + ": " + message + suggestion_for (prm, text, message) +
                                 "\n(`spall info --parameters` lists every entry with its range)");
       }
   }

@@ -39,6 +39,22 @@ namespace
     EXPECT_NE (m.find ("End tme"), std::string::npos) << m;
   }
 
+  TEST (SceneErrors, MisspeltNamesGetTheClosestValidOne)
+  {
+    std::string m = error_of ("subsection Simulation\n  set End tme = 1\nend\n" + dem);
+    EXPECT_NE (m.find ("Did you mean 'End time' (in subsection 'Simulation')?"), std::string::npos) << m;
+    m = error_of ("subsection DEM\n  subsection Cohesive law\n    set Tensile strenght = 3e6\n  end\n"
+                  " subsection Packing\n  set Radius = 0.1\n end\nend\n");
+    EXPECT_NE (m.find ("Did you mean 'Tensile strength' (in subsection 'DEM/Cohesive law')?"), std::string::npos)
+      << m;
+    m = error_of ("subsection Simulaton\n  set End time = 1\nend\n" + dem);
+    EXPECT_NE (m.find ("Did you mean 'Simulation'?"), std::string::npos) << m;
+    // Nothing close: no guess.
+    m = error_of ("subsection Simulation\n  set Colour = 1\nend\n" + dem);
+    EXPECT_NE (m.find ("Colour"), std::string::npos) << m;
+    EXPECT_EQ (m.find ("Did you mean"), std::string::npos) << m;
+  }
+
   TEST (SceneErrors, OutOfRangeValueNamesTheRange)
   {
     const std::string m = error_of ("subsection Concrete\n  set Poisson's ratio = 0.7\nend\n" + dem);
