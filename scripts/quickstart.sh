@@ -4,4 +4,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-dependencies.sh
 scripts/build.sh
-build/spall run prm/quickstart.prm --output output/quickstart
+build/spall run prm/quickstart.prm --output output/quickstart --force

@@ -60,3 +60,9 @@ add_mpi_comparison(held_shear tests/mpi/held_shear.prm)
 add_mpi_comparison(bar_wave tests/verification/bar_wave.prm)
 add_mpi_comparison(cantilever_pulse tests/mpi/cantilever_pulse.prm)
 add_mpi_comparison(wall_impact tests/verification/wall_impact.prm)
+
+# The command line (label unit): no run overwrites an earlier one without --force.
+add_test(NAME cli/refuses_to_overwrite
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_overwrite.sh $<TARGET_FILE:spall>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/verification/bar_wave.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
+set_tests_properties(cli/refuses_to_overwrite PROPERTIES LABELS unit)

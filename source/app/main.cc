@@ -7,6 +7,7 @@
 #include <spall/scene/pack_command.h>
 #include <spall/scene/scene.h>
 
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -15,7 +16,9 @@ namespace
 {
   const char *usage =
     "usage:\n"
-    "  spall run SCENE.prm [--output DIR]   run a scene (also under mpirun -np N)\n"
+    "  spall run SCENE.prm [--output DIR] [--force]\n"
+    "                                       run a scene (also under mpirun -np N); --force\n"
+    "                                       overwrites the results of an earlier run\n"
     "  spall check SCENE.prm                parse and build a scene without running it\n"
     "  spall pack SCENE.prm --output FILE   pack the scene's DEM zone into a packing file\n"
     "                                       (read back with DEM/Packing/Type = file)\n"
@@ -44,8 +47,14 @@ namespace
   {
     spall::base::check_input (args.size () >= 2, std::string ("missing scene file\n") + usage);
     std::string output;
+    bool force = false;
     for (std::size_t a = 2; a < args.size (); ++a)
       {
+        if (args[a] == "--force" && !only_check)
+          {
+            force = true;
+            continue;
+          }
         spall::base::check_input (args[a] == "--output" && a + 1 < args.size () && !only_check,
                                   "unknown option '" + args[a] + "'\n" + usage);
         output = args[++a];
@@ -59,6 +68,12 @@ namespace
           std::cout << args[1] << ": ok\n";
         return 0;
       }
+    // Nothing is lost: the results of an earlier run stay unless the user says so.
+    const std::filesystem::path directory (scene.output_directory ());
+    spall::base::check_input (force || !std::filesystem::exists (directory) || std::filesystem::is_empty (directory),
+                              "output directory '" + directory.string () +
+                                "' holds the results of an earlier run; choose another with --output DIR, "
+                                "or pass --force to overwrite them");
     scene.run ();
     return 0;
   }
