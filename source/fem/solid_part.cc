@@ -476,6 +476,10 @@ namespace spall::fem
     out.add_data_vector (v, std::vector<std::string> (3, "velocity"), dealii::DataOut<3>::type_dof_data, vector);
     out.add_data_vector (u, stress);
     out.build_patches (degree);
+    // Uncompressed, as the DE output: frames of one size, which the start-up estimate
+    // of the output and plain readers rely on.
+    dealii::DataOutBase::VtkFlags flags (time, index, true, dealii::DataOutBase::VtkFlags::no_compression);
+    out.set_flags (flags);
     const std::string record =
       out.write_vtu_with_pvtu_record (directory + "/", "solid", index, MPI_COMM_WORLD, 5);
     u.zero_out_ghost_values ();

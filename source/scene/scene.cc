@@ -6,6 +6,7 @@
 #include <spall/fem/solid_part.h>
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
+#include <spall/scene/output_estimate.h>
 #include <spall/scene/output_observers.h>
 #include <spall/scene/scene.h>
 
@@ -78,6 +79,7 @@ namespace spall::scene
     try
       {
         stepper->initialize ();
+        report_output_estimate ();
         stepper->run ();
       }
     catch (const base::UnstableRun &e)
@@ -88,6 +90,18 @@ namespace spall::scene
       }
     wall_seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
     write_summary ("completed", "");
+  }
+
+  void
+  Scene::report_output_estimate ()
+  {
+    // The history observer flushes each row: its first one is on disk now.
+    estimate = estimate_output (settings.directory, settings.frame_interval, settings.history_interval,
+                                simulation.end_time, stepper->time_step ());
+    if (is_root)
+      log << "output: " << byte_text (estimate.frame_bytes) << " per frame, " << estimate.n_frames
+          << " frames and the history: about " << byte_text (estimate.total_bytes) << " in all; memory: "
+          << byte_text (estimate.resident_bytes) << " resident after set-up\n";
   }
 
   void
@@ -118,6 +132,10 @@ namespace spall::scene
       summary.set ("message", message);
     summary.set ("ranks", static_cast<double> (dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD)));
     summary.set ("steps", steps);
+    io::JsonObject &output = summary.child ("output");
+    output.set ("estimated bytes", estimate.total_bytes);
+    output.set ("bytes before the summary", is_root ? directory_bytes (settings.directory) : 0.);
+    output.set ("resident memory after set-up", estimate.resident_bytes);
     summary.set ("time", stepper->time ());
     summary.set ("dt", stepper->time_step ());
     summary.set ("smallest critical dt", stepper->smallest_critical_time_step ());

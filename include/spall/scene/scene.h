@@ -1,6 +1,7 @@
 #pragma once
 
 #include <spall/mesh/host_mesh.h>
+#include <spall/scene/output_estimate.h>
 #include <spall/scene/output_settings.h>
 #include <spall/scene/scene_file.h>
 #include <spall/time/explicit_integrator.h>
@@ -42,6 +43,8 @@ namespace spall::scene
 
   private:
     void write_summary (const std::string &status, const std::string &message) const;
+    /** Prints what the run will write and the memory it holds (OutputEstimate). Collective. */
+    void report_output_estimate ();
 
     std::string scene_file;
     OutputSettings settings;
@@ -54,5 +57,6 @@ namespace spall::scene
     std::ostream &log;
     bool is_root;
     double wall_seconds = 0.;
+    OutputEstimate estimate;
   };
 } // namespace spall::scene

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <string>
+
+namespace spall::scene
+{
+  /**
+   * What a run will write and hold, told at its start ([robust]): measured on the first
+   * frame and history row, which are written at t = 0, and scaled by the number of
+   * frames and rows the run will make.
+   */
+  struct OutputEstimate
+  {
+    double frame_bytes = 0., n_frames = 0., history_bytes = 0., total_bytes = 0.;
+    /** Resident memory of all ranks after set-up. */
+    double resident_bytes = 0.;
+  };
+
+  /**
+   * The estimate for a run writing into @p directory (its step-0 output already there)
+   * a frame every @p frame_interval (0: first and last only) and a history row every
+   * @p history_interval (0: every step) up to @p end_time with steps of @p dt. Collective.
+   */
+  OutputEstimate estimate_output (const std::string &directory, double frame_interval, double history_interval,
+                                  double end_time, double dt);
+
+  /** Bytes of the regular files under @p directory. */
+  double directory_bytes (const std::string &directory);
+
+  /** "12.3 MB" and the like. */
+  std::string byte_text (double bytes);
+} // namespace spall::scene

@@ -1,0 +1,79 @@
+#include <spall/parallel/reductions.h>
+#include <spall/scene/output_estimate.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace spall::scene
+{
+  namespace
+  {
+    /** Resident set of this process, from /proc/self/statm (Linux); 0 if unknown. */
+    double
+    resident_memory ()
+    {
+      std::ifstream statm ("/proc/self/statm");
+      double total_pages = 0., resident_pages = 0.;
+      if (!(statm >> total_pages >> resident_pages))
+        return 0.;
+      return resident_pages * static_cast<double> (sysconf (_SC_PAGESIZE));
+    }
+  } // namespace
+
+  double
+  directory_bytes (const std::string &directory)
+  {
+    double bytes = 0.;
+    std::error_code error;
+    for (const auto &entry : std::filesystem::recursive_directory_iterator (directory, error))
+      if (entry.is_regular_file ())
+        bytes += static_cast<double> (entry.file_size ());
+    return bytes;
+  }
+
+  OutputEstimate
+  estimate_output (const std::string &directory, const double frame_interval, const double history_interval,
+                   const double end_time, const double dt)
+  {
+    OutputEstimate e;
+    const std::string history = directory + "/history.csv";
+    const double history_now = std::filesystem::exists (history) ? std::filesystem::file_size (history) : 0.;
+    // The step-0 output: one frame (every part's files of index 0) and the history's
+    // header and first row. Files of an earlier run in the directory are not counted.
+    std::error_code error;
+    for (const auto &entry : std::filesystem::directory_iterator (directory, error))
+      if (entry.is_regular_file () && entry.path ().filename ().string ().find ("_00000.") != std::string::npos)
+        e.frame_bytes += static_cast<double> (entry.file_size ());
+    if (frame_interval > 0.)
+      {
+        // Frames at 0, I, 2I, ... and one at the end unless it falls on a multiple of I.
+        const double multiples = std::floor (end_time / frame_interval * (1. + 1e-12));
+        e.n_frames = multiples + 1. + (end_time - multiples * frame_interval > 1e-12 * end_time ? 1. : 0.);
+      }
+    else
+      e.n_frames = 2.;
+    const double rows = (history_interval > 0. ? end_time / history_interval : end_time / dt) + 1.;
+    e.history_bytes = history_now * rows; // the header counted as one more row: a bound
+    e.total_bytes = e.frame_bytes * e.n_frames + e.history_bytes;
+    e.resident_bytes = parallel::sum (resident_memory ());
+    return e;
+  }
+
+  std::string
+  byte_text (const double bytes)
+  {
+    std::ostringstream s;
+    s.precision (3);
+    if (bytes >= 1e9)
+      s << bytes * 1e-9 << " GB";
+    else if (bytes >= 1e6)
+      s << bytes * 1e-6 << " MB";
+    else
+      s << bytes * 1e-3 << " kB";
+    return s.str ();
+  }
+} // namespace spall::scene
