@@ -1,3 +1,5 @@
+#include <mpi.h>
+
 #include <spall/parallel/reductions.h>
 #include <spall/scene/output_estimate.h>
 
@@ -27,11 +29,17 @@ namespace spall::scene
   double
   directory_bytes (const std::string &directory)
   {
+    // Another process may rename a temporary file away while this one lists: the
+    // non-throwing calls skip what vanished.
     double bytes = 0.;
     std::error_code error;
     for (const auto &entry : std::filesystem::recursive_directory_iterator (directory, error))
-      if (entry.is_regular_file ())
-        bytes += static_cast<double> (entry.file_size ());
+      {
+        std::error_code status;
+        const auto size = entry.is_regular_file (status) ? entry.file_size (status) : 0;
+        if (!status)
+          bytes += static_cast<double> (size);
+      }
     return bytes;
   }
 
@@ -40,14 +48,21 @@ namespace spall::scene
                    const double end_time, const double dt)
   {
     OutputEstimate e;
+    // Every rank has written its piece of the step-0 frame once all are here.
+    MPI_Barrier (MPI_COMM_WORLD);
     const std::string history = directory + "/history.csv";
     const double history_now = std::filesystem::exists (history) ? std::filesystem::file_size (history) : 0.;
     // The step-0 output: one frame (every part's files of index 0) and the history's
     // header and first row. Files of an earlier run in the directory are not counted.
     std::error_code error;
     for (const auto &entry : std::filesystem::directory_iterator (directory, error))
-      if (entry.is_regular_file () && entry.path ().filename ().string ().find ("_00000.") != std::string::npos)
-        e.frame_bytes += static_cast<double> (entry.file_size ());
+      {
+        std::error_code status;
+        const bool frame_file = entry.path ().filename ().string ().find ("_00000.") != std::string::npos;
+        const auto size = frame_file && entry.is_regular_file (status) ? entry.file_size (status) : 0;
+        if (!status)
+          e.frame_bytes += static_cast<double> (size);
+      }
     if (frame_interval > 0.)
       {
         // Frames at 0, I, 2I, ... and one at the end unless it falls on a multiple of I.

@@ -134,6 +134,7 @@ namespace spall::scene
     summary.set ("steps", steps);
     io::JsonObject &output = summary.child ("output");
     output.set ("estimated bytes", estimate.total_bytes);
+    MPI_Barrier (MPI_COMM_WORLD); // every rank's last frame is written
     output.set ("bytes before the summary", is_root ? directory_bytes (settings.directory) : 0.);
     output.set ("resident memory after set-up", estimate.resident_bytes);
     summary.set ("time", stepper->time ());
