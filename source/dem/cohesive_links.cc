@@ -156,16 +156,23 @@ namespace spall::dem
         Vec3 f_s = shear_force[l], carried;
         if (dt != 0.)
           f_s = trial_shear (p, l, g, dt, carried);
-        if (rolling)
-          apply_rolling_moment (p, l, g, f_n, dt);
-        if (dt != 0.)
-          {
-            shear_force[l] = f_s;
-            previous_normal[l] = g.normal;
-          }
-        normal_force[l] = f_n;
-        apply_link_force (p, i, j, g, f_n * g.normal + f_s);
+        finish_link (p, l, g, f_n, f_s, dt);
       }
+  }
+
+  void
+  CohesiveLinks::finish_link (ParticleStore &p, const std::size_t l, const LinkGeometry &g, const double f_n,
+                              const Vec3 &f_s, const double dt)
+  {
+    if (rolling)
+      apply_rolling_moment (p, l, g, f_n, dt);
+    if (dt != 0.)
+      {
+        shear_force[l] = f_s;
+        previous_normal[l] = g.normal;
+      }
+    normal_force[l] = f_n;
+    apply_link_force (p, first[l], second[l], g, f_n * g.normal + f_s);
   }
 
   void
@@ -275,15 +282,7 @@ namespace spall::dem
             if (first[l] < p.n_owned)
               slip_work += slip;
           }
-        if (rolling)
-          apply_rolling_moment (p, l, g, f_n, dt);
-        if (dt != 0.)
-          {
-            shear_force[l] = f_s;
-            previous_normal[l] = g.normal;
-          }
-        normal_force[l] = f_n;
-        apply_link_force (p, i, j, g, f_n * g.normal + f_s);
+        finish_link (p, l, g, f_n, f_s, dt);
       }
   }
 

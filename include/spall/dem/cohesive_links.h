@@ -171,6 +171,12 @@ namespace spall::dem
     /** ½ |M_r|² / k_r of link l. */
     double rolling_energy (const ParticleStore &particles, std::size_t l) const;
     /**
+     * The end of both force paths: the rolling moment, the stored state for the next
+     * step (when @p dt != 0) and the force on the DEs.
+     */
+    void finish_link (ParticleStore &particles, std::size_t l, const LinkGeometry &g, double normal_force,
+                      const Vec3 &shear_force, double dt);
+    /**
      * Advances the rolling moment of link l over @p dt (before previous_normal moves on)
      * and adds it to the DEs' moments.
      */
