@@ -66,3 +66,18 @@ add_test(NAME cli/refuses_to_overwrite
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_overwrite.sh $<TARGET_FILE:spall>
                  ${CMAKE_CURRENT_SOURCE_DIR}/verification/bar_wave.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
 set_tests_properties(cli/refuses_to_overwrite PROPERTIES LABELS unit)
+
+# Checkpoint and restart (labels verification, mpi): a run stopped by SIGTERM and
+# resumed with --restart ends with the same history.csv and VTU bytes as one that was
+# never stopped (cli/restart_same.sh).
+function(add_restart_test name scene np label)
+  add_test(NAME "restart/${name}/np${np}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart_same.sh $<TARGET_FILE:spall>
+                   ${PROJECT_SOURCE_DIR}/${scene} ${CMAKE_CURRENT_BINARY_DIR}/restart_output/${name}_np${np} ${np})
+  set_tests_properties("restart/${name}/np${np}" PROPERTIES LABELS ${label} TIMEOUT 300)
+endfunction()
+add_restart_test(held_shear tests/mpi/held_shear.prm 1 verification)
+add_restart_test(held_shear tests/mpi/held_shear.prm 2 mpi)
+add_restart_test(wall_impact tests/verification/wall_impact.prm 1 verification)
+add_restart_test(repartition tests/mpi/repartition.prm 2 mpi)
+add_restart_test(cantilever_pulse tests/mpi/cantilever_pulse.prm 2 mpi)

@@ -4,11 +4,13 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/version.h>
 #include <spall/calibration/calibrate_command.h>
+#include <spall/scene/checkpoint.h>
 #include <spall/scene/pack_command.h>
 #include <spall/scene/scene.h>
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,10 @@ namespace
     "  spall run SCENE.prm [--output DIR] [--force]\n"
     "                                       run a scene (also under mpirun -np N); --force\n"
     "                                       overwrites the results of an earlier run\n"
+    "  spall run --restart DIR [--end-time T]\n"
+    "                                       resume the run whose output is DIR from its last\n"
+    "                                       checkpoint (same scene, same number of ranks),\n"
+    "                                       up to its end time or to T\n"
     "  spall check SCENE.prm                parse and build a scene without running it\n"
     "  spall pack SCENE.prm --output FILE   pack the scene's DEM zone into a packing file\n"
     "                                       (read back with DEM/Packing/Type = file)\n"
@@ -31,7 +37,8 @@ namespace
     "  spall info --parameters              every scene parameter: documentation, type,\n"
     "                                       range and default\n"
     "  spall --help | --version\n"
-    "exit status: 0 done, 1 internal error, 2 bad input, 3 unstable run\n";
+    "exit status: 0 done, 1 internal error, 2 bad input, 3 unstable run,\n"
+    "             4 interrupted (SIGTERM, SIGINT) after writing a checkpoint\n";
 
   int
   print_parameters ()
@@ -42,40 +49,102 @@ namespace
     return 0;
   }
 
+  /** The options of `spall run` and `spall check` after the scene file. */
+  struct RunOptions
+  {
+    std::string scene, output, restart;
+    std::optional<double> end_time;
+    bool force = false;
+  };
+
+  RunOptions
+  parse_run_options (const std::vector<std::string> &args, const bool only_check)
+  {
+    RunOptions options;
+    for (std::size_t a = 1; a < args.size (); ++a)
+      {
+        const std::string &arg = args[a];
+        const bool has_value = a + 1 < args.size ();
+        if (arg == "--force" && !only_check)
+          options.force = true;
+        else if (arg == "--output" && has_value && !only_check)
+          options.output = args[++a];
+        else if (arg == "--restart" && has_value && !only_check)
+          options.restart = args[++a];
+        else if (arg == "--end-time" && has_value && !only_check)
+          {
+            const std::string &value = args[++a];
+            std::size_t used = 0;
+            double t = -1.;
+            try
+              {
+                t = std::stod (value, &used);
+              }
+            catch (const std::exception &)
+              {
+                used = 0;
+              }
+            spall::base::check_input (used == value.size () && t > 0. && t <= 1e3,
+                                      "--end-time '" + value + "': allowed is a time in (0, 1000] s");
+            options.end_time = t;
+          }
+        else if (arg.rfind ("--", 0) != 0 && options.scene.empty ())
+          options.scene = arg;
+        else
+          throw spall::base::InputError ("unknown or incomplete option '" + arg + "'\n" + usage);
+      }
+    const bool restart = !options.restart.empty ();
+    spall::base::check_input (restart != !options.scene.empty (),
+                              restart ? std::string ("--restart DIR takes the scene from the checkpoint: give no "
+                                                     "scene file\n") + usage
+                                      : std::string ("missing scene file\n") + usage);
+    spall::base::check_input (!restart || (options.output.empty () && !options.force),
+                              "--restart DIR goes on in DIR: --output and --force do not apply");
+    spall::base::check_input (restart || !options.end_time,
+                              "--end-time goes with --restart; in a new run, set 'End time' in the scene");
+    return options;
+  }
+
   int
   run_scene (const std::vector<std::string> &args, const bool only_check)
   {
-    spall::base::check_input (args.size () >= 2, std::string ("missing scene file\n") + usage);
-    std::string output;
-    bool force = false;
-    for (std::size_t a = 2; a < args.size (); ++a)
-      {
-        if (args[a] == "--force" && !only_check)
-          {
-            force = true;
-            continue;
-          }
-        spall::base::check_input (args[a] == "--output" && a + 1 < args.size () && !only_check,
-                                  "unknown option '" + args[a] + "'\n" + usage);
-        output = args[++a];
-      }
+    const RunOptions options = parse_run_options (args, only_check);
     const bool root = dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0;
-    spall::scene::SceneFile file (args[1]);
-    spall::scene::Scene scene (file, output, std::cout);
+    std::string checkpoint, scene_path = options.scene, output = options.output;
+    if (!options.restart.empty ())
+      {
+        checkpoint = spall::scene::find_checkpoint (options.restart);
+        const spall::scene::CheckpointHeader header = spall::scene::read_checkpoint_header (checkpoint);
+        scene_path = header.scene_file;
+        output = options.restart;
+        spall::scene::SceneFile now (scene_path);
+        spall::base::check_input (now.source_text () == header.scene_text,
+                                  "scene file '" + scene_path + "' (or a file it includes) has changed since the "
+                                  "checkpoint in '" + checkpoint + "' was written: a restart resumes the same "
+                                  "scene; run the changed one anew");
+      }
+    spall::scene::SceneFile file (scene_path);
+    spall::scene::Scene scene (file, output, std::cout, options.end_time);
     if (only_check)
       {
         if (root)
-          std::cout << args[1] << ": ok\n";
+          std::cout << scene_path << ": ok\n";
         return 0;
       }
     // Nothing is lost: the results of an earlier run stay unless the user says so.
     const std::filesystem::path directory (scene.output_directory ());
-    spall::base::check_input (force || !std::filesystem::exists (directory) || std::filesystem::is_empty (directory),
+    spall::base::check_input (!checkpoint.empty () || options.force || !std::filesystem::exists (directory) ||
+                                std::filesystem::is_empty (directory),
                               "output directory '" + directory.string () +
                                 "' holds the results of an earlier run; choose another with --output DIR, "
-                                "or pass --force to overwrite them");
-    scene.run ();
-    return 0;
+                                "pass --force to overwrite them, or --restart " + directory.string () +
+                                " to go on from its last checkpoint");
+    if (scene.run (checkpoint) == spall::scene::Scene::Outcome::completed)
+      return 0;
+    if (root)
+      std::cerr << "spall: interrupted: checkpoint written to " << directory.string ()
+                << "/checkpoint; resume with: spall run --restart " << directory.string () << std::endl;
+    return 4;
   }
 } // namespace
 

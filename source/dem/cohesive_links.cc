@@ -112,6 +112,15 @@ namespace spall::dem
         new_first.push_back (a->second);
         new_second.push_back (b->second);
       }
+    clear_records ();
+    append (kept);
+    first.swap (new_first);
+    second.swap (new_second);
+  }
+
+  void
+  CohesiveLinks::clear_records ()
+  {
     key.clear ();
     initial_distance.clear ();
     normal_stiffness.clear ();
@@ -124,9 +133,28 @@ namespace spall::dem
     previous_normal.clear ();
     rolling_moment.clear ();
     state.clear ();
-    append (kept);
-    first.swap (new_first);
-    second.swap (new_second);
+  }
+
+  void
+  CohesiveLinks::save (io::ArchiveWriter &out) const
+  {
+    std::vector<Record> all (size ());
+    for (std::size_t l = 0; l < size (); ++l)
+      all[l] = record (l);
+    out.put (all);
+    out.put (slip_work);
+  }
+
+  void
+  CohesiveLinks::load (io::ArchiveReader &in)
+  {
+    std::vector<Record> all;
+    in.get (all);
+    in.get (slip_work);
+    clear_records ();
+    first.clear ();
+    second.clear ();
+    append (all);
   }
 
   Vec3

@@ -31,8 +31,9 @@ namespace spall::dem
 
   void
   ContactLinks::rebuild (const ParticleStore &p, const std::vector<std::uint64_t> &bonded_keys,
-                         const std::vector<State> &carried)
+                         const std::vector<State> &carried, const double extra_reach)
   {
+    const double list_skin = skin + extra_reach;
     struct Candidate
     {
       std::uint64_t key;
@@ -41,11 +42,11 @@ namespace spall::dem
     std::vector<Candidate> found;
     CellGrid grid;
     if (p.size () > 0) // a rank whose cells hold no DE has no candidate
-      grid.build (p.position, p.size (), 2. * p.max_radius () + skin);
+      grid.build (p.position, p.size (), 2. * p.max_radius () + list_skin);
     grid.for_each_candidate_pair ([&] (std::size_t i, std::size_t j) {
       if (i >= p.n_owned && j >= p.n_owned)
         return;
-      const double reach = p.radius[i] + p.radius[j] + skin;
+      const double reach = p.radius[i] + p.radius[j] + list_skin;
       if (norm_square (p.position[j] - p.position[i]) > reach * reach)
         return;
       const std::uint64_t k = pair_key (p.global_id[i], p.global_id[j]);
@@ -130,6 +131,22 @@ namespace spall::dem
             active[to] = 0;
           }
       }
+  }
+
+  void
+  ContactLinks::save (io::ArchiveWriter &out) const
+  {
+    out.put (active_states ());
+    out.put (friction_work);
+  }
+
+  std::vector<ContactLinks::State>
+  ContactLinks::load (io::ArchiveReader &in)
+  {
+    std::vector<State> states;
+    in.get (states);
+    in.get (friction_work);
+    return states;
   }
 
   std::vector<ContactLinks::State>

@@ -157,7 +157,8 @@ namespace spall::dem
     if (rotations_blocked)
       std::fill (particles.inv_inertia.begin (), particles.inv_inertia.end (), 0.);
     skin = prm.get_double ("Verlet skin") * mean_radius;
-    ghosts.build (particles, ghost_reach ());
+    built_reach = ghost_reach ();
+    ghosts.build (particles, built_reach);
     cohesive.create (particles, lambda, law);
     if (contents.has ("DEM/Cohesive law"))
       {

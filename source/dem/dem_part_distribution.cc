@@ -105,16 +105,24 @@ namespace spall::dem
     const double reach = ghost_reach ();
     std::vector<ContactLinks::State> contact_states;
     migrations += migrate (particles, destination, cohesive, contacts.get (), contact_states);
-    ghosts.build (particles, reach);
+    rebuild_local_lists (reach, contact_states);
+    ++redistributions;
+  }
+
+  void
+  DemPart::rebuild_local_lists (const double reach, const std::vector<ContactLinks::State> &contact_states,
+                                const double extra_reach)
+  {
+    built_reach = reach;
+    ghosts.build (particles, reach + extra_reach);
     cohesive.localize (particles);
     bonded_keys = cohesive.bonded_pair_keys ();
     localize_groups ();
     if (contacts)
-      contacts->rebuild (particles, bonded_keys, contact_states);
+      contacts->rebuild (particles, bonded_keys, contact_states, extra_reach);
     for (auto &wall : walls)
       wall.redistribute (particles);
     positions_at_build = particles.owned_positions ();
-    ++redistributions;
   }
 
   // Work per step, in DE updates: one per DE, and a link or contact evaluation, 4 DE
@@ -147,7 +155,7 @@ namespace spall::dem
   DemPart::balance_load ()
   {
     const unsigned int n_ranks = parallel::n_ranks ();
-    if (n_ranks == 1)
+    if (n_ranks == 1 || partition_frozen)
       return;
     const double load = local_load ();
     const double most = parallel::max (load), mean = parallel::sum (load) / n_ranks;

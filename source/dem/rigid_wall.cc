@@ -170,6 +170,26 @@ namespace spall::dem
   }
 
   void
+  RigidWall::save (io::ArchiveWriter &out) const
+  {
+    out.put (contacts);
+    out.put (total_force);
+    out.put (elastic);
+    out.put (friction_work);
+    out.put (work_done);
+  }
+
+  void
+  RigidWall::load (io::ArchiveReader &in)
+  {
+    in.get (contacts);
+    in.get (total_force);
+    in.get (elastic);
+    in.get (friction_work);
+    in.get (work_done);
+  }
+
+  void
   RigidWall::redistribute (const ParticleStore &p)
   {
     const std::vector<Contact> all = parallel::all_gather (contacts);

@@ -13,6 +13,7 @@
 #include <spall/fem/element_stiffness.h>
 #include <spall/fem/solid_part.h>
 #include <spall/fem/stress_postprocessor.h>
+#include <spall/io/archive.h>
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
 #include <spall/mesh/host_mesh.h>
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <sstream>
 
 namespace spall::fem
 {
@@ -479,17 +481,117 @@ namespace spall::fem
     // Uncompressed, as the DE output: frames of one size, which the start-up estimate
     // of the output and plain readers rely on.
     dealii::DataOutBase::VtkFlags flags (time, index, true, dealii::DataOutBase::VtkFlags::no_compression);
+    // Without the date: a restarted run writes the same bytes as an uninterrupted one.
+    flags.print_date_and_time = false;
     out.set_flags (flags);
-    const std::string record =
-      out.write_vtu_with_pvtu_record (directory + "/", "solid", index, MPI_COMM_WORLD, 5);
+    // Each file under a temporary name, then renamed: a crash never leaves a half frame.
+    const std::string frame = "solid_" + dealii::Utilities::int_to_string (index, 5);
+    auto piece = [&frame] (const unsigned int rank) { return frame + "." + std::to_string (rank) + ".vtu"; };
+    std::ostringstream text;
+    out.write_vtu (text);
+    io::write_file_atomically (directory + "/" + piece (parallel::this_rank ()), text.str ());
     u.zero_out_ghost_values ();
     v.zero_out_ghost_values ();
-    if (parallel::this_rank () == 0)
+    if (parallel::this_rank () != 0)
+      return;
+    std::vector<std::string> pieces;
+    for (unsigned int r = 0; r < parallel::n_ranks (); ++r)
+      pieces.push_back (piece (r));
+    std::ostringstream record;
+    out.write_pvtu_record (record, pieces);
+    io::write_file_atomically (directory + "/" + frame + ".pvtu", record.str ());
+    if (!pvd)
+      pvd = std::make_unique<io::PvdRecord> (directory + "/solid.pvd");
+    pvd->add (time, frame + ".pvtu");
+  }
+
+  time::FastestPoint
+  SolidPart::fastest_point () const
+  {
+    // Per degree of freedom: ½ m_i v_i² of one component bounds the node's share.
+    time::FastestPoint fastest;
+    const auto owned = dof_handler.locally_owned_dofs ();
+    for (unsigned int i = 0; i < v.locally_owned_size (); ++i)
       {
-        if (!pvd)
-          pvd = std::make_unique<io::PvdRecord> (directory + "/solid.pvd");
-        pvd->add (time, record);
+        const double energy = 0.5 * mass.local_element (i) * v.local_element (i) * v.local_element (i);
+        if (energy > fastest.kinetic_energy)
+          {
+            fastest.kinetic_energy = energy;
+            fastest.speed = std::abs (v.local_element (i));
+            fastest.what = "FE degree of freedom " + std::to_string (owned.nth_index_in_set (i));
+          }
       }
+    return fastest;
+  }
+
+  void
+  SolidPart::save_state (io::ArchiveWriter &out)
+  {
+    out.section ("solid");
+    out.put (static_cast<std::uint64_t> (dof_handler.n_dofs ()));
+    for (const Vector *w : {&u, &v, &internal})
+      {
+        std::vector<double> owned (w->begin (), w->begin () + w->locally_owned_size ());
+        out.put (owned);
+      }
+    for (const double value : {kinetic, damped})
+      out.put (value);
+    for (const auto &motion : imposed)
+      {
+        out.put (motion.reaction);
+        out.put (motion.last_reaction);
+        out.put (motion.work);
+      }
+    for (const auto &load : point_loads)
+      {
+        out.put (load.last);
+        out.put (load.work);
+      }
+    for (const auto &load : surface_loads)
+      {
+        out.put (load.last_factor);
+        out.put (load.work);
+      }
+    io::save_pvd (out, pvd);
+  }
+
+  void
+  SolidPart::load_state (io::ArchiveReader &in, const std::string &output_directory)
+  {
+    in.section ("solid");
+    std::uint64_t n_dofs = 0;
+    in.get (n_dofs);
+    base::check_input (n_dofs == dof_handler.n_dofs (), "checkpoint file '" + in.source () + "' holds " +
+                                                          std::to_string (n_dofs) + " FE dofs, the scene " +
+                                                          std::to_string (dof_handler.n_dofs ()));
+    for (Vector *w : {&u, &v, &internal})
+      {
+        std::vector<double> owned;
+        in.get (owned);
+        base::check_input (owned.size () == w->locally_owned_size (),
+                           "checkpoint file '" + in.source () + "': this rank owns other FE dofs than the rank "
+                           "that wrote it (restart with the same number of ranks)");
+        std::copy (owned.begin (), owned.end (), w->begin ());
+      }
+    for (double *value : {&kinetic, &damped})
+      in.get (*value);
+    for (auto &motion : imposed)
+      {
+        in.get (motion.reaction);
+        in.get (motion.last_reaction);
+        in.get (motion.work);
+      }
+    for (auto &load : point_loads)
+      {
+        in.get (load.last);
+        in.get (load.work);
+      }
+    for (auto &load : surface_loads)
+      {
+        in.get (load.last_factor);
+        in.get (load.work);
+      }
+    io::load_pvd (in, pvd, output_directory);
   }
 
   std::vector<std::string>

@@ -1,6 +1,7 @@
 #include <spall/io/history_writer.h>
 
 #include <charconv>
+#include <filesystem>
 #include <iomanip>
 #include <locale>
 #include <stdexcept>
@@ -65,6 +66,37 @@ namespace spall::io
     for (std::size_t i = 0; i < columns.size (); ++i)
       out << (i == 0 ? "" : ",") << columns[i];
     out << '\n' << std::flush;
+  }
+
+  HistoryWriter::HistoryWriter (const std::string &filename, const std::vector<std::string> &columns,
+                                const std::uint64_t size)
+    : filename (filename), n_columns (columns.size ())
+  {
+    std::string header;
+    for (std::size_t i = 0; i < columns.size (); ++i)
+      header += (i == 0 ? "" : ",") + columns[i];
+    std::string first_line;
+    {
+      std::ifstream in (filename);
+      std::getline (in, first_line);
+    }
+    std::error_code error;
+    const auto found = std::filesystem::file_size (filename, error);
+    if (error || found < size || first_line != header)
+      throw std::runtime_error ("history file '" + filename + "' does not hold the rows of the checkpoint "
+                                "(missing, shorter, or with other columns): cannot resume it");
+    std::filesystem::resize_file (filename, size);
+    out.open (filename, std::ios::out | std::ios::app);
+    if (!out)
+      throw std::runtime_error ("cannot open history file '" + filename + "' for writing");
+    out.imbue (std::locale::classic ());
+    out << std::setprecision (17);
+  }
+
+  std::uint64_t
+  HistoryWriter::size () const
+  {
+    return std::filesystem::file_size (filename);
   }
 
   void

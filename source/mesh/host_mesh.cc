@@ -12,10 +12,12 @@
 #include <spall/base/parameters.h>
 #include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
+#include <spall/parallel/exchange.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 namespace spall::mesh
 {
@@ -73,6 +75,16 @@ namespace spall::mesh
               }
         }
     }
+    repartition_with (weight);
+  }
+
+  void
+  HostMesh::repartition_with (const std::vector<unsigned int> &weight)
+  {
+    partition_weights.clear ();
+    for (const auto &cell : tria.active_cell_iterators ())
+      if (cell->is_locally_owned ())
+        partition_weights.push_back ({cell->id ().to_binary<3> (), weight[cell->active_cell_index ()]});
     const auto connection = tria.signals.weight.connect (
       [&weight] (const dealii::Triangulation<3>::cell_iterator &cell,
                  const dealii::Triangulation<3>::CellStatus) -> unsigned int {
@@ -80,6 +92,37 @@ namespace spall::mesh
       });
     tria.repartition ();
     connection.disconnect ();
+  }
+
+  void
+  HostMesh::save_partition (io::ArchiveWriter &out) const
+  {
+    out.put (partition_weights);
+  }
+
+  void
+  HostMesh::load_partition (io::ArchiveReader &in, const bool apply)
+  {
+    std::vector<CellWeight> saved;
+    in.get (saved);
+    if (!apply)
+      return;
+    const std::vector<CellWeight> all = parallel::all_gather (saved);
+    if (all.empty ())
+      return; // never repartitioned: the partition is the one the mesh is created with
+    std::map<std::array<unsigned int, 4>, unsigned int> by_cell;
+    for (const CellWeight &c : all)
+      by_cell[c.cell] = c.weight;
+    std::vector<unsigned int> weight (tria.n_active_cells (), 0);
+    for (const auto &cell : tria.active_cell_iterators ())
+      if (cell->is_locally_owned ())
+        {
+          const auto found = by_cell.find (cell->id ().to_binary<3> ());
+          base::check_input (found != by_cell.end (), "checkpoint file '" + in.source () +
+                                                        "' does not match the scene: its mesh has other cells");
+          weight[cell->active_cell_index ()] = found->second;
+        }
+    repartition_with (weight);
   }
 
   void

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <cmath>
 #include <cstdint>
 
 namespace spall::parallel
@@ -69,5 +70,33 @@ namespace spall::parallel
   all (const bool local)
   {
     return reduce (local ? 1 : 0, MPI_INT, MPI_MIN) == 1;
+  }
+
+  unsigned int
+  rank_of_max (const double local)
+  {
+    struct
+    {
+      double value;
+      int rank;
+    } mine{std::isnan (local) ? HUGE_VAL : local, 0}, best{0., 0};
+    MPI_Comm_rank (MPI_COMM_WORLD, &mine.rank);
+    MPI_Allreduce (&mine, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, MPI_COMM_WORLD);
+    return static_cast<unsigned int> (best.rank);
+  }
+
+  void
+  broadcast (std::vector<double> &values, const unsigned int root)
+  {
+    MPI_Bcast (values.data (), static_cast<int> (values.size ()), MPI_DOUBLE, static_cast<int> (root), MPI_COMM_WORLD);
+  }
+
+  void
+  broadcast (std::string &text, const unsigned int root)
+  {
+    unsigned long size = text.size ();
+    MPI_Bcast (&size, 1, MPI_UNSIGNED_LONG, static_cast<int> (root), MPI_COMM_WORLD);
+    text.resize (size);
+    MPI_Bcast (text.data (), static_cast<int> (size), MPI_CHAR, static_cast<int> (root), MPI_COMM_WORLD);
   }
 } // namespace spall::parallel

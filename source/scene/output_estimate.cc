@@ -33,10 +33,18 @@ namespace spall::scene
     // non-throwing calls skip what vanished.
     double bytes = 0.;
     std::error_code error;
-    for (const auto &entry : std::filesystem::recursive_directory_iterator (directory, error))
+    for (auto entry = std::filesystem::recursive_directory_iterator (directory, error);
+         entry != std::filesystem::recursive_directory_iterator (); entry.increment (error))
       {
+        // Checkpoints are not output: their size is told when they are written.
+        std::error_code kind;
+        if (entry->is_directory (kind) && entry->path ().filename ().string ().rfind ("checkpoint", 0) == 0)
+          {
+            entry.disable_recursion_pending ();
+            continue;
+          }
         std::error_code status;
-        const auto size = entry.is_regular_file (status) ? entry.file_size (status) : 0;
+        const auto size = entry->is_regular_file (status) ? entry->file_size (status) : 0;
         if (!status)
           bytes += static_cast<double> (size);
       }

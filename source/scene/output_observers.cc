@@ -12,14 +12,30 @@ namespace spall::scene
   HistoryObserver::HistoryObserver (const std::string &filename, const double interval,
                                     const std::vector<std::unique_ptr<time::Part>> &parts,
                                     const bool active)
-    : clock (interval), parts (parts)
+    : clock (interval), parts (parts), filename (filename), columns (energy_columns), active (active)
   {
-    std::vector<std::string> columns = energy_columns;
     for (const auto &part : parts)
       for (const auto &c : part->history_columns ())
         columns.push_back (part->name () + ": " + c);
+  }
+
+  void
+  HistoryObserver::save (io::ArchiveWriter &out) const
+  {
+    clock.save (out);
+    out.put (initial_mechanical);
+    out.put (writer ? writer->size () : std::uint64_t (0));
+  }
+
+  void
+  HistoryObserver::load (io::ArchiveReader &in)
+  {
+    clock.load (in);
+    in.get (initial_mechanical);
+    std::uint64_t size = 0;
+    in.get (size);
     if (active)
-      writer = std::make_unique<io::HistoryWriter> (filename, columns);
+      writer = std::make_unique<io::HistoryWriter> (filename, columns, size);
   }
 
   void
@@ -32,6 +48,8 @@ namespace spall::scene
            e.elastic, e.external_work, e.dissipated, e.balance_error (initial_mechanical)};
     for (const auto &part : parts)
       part->add_history_values (row);
+    if (active && !writer)
+      writer = std::make_unique<io::HistoryWriter> (filename, columns);
     if (writer)
       writer->write_row (row);
   }
@@ -45,6 +63,20 @@ namespace spall::scene
   FrameObserver::wants (const time::StepState &s) const
   {
     return interval <= 0. ? (s.step == 0 || s.last) : clock.due (s);
+  }
+
+  void
+  FrameObserver::save (io::ArchiveWriter &out) const
+  {
+    clock.save (out);
+    out.put (frames);
+  }
+
+  void
+  FrameObserver::load (io::ArchiveReader &in)
+  {
+    clock.load (in);
+    in.get (frames);
   }
 
   void

@@ -10,8 +10,11 @@
 #include <spall/scene/output_observers.h>
 #include <spall/scene/scene.h>
 
+#include <spall/scene/interruption.h>
+
 #include <chrono>
 #include <filesystem>
+#include <sstream>
 
 namespace spall::scene
 {
@@ -20,21 +23,26 @@ namespace spall::scene
   {
     time::IntegratorSettings::declare_parameters (prm);
     OutputSettings::declare_parameters (prm);
+    CheckpointSettings::declare_parameters (prm);
     mesh::HostMesh::declare_parameters (prm);
     parallel::LoadBalanceSettings::declare_parameters (prm);
     dem::DemPart::declare_parameters (prm, contents);
     fem::SolidPart::declare_parameters (prm, contents);
   }
 
-  Scene::Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log)
-    : scene_file (file.path ()), log (log),
+  Scene::Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log,
+                const std::optional<double> end_time)
+    : scene_file (file.path ()), scene_text (file.source_text ()), log (log),
       is_root (dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0)
   {
     dealii::ParameterHandler prm;
     declare_parameters (prm, file.contents ());
     file.parse_into (prm);
     simulation.parse_parameters (prm, scene_file.c_str ());
+    if (end_time)
+      simulation.end_time = *end_time;
     settings.parse_parameters (prm);
+    checkpoint_settings.parse_parameters (prm);
     if (!output_directory.empty ())
       settings.directory = output_directory;
     if (settings.directory.empty ())
@@ -45,11 +53,20 @@ namespace spall::scene
     parallel::LoadBalanceSettings balance;
     balance.parse_parameters (prm);
     // Model only what the scene requires: a part exists only if its subsection does.
+    dem::DemPart *dem = nullptr;
     if (file.contents ().has ("DEM"))
-      all_parts.push_back (std::make_unique<dem::DemPart> (prm, file.contents (), *host,
-                                                           scene_file, balance));
+      {
+        auto part = std::make_unique<dem::DemPart> (prm, file.contents (), *host, scene_file, balance);
+        dem = part.get ();
+        all_parts.push_back (std::move (part));
+      }
     if (file.contents ().has ("Solid"))
-      all_parts.push_back (std::make_unique<fem::SolidPart> (prm, file.contents (), *host, scene_file));
+      {
+        all_parts.push_back (std::make_unique<fem::SolidPart> (prm, file.contents (), *host, scene_file));
+        // The FE dofs follow the partition made when the DEs were placed.
+        if (dem)
+          dem->freeze_partition ();
+      }
     base::check_input (!all_parts.empty (),
                        scene_file + ": the scene has no part; add a subsection 'DEM' or 'Solid'");
     stepper = std::make_unique<time::ExplicitIntegrator> (simulation, all_parts, all_interactions,
@@ -58,10 +75,16 @@ namespace spall::scene
 
   Scene::~Scene () = default;
 
-  void
-  Scene::run ()
+  double
+  Scene::elapsed_wall_seconds () const
   {
-    const auto start = std::chrono::steady_clock::now ();
+    return earlier_wall_seconds + std::chrono::duration<double> (std::chrono::steady_clock::now () - started).count ();
+  }
+
+  Scene::Outcome
+  Scene::run (const std::string &restart_from)
+  {
+    started = std::chrono::steady_clock::now ();
     if (is_root)
       {
         std::filesystem::create_directories (settings.directory);
@@ -69,27 +92,102 @@ namespace spall::scene
       }
     for (const auto &part : all_parts)
       part->describe (log); // collective; rank 0 writes
-    auto history = std::make_unique<HistoryObserver> (settings.directory + "/history.csv",
-                                                      settings.history_interval, all_parts, is_root);
-    auto frames = std::make_unique<FrameObserver> (settings.directory, settings.frame_interval, all_parts);
+    history = std::make_unique<HistoryObserver> (settings.directory + "/history.csv", settings.history_interval,
+                                                 all_parts, is_root);
+    frames = std::make_unique<FrameObserver> (settings.directory, settings.frame_interval, all_parts);
+    checkpoints = std::make_unique<CheckpointControl> (
+      checkpoint_settings, [this] (const time::StepState &state, const std::string &why) {
+        write_checkpoint_folder ("checkpoint");
+        if (is_root)
+          log << "checkpoint at step " << state.step << " (t = " << state.time << " s, " << why << "): "
+              << settings.directory << "/checkpoint\n";
+      });
     stepper->add_observer (*history);
     stepper->add_observer (*frames);
-    observers.push_back (std::move (history));
-    observers.push_back (std::move (frames));
+    stepper->set_run_control (*checkpoints);
+    const InterruptionGuard signals;
     try
       {
-        stepper->initialize ();
-        report_output_estimate ();
+        if (restart_from.empty ())
+          {
+            stepper->initialize ();
+            report_output_estimate ();
+          }
+        else
+          resume_from (restart_from);
         stepper->run ();
       }
     catch (const base::UnstableRun &e)
       {
-        wall_seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+        const std::string written = write_unstable_state ();
+        wall_seconds = elapsed_wall_seconds ();
         write_summary ("unstable", e.what ());
-        throw;
+        throw base::UnstableRun (std::string (e.what ()) + "\n" + written);
       }
-    wall_seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+    wall_seconds = elapsed_wall_seconds ();
+    if (stepper->interrupted ())
+      {
+        write_summary ("interrupted", "signal " + std::to_string (checkpoints->stopping_signal ()));
+        return Outcome::interrupted;
+      }
     write_summary ("completed", "");
+    return Outcome::completed;
+  }
+
+  void
+  Scene::write_checkpoint_folder (const std::string &name)
+  {
+    io::ArchiveWriter out;
+    out.section ("spall checkpoint");
+    stepper->save_state (out);
+    history->save (out);
+    frames->save (out);
+    checkpoints->save (out);
+    out.put (estimate);
+    out.put (elapsed_wall_seconds ());
+    for (const auto &part : all_parts)
+      part->save_state (out);
+    CheckpointHeader header{SPALL_VERSION, std::filesystem::absolute (scene_file).string (), scene_text,
+                            dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD), stepper->n_steps_done (),
+                            stepper->time ()};
+    write_checkpoint (settings.directory, name, header, out.bytes ());
+  }
+
+  void
+  Scene::resume_from (const std::string &checkpoint)
+  {
+    const CheckpointHeader header = read_checkpoint_header (checkpoint);
+    io::ArchiveReader in = read_checkpoint_rank (checkpoint, header);
+    in.section ("spall checkpoint");
+    stepper->resume (in);
+    restart_step = stepper->n_steps_done ();
+    history->load (in);
+    frames->load (in);
+    checkpoints->load (in);
+    in.get (estimate);
+    in.get (earlier_wall_seconds);
+    for (const auto &part : all_parts)
+      part->load_state (in, settings.directory);
+    base::check_input (in.at_end (), "checkpoint file '" + in.source () + "' holds more than the scene reads: "
+                                     "it was written for another scene or by another version");
+  }
+
+  std::string
+  Scene::write_unstable_state ()
+  {
+    const unsigned long step = stepper->n_steps_done ();
+    const double t = stepper->time ();
+    const unsigned int frame = frames->n_frames ();
+    for (const auto &part : all_parts)
+      part->write_output (settings.directory, frame, t);
+    write_checkpoint_folder ("checkpoint_unstable");
+    std::ostringstream text;
+    text << "The state at step " << step << " is frame " << frame << " of the output (" << settings.directory
+         << ") and the checkpoint " << settings.directory << "/checkpoint_unstable, for inspection";
+    if (std::filesystem::exists (settings.directory + "/checkpoint/header.bin"))
+      text << "; the last checkpoint before it is " << settings.directory << "/checkpoint";
+    text << ".";
+    return text.str ();
   }
 
   void
@@ -109,6 +207,8 @@ namespace spall::scene
   {
     const time::EnergyLedger e = stepper->ledger ();
     const double steps = static_cast<double> (stepper->n_steps_done ());
+    // This process's steps, for the throughput: a restart's timers start at its restart.
+    const double steps_here = steps - static_cast<double> (restart_step);
     double link_updates = 0.;
     for (const auto &part : all_parts)
       link_updates += part->link_updates_per_step ();
@@ -119,7 +219,7 @@ namespace spall::scene
     if (is_root)
       {
         log << "done: " << status << ", " << steps << " steps in " << wall_seconds << " s wall; "
-            << link_updates * steps / loop_seconds << " link updates per second\n";
+            << link_updates * steps_here / loop_seconds << " link updates per second\n";
         for (const auto &[phase, seconds] : stepper->timer ().seconds ())
           log << "  " << phase << ": " << seconds << " s\n";
       }
@@ -132,6 +232,8 @@ namespace spall::scene
       summary.set ("message", message);
     summary.set ("ranks", static_cast<double> (dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD)));
     summary.set ("steps", steps);
+    if (restart_step > 0)
+      summary.set ("restarted at step", static_cast<double> (restart_step));
     io::JsonObject &output = summary.child ("output");
     output.set ("estimated bytes", estimate.total_bytes);
     MPI_Barrier (MPI_COMM_WORLD); // every rank's last frame is written
@@ -154,7 +256,7 @@ namespace spall::scene
     io::JsonObject &phases = summary.child ("wall time per phase"); // rank 0's
     for (const auto &[phase, seconds] : stepper->timer ().seconds ())
       phases.set (phase, seconds);
-    summary.set ("link updates per second", link_updates * steps / loop_seconds);
+    summary.set ("link updates per second", link_updates * steps_here / loop_seconds);
     io::JsonObject &energy = summary.child ("energy");
     energy.set ("kinetic", e.kinetic ());
     energy.set ("elastic", e.elastic);

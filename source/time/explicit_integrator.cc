@@ -1,5 +1,6 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/progress_line.h>
+#include <spall/io/archive.h>
 #include <spall/parallel/reductions.h>
 #include <spall/time/explicit_integrator.h>
 
@@ -13,8 +14,18 @@ namespace spall::time
                                           std::vector<std::unique_ptr<Interaction>> &interactions,
                                           std::ostream &log, const bool log_active)
     : settings (settings), parts (parts), interactions (interactions), log (log),
-      log_active (log_active), guard (settings.watchdog_tolerance, settings.time_step_factor)
+      log_active (log_active),
+      guard (settings.watchdog_tolerance, settings.time_step_factor, settings.speed_limit)
   {}
+
+  namespace
+  {
+    unsigned long
+    steps_to (const double end_time, const double dt)
+    {
+      return static_cast<unsigned long> (std::ceil (end_time / dt - 1e-9));
+    }
+  } // namespace
 
   EnergyLedger
   ExplicitIntegrator::ledger () const
@@ -65,7 +76,7 @@ namespace spall::time
                        "the scene has no link or element that sets a time step: nothing "
                        "to integrate (is the DEM zone empty?)");
     dt = settings.time_step_factor * dt_crit;
-    n_steps = static_cast<unsigned long> (std::ceil (settings.end_time / dt - 1e-9));
+    n_steps = steps_to (settings.end_time, dt);
     if (log_active)
       log << "time step: dt = " << dt << " s = " << settings.time_step_factor
           << " x smallest critical step " << dt_crit << " s; " << n_steps << " steps\n";
@@ -107,7 +118,55 @@ namespace spall::time
     for (StepObserver *o : observers)
       if (o->wants (state))
         o->observe (state, energies);
-    guard.check (energies, finite, state.step, state.time);
+    guard.check (energies, finite, fastest_point (), state.step, state.time);
+  }
+
+  FastestPoint
+  ExplicitIntegrator::fastest_point () const
+  {
+    FastestPoint fastest;
+    for (const auto &part : parts)
+      {
+        FastestPoint p = part->fastest_point ();
+        if (p.kinetic_energy > fastest.kinetic_energy || !std::isfinite (p.kinetic_energy))
+          fastest = std::move (p);
+      }
+    // The rank holding the largest tells the others what and where it is.
+    const unsigned int holder = parallel::rank_of_max (fastest.kinetic_energy);
+    std::vector<double> numbers = {fastest.kinetic_energy, fastest.speed, fastest.position.x, fastest.position.y,
+                                   fastest.position.z};
+    parallel::broadcast (numbers, holder);
+    parallel::broadcast (fastest.what, holder);
+    return {numbers[0], numbers[1], {numbers[2], numbers[3], numbers[4]}, fastest.what};
+  }
+
+  void
+  ExplicitIntegrator::save_state (io::ArchiveWriter &out) const
+  {
+    out.section ("integrator");
+    out.put (static_cast<std::uint64_t> (step));
+    for (const double value : {dt, dt_crit, eigen.omega_max})
+      out.put (value);
+    out.put (static_cast<std::uint64_t> (eigen.iterations));
+    guard.save (out);
+  }
+
+  void
+  ExplicitIntegrator::resume (io::ArchiveReader &in)
+  {
+    in.section ("integrator");
+    std::uint64_t saved_step = 0, iterations = 0;
+    in.get (saved_step);
+    for (double *value : {&dt, &dt_crit, &eigen.omega_max})
+      in.get (*value);
+    in.get (iterations);
+    eigen.iterations = static_cast<unsigned int> (iterations);
+    guard.load (in);
+    step = saved_step;
+    n_steps = steps_to (settings.end_time, dt);
+    if (log_active)
+      log << "restart at step " << step << " (t = " << time () << " s), dt = " << dt << " s; "
+          << (n_steps > step ? n_steps - step : 0) << " steps to go\n";
   }
 
   void
@@ -131,6 +190,8 @@ namespace spall::time
         }
         notify_observers ({step, t, dt, step == n_steps});
         progress.update (t, settings.end_time, step, dt, step == n_steps);
+        if (control && control->after_step ({step, t, dt, step == n_steps}))
+          return;
       }
   }
 } // namespace spall::time

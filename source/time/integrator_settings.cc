@@ -22,6 +22,11 @@ namespace spall::time
                           "run) beyond which the run is stopped as unstable.");
     base::declare_integer (prm, "Watchdog interval", 10, 1, 1000000,
                            "[steps] How often the energy balance is checked.");
+    base::declare_double (prm, "Speed limit", 0., 0., 1e6, "m/s",
+                          "Stop the run when a DE or an FE node moves faster than this "
+                          "(e.g. a few times the impact velocity); 0: no limit but the "
+                          "energy bound, which stops the run when one DE has more kinetic "
+                          "energy than the whole run has received.");
     base::declare_bool (prm, "Estimate eigenfrequency", false,
                         "Estimate the largest eigenfrequency of the assembled scene by "
                         "power iteration at start and print the true safety margin of "
@@ -42,6 +47,7 @@ namespace spall::time
     allow_unstable_time_step = prm.get_bool ("Allow unstable time step");
     watchdog_tolerance = prm.get_double ("Watchdog tolerance");
     watchdog_interval = static_cast<unsigned int> (prm.get_integer ("Watchdog interval"));
+    speed_limit = prm.get_double ("Speed limit");
     estimate_eigenfrequency = prm.get_bool ("Estimate eigenfrequency");
     power_iterations = static_cast<unsigned int> (prm.get_integer ("Power iterations"));
     progress_interval = prm.get_double ("Progress interval");

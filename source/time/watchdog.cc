@@ -1,4 +1,5 @@
 #include <spall/base/exceptions.h>
+#include <spall/io/archive.h>
 #include <spall/time/watchdog.h>
 
 #include <algorithm>
@@ -7,8 +8,8 @@
 
 namespace spall::time
 {
-  Watchdog::Watchdog (const double tolerance, const double time_step_factor)
-    : tolerance (tolerance), time_step_factor (time_step_factor)
+  Watchdog::Watchdog (const double tolerance, const double time_step_factor, const double speed_limit)
+    : tolerance (tolerance), time_step_factor (time_step_factor), speed_limit (speed_limit)
   {}
 
   void
@@ -16,16 +17,61 @@ namespace spall::time
   {
     initial = ledger.mechanical ();
     scale = std::abs (initial);
+    budget = std::max (initial, 0.);
+  }
+
+  namespace
+  {
+    std::string
+    point_text (const FastestPoint &p)
+    {
+      std::ostringstream text;
+      text << p.what << " at (" << p.position.x << ", " << p.position.y << ", " << p.position.z << ") m moves at "
+           << p.speed << " m/s";
+      return text.str ();
+    }
+  } // namespace
+
+  std::string
+  Watchdog::symptom (const bool finite, const double relative, const FastestPoint &fastest) const
+  {
+    std::ostringstream message;
+    const std::string knob = " The time step factor c_stab = " + std::to_string (time_step_factor) +
+                             " (entry 'Time step factor' in subsection 'Simulation') is the likely cause: "
+                             "an isolated link is stable up to c_stab = 1, an assembly often below; "
+                             "reduce it (0.2 is the default) or check the stiffnesses and loads of the scene.";
+    if (!finite)
+      message << "the state or the energies are no longer finite (NaN or Inf)." << knob;
+    else if (relative > tolerance)
+      message << "the energy balance error is " << relative * 100. << " % of the energy of the run, above the "
+              << "watchdog tolerance of " << tolerance * 100. << " %." << knob;
+    // Twice the budget: the point's ½ m v² is taken at the half step, half a step ahead
+    // of the budget, which near the start of a run from rest is a few per cent.
+    else if (fastest.kinetic_energy > 2. * (1. + tolerance) * budget)
+      message << point_text (fastest) << ": its kinetic energy " << fastest.kinetic_energy
+              << " J is more than twice all the energy the run has received (" << budget
+              << " J, initial energy and work of the loads), which no physics allows. An instability local to it: "
+                 "a link, contact or wall there is stiffer than the step allows (small DEs are the stiffest)."
+              << knob;
+    else if (speed_limit > 0. && fastest.speed > speed_limit)
+      message << point_text (fastest) << ", above the speed limit of " << speed_limit
+              << " m/s (entry 'Speed limit' in subsection 'Simulation'). If the loads or the impact make this "
+                 "speed physical, raise the limit; otherwise lower c_stab = "
+              << time_step_factor << " or check the loads and stiffnesses near that point.";
+    return message.str ();
   }
 
   void
-  Watchdog::check (const EnergyLedger &ledger, const bool state_finite, const unsigned long step,
-                   const double time)
+  Watchdog::check (const EnergyLedger &ledger, const bool state_finite, const FastestPoint &fastest,
+                   const unsigned long step, const double time)
   {
     const double error = ledger.balance_error (initial);
     scale = std::max ({scale, std::abs (ledger.mechanical ()), std::abs (ledger.external_work),
                        std::abs (ledger.dissipated)});
-    const bool finite = state_finite && std::isfinite (error);
+    // Energy a point may hold: what the run started with plus what the loads gave it,
+    // the largest seen so far (loads may take it back later).
+    budget = std::max (budget, std::max (initial, 0.) + ledger.external_work);
+    const bool finite = state_finite && std::isfinite (error) && std::isfinite (fastest.kinetic_energy);
     const double relative = scale > 0. ? std::abs (error) / scale : 0.;
     // The first steps of a run that starts from rest carry a start-up offset of the
     // balance (the first half step of an imposed motion), constant in size while the
@@ -35,21 +81,25 @@ namespace spall::time
       return;
     if (finite)
       worst = std::max (worst, relative);
-    if (finite && relative <= tolerance)
+    const std::string found = symptom (finite, relative, fastest);
+    if (found.empty ())
       return;
     std::ostringstream message;
-    message << "the run went unstable at step " << step << " (t = " << time << " s): ";
-    if (!finite)
-      message << "the state or the energies are no longer finite (NaN or Inf). ";
-    else
-      message << "the energy balance error is " << relative * 100.
-              << " % of the energy of the run, above the watchdog tolerance of "
-              << tolerance * 100. << " %. ";
-    message << "The time step factor c_stab = " << time_step_factor
-            << " (entry 'Time step factor' in subsection 'Simulation') is the likely cause: "
-               "an isolated link is stable up to c_stab = 1, an assembly often below; "
-               "reduce it (0.2 is the default) or check the stiffnesses and loads of the "
-               "scene.";
+    message << "the run went unstable at step " << step << " (t = " << time << " s): " << found;
     throw base::UnstableRun (message.str ());
+  }
+
+  void
+  Watchdog::save (io::ArchiveWriter &out) const
+  {
+    for (const double value : {initial, scale, worst, budget})
+      out.put (value);
+  }
+
+  void
+  Watchdog::load (io::ArchiveReader &in)
+  {
+    for (double *value : {&initial, &scale, &worst, &budget})
+      in.get (*value);
   }
 } // namespace spall::time

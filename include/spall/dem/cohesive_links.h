@@ -1,6 +1,7 @@
 #pragma once
 
 #include <spall/dem/cohesive_law.h>
+#include <spall/io/archive.h>
 #include <spall/dem/link_kinematics.h>
 #include <spall/dem/micro_macro.h>
 #include <spall/dem/pair_key.h>
@@ -92,6 +93,11 @@ namespace spall::dem
 
     std::size_t size () const { return first.size (); }
 
+    /** Checkpoint: every link held here and the slip work counted here. */
+    void save (io::ArchiveWriter &out) const;
+    /** Replaces the links by those save() wrote; localize() them once the DEs are in place. */
+    void load (io::ArchiveReader &in);
+
     /**
      * Adds the elastic link forces and moments at the current positions to
      * particles.force/moment. @p dt_increment is the step over which the shear
@@ -156,6 +162,8 @@ namespace spall::dem
     std::vector<LinkState> state;
 
   private:
+    /** Empties every per-link array but first and second. */
+    void clear_records ();
     /**
      * The stored shear force carried into the current plane (returned in @p carried)
      * plus the increment of the step.

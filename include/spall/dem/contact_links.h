@@ -1,6 +1,7 @@
 #pragma once
 
 #include <spall/dem/micro_macro.h>
+#include <spall/io/archive.h>
 #include <spall/dem/pair_key.h>
 #include <spall/dem/particle_store.h>
 #include <spall/dem/rolling_resistance.h>
@@ -43,10 +44,11 @@ namespace spall::dem
 
     /**
      * Rebuilds the candidate list. @p bonded_keys: sorted pair keys of the intact
-     * cohesive links (excluded); @p carried: states of pairs in contact, sorted by key.
+     * cohesive links (excluded); @p carried: states of pairs in contact, sorted by key;
+     * @p extra_reach widens the skin for this list.
      */
     void rebuild (const ParticleStore &particles, const std::vector<std::uint64_t> &bonded_keys,
-                  const std::vector<State> &carried);
+                  const std::vector<State> &carried, double extra_reach = 0.);
 
     /**
      * Adds @p pairs, sorted by key (their cohesive link has just broken), as
@@ -65,6 +67,11 @@ namespace spall::dem
           visit (first[c], second[c],
                  State{key[c], normal_force[c], shear_force[c], previous_normal[c], rolling_moment[c]});
     }
+
+    /** Checkpoint: the pairs in contact held here and the friction work counted here. */
+    void save (io::ArchiveWriter &out) const;
+    /** Reads what save() wrote: the friction work, and the states to rebuild() with. */
+    std::vector<State> load (io::ArchiveReader &in);
 
     /** Adds contact forces; see CohesiveLinks::add_forces for @p dt_increment. */
     void add_forces (ParticleStore &particles, double dt_increment);

@@ -82,6 +82,15 @@ namespace spall::dem
     const CohesiveLinks &links () const { return cohesive; }
     const MicroMacro &elastic_law () const { return law; }
 
+    time::FastestPoint fastest_point () const override;
+    void save_state (io::ArchiveWriter &out) override;
+    void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
+    /**
+     * The host mesh carries another part (an FE solid) whose degrees of freedom follow
+     * its partition: the DEs no longer repartition it.
+     */
+    void freeze_partition () { partition_frozen = true; }
+
   private:
     /** The packing of the DEM zone, every DE on every rank, global id = index. */
     std::vector<Sphere> pack (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh,
@@ -95,6 +104,16 @@ namespace spall::dem
     void update_distribution ();
     /** Migrates DEs to the owners of their cells, rebuilds ghosts and lists. Collective. */
     void redistribute ();
+    /**
+     * After the owned DEs, their links and @p contact_states are in place: the ghosts
+     * (within @p reach), the links' local indices, the groups, the contact candidates
+     * and the walls' contacts. A restart, which does not rebuild where the run last
+     * did, passes @p extra_reach = skin: ghosts and candidates then cover every pair
+     * that the run's lists hold and that may touch before its next rebuild.
+     * Collective.
+     */
+    void rebuild_local_lists (double reach, const std::vector<ContactLinks::State> &contact_states,
+                              double extra_reach = 0.);
     /** Repartitions the host mesh if the load is too uneven. Collective. */
     void balance_load ();
     /** This rank's work per step, in DE updates, and its share per owned DE. */
@@ -117,6 +136,9 @@ namespace spall::dem
     std::size_t skin_rebuilds = 0;
     /** This rank's load right after the last repartition (none yet: -1). */
     double load_after_repartition = -1.;
+    /** Reach of the ghost layer at its last build. */
+    double built_reach = 0.;
+    bool partition_frozen = false;
     base::PhaseTimer distribution_time;
     CohesiveLinks cohesive;
     std::unique_ptr<ContactLinks> contacts;

@@ -2,6 +2,7 @@
 
 #include <spall/base/time_function.h>
 #include <spall/dem/micro_macro.h>
+#include <spall/io/archive.h>
 #include <spall/dem/particle_store.h>
 #include <spall/dem/wall_shape.h>
 
@@ -54,6 +55,9 @@ namespace spall::dem
     /** Displacement since t = 0 along the normal of a plane, along V (or D) for a box or a cylinder. */
     double normal_displacement (double time) const;
 
+    /** Checkpoint: the contacts of the owned DEs and the energy accounts of this rank. */
+    void save (io::ArchiveWriter &out) const;
+    void load (io::ArchiveReader &in);
     /** After DEs have changed rank: each rank keeps the contact states of its DEs. Collective. */
     void redistribute (const ParticleStore &particles);
 

@@ -73,6 +73,10 @@ namespace spall::fem
     void describe (std::ostream &out) const override;
     double link_updates_per_step () const override { return static_cast<double> (dof_handler.n_dofs ()); }
 
+    time::FastestPoint fastest_point () const override;
+    void save_state (io::ArchiveWriter &out) override;
+    void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
+
     const dealii::DoFHandler<3> &dofs () const { return dof_handler; }
     const Vector &displacement () const { return u; }
     const Vector &velocity () const { return v; }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -15,8 +16,16 @@ namespace spall::io
   {
   public:
     HistoryWriter (const std::string &filename, const std::vector<std::string> &columns);
+    /**
+     * Resumes @p filename after a restart: it must start with the header of @p columns;
+     * it is cut to its first @p size bytes (the rows up to the checkpoint), and rows are
+     * appended after them.
+     */
+    HistoryWriter (const std::string &filename, const std::vector<std::string> &columns, std::uint64_t size);
     /** Appends a row; its size must match the columns. */
     void write_row (const std::vector<double> &values);
+    /** Bytes in the file so far (every row is flushed). */
+    std::uint64_t size () const;
 
   private:
     std::string filename;

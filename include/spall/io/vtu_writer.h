@@ -2,7 +2,10 @@
 
 #include <spall/base/vec3.h>
 
+#include <spall/io/archive.h>
+
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,9 +60,21 @@ namespace spall::io
     void add (double time, const std::string &file);
 
   private:
+    void write () const;
+    friend void save_pvd (ArchiveWriter &, const std::unique_ptr<PvdRecord> &);
+    friend void load_pvd (ArchiveReader &, std::unique_ptr<PvdRecord> &, const std::string &);
+
     std::string filename;
     std::vector<std::pair<double, std::string>> entries;
   };
+
+  /** Checkpoint of a collection that may not exist yet (no frame written). */
+  void save_pvd (ArchiveWriter &out, const std::unique_ptr<PvdRecord> &pvd);
+  /**
+   * Reads what save_pvd() wrote and rewrites the .pvd in @p directory, so that it lists
+   * the frames up to the checkpoint only (those written after it are written again).
+   */
+  void load_pvd (ArchiveReader &in, std::unique_ptr<PvdRecord> &pvd, const std::string &directory);
 
   /** Writes @p text to @p filename atomically (temporary file, then rename). */
   void write_file_atomically (const std::string &filename, const std::string &text);

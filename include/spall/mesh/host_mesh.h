@@ -3,6 +3,9 @@
 #include <deal.II/distributed/tria.h>
 
 #include <spall/base/vec3.h>
+#include <spall/io/archive.h>
+
+#include <array>
 
 #include <string>
 #include <vector>
@@ -73,6 +76,15 @@ namespace spall::mesh
     void repartition (const std::vector<base::Vec3> &points, const std::vector<unsigned int> &cost,
                       unsigned int cell_cost);
 
+    /** Checkpoint: the weights of this rank's cells at the last repartition. */
+    void save_partition (io::ArchiveWriter &out) const;
+    /**
+     * Reads what save_partition() wrote on every rank and, if @p apply, repartitions
+     * with those weights: a weighted partition depends only on the cells' weights, so
+     * this restores the partition of the run that wrote them. Collective.
+     */
+    void load_partition (io::ArchiveReader &in, bool apply);
+
     base::Vec3 lower_corner () const { return lower; }
     base::Vec3 upper_corner () const { return upper; }
     Shape shape () const { return kind; }
@@ -84,6 +96,16 @@ namespace spall::mesh
 
   private:
     void finish_creation ();
+    /** Repartitions with @p weight per active cell (this rank's are used) and records them. Collective. */
+    void repartition_with (const std::vector<unsigned int> &weight);
+
+    /** A cell (CellId in binary) and its weight at the last repartition. */
+    struct CellWeight
+    {
+      std::array<unsigned int, 4> cell;
+      unsigned int weight;
+    };
+    std::vector<CellWeight> partition_weights;
 
     dealii::parallel::distributed::Triangulation<3> tria;
     Shape kind = Shape::box;

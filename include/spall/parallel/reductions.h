@@ -3,6 +3,7 @@
 #include <spall/base/vec3.h>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace spall::parallel
@@ -21,4 +22,9 @@ namespace spall::parallel
   double max (double local);
   std::size_t max (std::size_t local);
   bool all (bool local);
+  /** The lowest rank holding the largest @p local (NaN counts as the largest). */
+  unsigned int rank_of_max (double local);
+  /** Replaces @p values (the same size everywhere) by those of rank @p root. */
+  void broadcast (std::vector<double> &values, unsigned int root);
+  void broadcast (std::string &text, unsigned int root);
 } // namespace spall::parallel

@@ -24,7 +24,7 @@ namespace spall::scene
   OutputEstimate estimate_output (const std::string &directory, double frame_interval, double history_interval,
                                   double end_time, double dt);
 
-  /** Bytes of the regular files under @p directory. */
+  /** Bytes of the regular files under @p directory, checkpoint folders excepted. */
   double directory_bytes (const std::string &directory);
 
   /** "12.3 MB" and the like. */

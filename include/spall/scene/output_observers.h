@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/io/archive.h>
 #include <spall/io/history_writer.h>
 #include <spall/time/explicit_integrator.h>
 
@@ -23,6 +24,8 @@ namespace spall::scene
       while (interval > 0. && next <= s.time + 0.5 * s.dt)
         next += interval;
     }
+    void save (io::ArchiveWriter &out) const { out.put (next); }
+    void load (io::ArchiveReader &in) { in.get (next); }
 
   private:
     double interval, next = 0.;
@@ -36,10 +39,18 @@ namespace spall::scene
                      const std::vector<std::unique_ptr<time::Part>> &parts, bool active);
     bool wants (const time::StepState &s) const override { return clock.due (s); }
     void observe (const time::StepState &s, const time::EnergyLedger &ledger) override;
+    /** Checkpoint: the clock, the initial energy and the length of the file. */
+    void save (io::ArchiveWriter &out) const;
+    /** Reads what save() wrote and resumes the file after its rows up to the checkpoint. */
+    void load (io::ArchiveReader &in);
 
   private:
     IntervalClock clock;
     const std::vector<std::unique_ptr<time::Part>> &parts;
+    std::string filename;
+    std::vector<std::string> columns;
+    bool active;
+    /** Opened at the first row, or resumed by load(). */
     std::unique_ptr<io::HistoryWriter> writer;
     double initial_mechanical = 0.;
     std::vector<double> row;
@@ -54,6 +65,8 @@ namespace spall::scene
     bool wants (const time::StepState &s) const override;
     void observe (const time::StepState &s, const time::EnergyLedger &) override;
     unsigned int n_frames () const { return frames; }
+    void save (io::ArchiveWriter &out) const;
+    void load (io::ArchiveReader &in);
 
   private:
     std::string directory;

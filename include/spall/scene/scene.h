@@ -1,13 +1,17 @@
 #pragma once
 
 #include <spall/mesh/host_mesh.h>
+#include <spall/scene/checkpoint.h>
 #include <spall/scene/output_estimate.h>
+#include <spall/scene/output_observers.h>
 #include <spall/scene/output_settings.h>
 #include <spall/scene/scene_file.h>
 #include <spall/time/explicit_integrator.h>
 #include <spall/time/part.h>
 
+#include <chrono>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -28,13 +32,24 @@ namespace spall::scene
 
     /**
      * Parses @p file and builds the scene. @p output_directory overrides the one of the
-     * file when not empty. Nothing is written until run().
+     * file when not empty, @p end_time its end time. Nothing is written until run().
      */
-    Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log);
+    Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log,
+           std::optional<double> end_time = {});
     ~Scene ();
 
-    /** Runs to the end time and writes summary.json; throws base::UnstableRun. */
-    void run ();
+    enum class Outcome
+    {
+      completed,
+      /** Stopped by a signal after writing a checkpoint. */
+      interrupted
+    };
+    /**
+     * Runs to the end time, writing checkpoints as the scene asks, and writes
+     * summary.json; resumes from the checkpoint folder @p restart_from if not empty
+     * (find_checkpoint). Throws base::UnstableRun after writing the state it stopped at.
+     */
+    Outcome run (const std::string &restart_from = "");
 
     const time::ExplicitIntegrator &integrator () const { return *stepper; }
     const std::vector<std::unique_ptr<time::Part>> &parts () const { return all_parts; }
@@ -43,6 +58,17 @@ namespace spall::scene
 
   private:
     void write_summary (const std::string &status, const std::string &message) const;
+    /** Writes the checkpoint folder @p name of the output directory. Collective. */
+    void write_checkpoint_folder (const std::string &name);
+    /** Reads the state of every part, the integrator and the outputs from @p checkpoint. Collective. */
+    void resume_from (const std::string &checkpoint);
+    /**
+     * After the watchdog stopped the run: the state it reached, as one more frame and
+     * as the checkpoint folder checkpoint_unstable, for inspection. Returns what was
+     * written, for the message. Collective.
+     */
+    std::string write_unstable_state ();
+    double elapsed_wall_seconds () const;
     /** Prints what the run will write and the memory it holds (OutputEstimate). Collective. */
     void report_output_estimate ();
 
@@ -53,10 +79,18 @@ namespace spall::scene
     std::vector<std::unique_ptr<time::Part>> all_parts;
     std::vector<std::unique_ptr<time::Interaction>> all_interactions;
     std::unique_ptr<time::ExplicitIntegrator> stepper;
-    std::vector<std::unique_ptr<time::StepObserver>> observers;
+    std::string scene_text;
+    CheckpointSettings checkpoint_settings;
+    std::unique_ptr<HistoryObserver> history;
+    std::unique_ptr<FrameObserver> frames;
+    std::unique_ptr<CheckpointControl> checkpoints;
     std::ostream &log;
     bool is_root;
-    double wall_seconds = 0.;
+    /** Wall time of this process's run, and of the runs before a restart. */
+    double wall_seconds = 0., earlier_wall_seconds = 0.;
+    std::chrono::steady_clock::time_point started;
+    /** The step a restart resumed at (0: none). */
+    unsigned long restart_step = 0;
     OutputEstimate estimate;
   };
 } // namespace spall::scene

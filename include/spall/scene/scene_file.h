@@ -27,6 +27,8 @@ namespace spall::scene
     void parse_into (dealii::ParameterHandler &prm) const;
 
     const std::string &path () const { return file; }
+    /** The text with its includes in place: what a restart compares. */
+    const std::string &source_text () const { return text; }
     const base::SceneContents &contents () const { return scanned; }
 
   private:

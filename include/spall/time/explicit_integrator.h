@@ -35,6 +35,18 @@ namespace spall::time
   };
 
   /**
+   * Consulted after every step, once the observers are done: writes checkpoints when
+   * they are due and may end the run early (an interruption).
+   */
+  class RunControl
+  {
+  public:
+    virtual ~RunControl () = default;
+    /** Collective. Returns true to end the run after @p state's step. */
+    virtual bool after_step (const StepState &state) = 0;
+  };
+
+  /**
    * The one explicit central-difference loop of MODEL §1 over every part and
    * interaction of the scene, with the global step dt = c_stab × min dt_crit, the
    * energy ledger, the stability watchdog, observers, progress line and phase timers.
@@ -48,12 +60,26 @@ namespace spall::time
                         std::ostream &log, bool log_active);
 
     void add_observer (StepObserver &observer) { observers.push_back (&observer); }
+    void set_run_control (RunControl &c) { control = &c; }
 
     /** Computes dt, the forces at t = 0 and the half-step start; optional eigen check. */
     void initialize ();
+    /**
+     * Instead of initialize(), for a restart: reads the step, dt and the watchdog's
+     * accounts from a checkpoint (the parts read their own state), and counts the
+     * steps to the end time of the settings, which may be later than the first run's.
+     */
+    void resume (io::ArchiveReader &in);
+    void save_state (io::ArchiveWriter &out) const;
 
-    /** Runs to the end time; throws base::UnstableRun from the watchdog. */
+    /**
+     * Runs to the end time, or until the run control ends it (interrupted() is then
+     * true); throws base::UnstableRun from the watchdog.
+     */
     void run ();
+    bool interrupted () const { return step < n_steps; }
+    /** The point of largest kinetic energy over the parts and ranks. Collective. */
+    FastestPoint fastest_point () const;
 
     double time_step () const { return dt; }
     double smallest_critical_time_step () const { return dt_crit; }
@@ -73,6 +99,7 @@ namespace spall::time
     std::vector<std::unique_ptr<Part>> &parts;
     std::vector<std::unique_ptr<Interaction>> &interactions;
     std::vector<StepObserver *> observers;
+    RunControl *control = nullptr;
     std::ostream &log;
     bool log_active;
     double dt = 0., dt_crit = 0.;

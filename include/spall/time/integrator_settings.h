@@ -17,6 +17,8 @@ namespace spall::time
     bool allow_unstable_time_step = false;
     double watchdog_tolerance = 0.05;
     unsigned int watchdog_interval = 10;
+    /** Largest speed a DE or FE node may reach [m/s]; 0: no limit but the energy bound. */
+    double speed_limit = 0.;
     bool estimate_eigenfrequency = false;
     unsigned int power_iterations = 200;
     double progress_interval = 5.;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/base/vec3.h>
 #include <spall/time/energy_ledger.h>
 
 #include <ostream>
@@ -9,10 +10,21 @@
 namespace spall::io
 {
   class JsonObject;
+  class ArchiveWriter;
+  class ArchiveReader;
 }
 
 namespace spall::time
 {
+  /** Where a part moves fastest: the largest ½ m |v|² of one of its points. */
+  struct FastestPoint
+  {
+    double kinetic_energy = 0., speed = 0.;
+    base::Vec3 position;
+    /** What the point is, for messages ("DE 1234", "FE node 56"). */
+    std::string what;
+  };
+
   /**
    * A part of the scene that owns degrees of freedom (DE assembly, FE solid, bar
    * network, rigid body). The integrator drives every part through the same
@@ -92,6 +104,26 @@ namespace spall::time
     virtual void describe (std::ostream &out) const = 0;
     /** Work done per step, for the throughput report (e.g. link updates). */
     virtual double link_updates_per_step () const = 0;
+
+    /**
+     * The point of the part with the largest kinetic energy (a DE, an FE node), for the
+     * watchdog's speed checks. Local: the integrator finds the largest over the ranks.
+     */
+    virtual FastestPoint fastest_point () const = 0;
+
+    /**
+     * Checkpoint: writes everything the part needs to go on from the end of this step
+     * (positions, half-step velocities, history variables, energy accounts, output
+     * records). Collective: a part may first rearrange its distribution among the
+     * ranks in a way that depends only on its global state, so that a restarted run
+     * starts from the very arrangement of the uninterrupted one.
+     */
+    virtual void save_state (io::ArchiveWriter &out) = 0;
+    /**
+     * Reads what save_state wrote, on the same scene and number of ranks; the output
+     * records go on in @p output_directory. Collective.
+     */
+    virtual void load_state (io::ArchiveReader &in, const std::string &output_directory) = 0;
   };
 
   /**
