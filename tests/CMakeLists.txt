@@ -81,3 +81,7 @@ add_restart_test(held_shear tests/mpi/held_shear.prm 2 mpi)
 add_restart_test(wall_impact tests/verification/wall_impact.prm 1 verification)
 add_restart_test(repartition tests/mpi/repartition.prm 2 mpi)
 add_restart_test(cantilever_pulse tests/mpi/cantilever_pulse.prm 2 mpi)
+add_test(NAME restart/options
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart_options.sh $<TARGET_FILE:spall>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/verification/bar_wave.prm ${CMAKE_CURRENT_BINARY_DIR}/restart_output/options)
+set_tests_properties(restart/options PROPERTIES LABELS mpi TIMEOUT 300)

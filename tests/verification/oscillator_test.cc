@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
 #include "scene_runner.h"
 
 #include <cmath>
@@ -119,6 +123,14 @@ namespace
         EXPECT_NE (message.find ("unstable at step"), std::string::npos) << message;
         EXPECT_NE (message.find ("c_stab = 1.047"), std::string::npos) << message;
         EXPECT_NE (message.find ("t = "), std::string::npos) << message;
+        // The state it stopped at is kept for inspection: one more frame and a checkpoint.
+        const std::string dir = run.scene->output_directory ();
+        EXPECT_NE (message.find (dir + "/checkpoint_unstable"), std::string::npos) << message;
+        EXPECT_TRUE (std::filesystem::exists (dir + "/checkpoint_unstable/header.bin"));
+        EXPECT_TRUE (std::filesystem::exists (dir + "/particles_00001.pvtu")) << message;
+        std::ifstream summary (dir + "/summary.json");
+        const std::string text ((std::istreambuf_iterator<char> (summary)), std::istreambuf_iterator<char> ());
+        EXPECT_NE (text.find ("\"status\": \"unstable\""), std::string::npos) << text;
       }
   }
 
