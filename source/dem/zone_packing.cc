@@ -9,6 +9,7 @@
 #include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -109,6 +110,22 @@ namespace spall::dem
       result.compactness = result.report->compactness;
       return result;
     }
+
+    /** Refuses DEs of @p radius that cannot fit the zone (within the mesh's box) even once. */
+    void
+    check_fits (const mesh::Region &zone, const mesh::HostMesh &mesh, const double radius, const std::string &where)
+    {
+      Vec3 lower = mesh.lower_corner (), upper = mesh.upper_corner ();
+      zone.clip_box (lower, upper);
+      const double width = std::min ({upper.x - lower.x, upper.y - lower.y, upper.z - lower.z});
+      base::check_input (width > 0., where + ": the DEM zone '" + zone.description () +
+                                       "' lies outside the mesh and holds no DE; check 'Zone' and subsection 'Mesh'");
+      base::check_input (2. * radius < width,
+                         where + ", entry 'Radius': DEs of mean radius " + std::to_string (radius) +
+                           " m are larger than the DEM zone '" + zone.description () + "', whose narrowest width in "
+                           "the mesh is " + std::to_string (width) + " m; allowed: a radius below "
+                           "half of it (a useful packing has ten or more DEs across)");
+    }
   } // namespace
 
   ZonePacking
@@ -123,6 +140,8 @@ namespace spall::dem
     const SphereFilter keep = [&] (const Vec3 &x, const double r) {
       return zone.contains (x) && mesh.contains_sphere (x, r);
     };
+    if (type != "file")
+      check_fits (zone, mesh, radius, packing_where);
     ZonePacking packing;
     if (type == "random loose")
       packing.spheres = random_loose_packing (radius, prm.get_double ("Radius ratio"), mesh.lower_corner (),

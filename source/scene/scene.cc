@@ -8,6 +8,7 @@
 #include <spall/io/vtu_writer.h>
 #include <spall/scene/output_estimate.h>
 #include <spall/scene/output_observers.h>
+#include <spall/scene/physical_ranges.h>
 #include <spall/scene/scene.h>
 
 #include <spall/scene/interruption.h>
@@ -22,6 +23,7 @@ namespace spall::scene
   Scene::declare_parameters (dealii::ParameterHandler &prm, const base::SceneContents &contents)
   {
     time::IntegratorSettings::declare_parameters (prm);
+    declare_physical_range_check (prm);
     OutputSettings::declare_parameters (prm);
     CheckpointSettings::declare_parameters (prm);
     mesh::HostMesh::declare_parameters (prm);
@@ -43,6 +45,7 @@ namespace spall::scene
       simulation.end_time = *end_time;
     settings.parse_parameters (prm);
     checkpoint_settings.parse_parameters (prm);
+    check_physical_ranges (prm, file.contents (), scene_file);
     if (!output_directory.empty ())
       settings.directory = output_directory;
     if (settings.directory.empty ())

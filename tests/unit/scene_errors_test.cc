@@ -138,3 +138,54 @@ namespace
     EXPECT_NE (m.find ("interior DEs"), std::string::npos) << m;
   }
 } // namespace
+
+namespace
+{
+  // Values in the wrong unit pass every single range but not their combination.
+  TEST (SceneErrors, YoungsModulusInMegapascalsIsCaught)
+  {
+    const std::string m = error_of ("subsection Concrete\n set Young's modulus = 30000\nend\n" + dem);
+    EXPECT_NE (m.find ("bad.prm, subsection 'Concrete'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("wave speed sqrt(E / rho) of 3.53553 m/s"), std::string::npos) << m;
+    EXPECT_NE (m.find ("100 to 20000 m/s"), std::string::npos) << m;
+    EXPECT_NE (m.find ("'Check physical ranges = false'"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, DensityInGramsPerCubicCentimetreIsCaught)
+  {
+    const std::string m = error_of ("subsection Mesh\n set Subdivisions = 2, 1, 1\nend\n"
+                                    "subsection Solid\n set Density = 2.4\nend\n");
+    EXPECT_NE (m.find ("subsection 'Solid'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("111803"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, StrengthInMegapascalsIsCaught)
+  {
+    const std::string m = error_of ("subsection DEM\n subsection Cohesive law\n  set Tensile strength = 3\n end\n"
+                                    " subsection Packing\n  set Radius = 0.1\n end\nend\n");
+    EXPECT_NE (m.find ("subsection 'DEM/Cohesive law': 'Tensile strength' = 3 Pa is 1e-10"), std::string::npos) << m;
+    EXPECT_NE (m.find ("1e-06 to 0.1"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, TheUnitCheckCanBeTurnedOff)
+  {
+    const std::string m = error_of ("subsection Simulation\n set Check physical ranges = false\nend\n"
+                                    "subsection Concrete\n set Young's modulus = 30000\nend\n" + dem);
+    EXPECT_EQ (m, "");
+  }
+
+  TEST (SceneErrors, PackingLargerThanItsRegionIsRefused)
+  {
+    const std::string m = error_of ("subsection DEM\n set Zone = box 0 0 0 1 1 0.05\n"
+                                    " subsection Packing\n  set Radius = 0.1\n end\nend\n");
+    EXPECT_NE (m.find ("subsection 'DEM/Packing', entry 'Radius'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("narrowest width in the mesh is 0.05"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, TimeStepFactorAboveOneIsRefused)
+  {
+    const std::string m = error_of ("subsection Simulation\n set Time step factor = 1.5\nend\n" + dem);
+    EXPECT_NE (m.find ("'Time step factor'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("'Allow unstable time step = true'"), std::string::npos) << m;
+  }
+} // namespace
