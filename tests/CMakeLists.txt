@@ -6,6 +6,9 @@ file(GLOB SPALL_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cc)
 add_executable(unit_tests ${SPALL_UNIT_TESTS} test_main.cc)
 target_link_libraries(unit_tests spall_lib GTest::gtest)
 deal_ii_setup_target(unit_tests)
+target_compile_definitions(unit_tests PRIVATE
+  SPALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPALL_UNIT_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/unit_output")
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Verification tests: small scenes run through the library, asserting numbers.

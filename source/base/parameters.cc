@@ -3,6 +3,7 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <memory>
 #include <sstream>
 
 namespace spall::base
@@ -14,6 +15,32 @@ namespace spall::base
     {
       return unit.empty () ? doc : "[" + unit + "] " + doc;
     }
+
+    /**
+     * deal.II's pattern, which also requires a finite number that a double holds:
+     * deal.II's own accepts 1e-400000, on which get_double() then fails.
+     */
+    class FiniteDouble : public dealii::Patterns::Double
+    {
+    public:
+      FiniteDouble (const double min, const double max) : Double (min, max), min (min), max (max) {}
+
+      bool
+      match (const std::string &test) const override
+      {
+        double value = 0.;
+        return Double::match (test) && read_number (test, value);
+      }
+
+      std::unique_ptr<dealii::Patterns::PatternBase>
+      clone () const override
+      {
+        return std::make_unique<FiniteDouble> (min, max);
+      }
+
+    private:
+      double min, max;
+    };
   } // namespace
 
   void
@@ -21,7 +48,7 @@ namespace spall::base
                   const double default_value, const double min, const double max,
                   const std::string &unit, const std::string &doc)
   {
-    prm.declare_entry (name, exact_text (default_value), dealii::Patterns::Double (min, max),
+    prm.declare_entry (name, exact_text (default_value), FiniteDouble (min, max),
                        with_unit (unit, doc));
   }
 
@@ -47,7 +74,7 @@ namespace spall::base
                 const std::string &unit, const std::string &doc)
   {
     prm.declare_entry (name, to_string (default_value),
-                       dealii::Patterns::List (dealii::Patterns::Double (min, max), 3, 3, ","),
+                       dealii::Patterns::List (FiniteDouble (min, max), 3, 3, ","),
                        with_unit (unit, doc));
   }
 
@@ -76,7 +103,11 @@ namespace spall::base
   Vec3
   get_vec3 (const dealii::ParameterHandler &prm, const std::string &name)
   {
+    // The pattern of declare_vec3 has checked three finite numbers.
     const auto parts = dealii::Utilities::split_string_list (prm.get (name), ',');
-    return {std::stod (parts.at (0)), std::stod (parts.at (1)), std::stod (parts.at (2))};
+    Vec3 v;
+    for (unsigned int d = 0; d < 3; ++d)
+      read_number (parts.at (d), v[d]);
+    return v;
   }
 } // namespace spall::base

@@ -150,8 +150,9 @@ namespace spall::mesh
   }
 
   void
-  HostMesh::parse_parameters (dealii::ParameterHandler &prm, const std::string &scene_file)
+  HostMesh::parse_parameters (dealii::ParameterHandler &prm, const std::string &scene_file, const double cell_limit)
   {
+    max_cells = cell_limit;
     prm.enter_subsection ("Mesh");
     const std::string shape = prm.get ("Shape");
     const unsigned int refinements = static_cast<unsigned int> (prm.get_integer ("Global refinements"));
@@ -166,6 +167,7 @@ namespace spall::mesh
         for (unsigned int d = 0; d < 3; ++d)
           base::check_input (hi[d] > lo[d], scene_file + ": subsection 'Mesh': 'Upper corner' must "
                                             "exceed 'Lower corner' in every direction");
+        check_cell_count (double (n[0]) * n[1] * n[2], refinements, scene_file);
         create_box (lo, hi, n);
         for (unsigned int r = 0; r < refinements; ++r)
           tria.refine_global (1);
@@ -219,6 +221,7 @@ namespace spall::mesh
     else if (axis == 2)
       dealii::GridTools::rotate (dealii::Tensor<1, 3> ({0., 1., 0.}), -0.5 * M_PI, coarse);
     dealii::GridTools::shift (dealii::Tensor<1, 3> ({centre.x, centre.y, centre.z}), coarse);
+    check_cell_count (coarse.n_active_cells (), refinements, "the cylinder");
     tria.copy_triangulation (coarse);
     dealii::Tensor<1, 3> direction;
     direction[axis] = 1.;
@@ -260,8 +263,21 @@ namespace spall::mesh
         e.print_info (info);
         throw base::InputError ("cannot read the gmsh file '" + filename + "': " + info.str ());
       }
+    check_cell_count (tria.n_active_cells (), refinements, "gmsh file '" + filename + "'");
     tria.refine_global (refinements);
     finish_creation ();
+  }
+
+  void
+  HostMesh::check_cell_count (const double coarse_cells, const unsigned int refinements, const std::string &where) const
+  {
+    const double cells = coarse_cells * std::pow (8., refinements);
+    base::check_input (cells <= max_cells,
+                       where + ", subsection 'Mesh': " + std::to_string (static_cast<long long> (coarse_cells)) +
+                         " cells refined " + std::to_string (refinements) + " times make " +
+                         std::to_string (cells) + " cells, more than the " + std::to_string (max_cells) +
+                         " that the memory limit allows ('Memory limit' in subsection 'Simulation'); lower "
+                         "'Subdivisions' or 'Global refinements'");
   }
 
   void

@@ -9,6 +9,7 @@
 #include <spall/scene/output_estimate.h>
 #include <spall/scene/output_observers.h>
 #include <spall/scene/physical_ranges.h>
+#include <spall/scene/problem_size.h>
 #include <spall/scene/scene.h>
 
 #include <spall/scene/interruption.h>
@@ -24,6 +25,7 @@ namespace spall::scene
   {
     time::IntegratorSettings::declare_parameters (prm);
     declare_physical_range_check (prm);
+    ProblemSizeLimit::declare_parameters (prm);
     OutputSettings::declare_parameters (prm);
     CheckpointSettings::declare_parameters (prm);
     mesh::HostMesh::declare_parameters (prm);
@@ -51,8 +53,12 @@ namespace spall::scene
     if (settings.directory.empty ())
       settings.directory = "output/" + std::filesystem::path (scene_file).stem ().string ();
 
+    ProblemSizeLimit size_limit;
+    size_limit.parse_parameters (prm);
     host = std::make_unique<mesh::HostMesh> ();
-    host->parse_parameters (prm, scene_file);
+    host->parse_parameters (prm, scene_file, size_limit.max_cells ());
+    if (file.contents ().has ("DEM"))
+      check_packing_size (prm, *host, size_limit, scene_file);
     parallel::LoadBalanceSettings balance;
     balance.parse_parameters (prm);
     // Model only what the scene requires: a part exists only if its subsection does.

@@ -189,3 +189,24 @@ namespace
     EXPECT_NE (m.find ("'Allow unstable time step = true'"), std::string::npos) << m;
   }
 } // namespace
+
+namespace
+{
+  // A typo that asks for far more than the machine holds is refused before anything is built.
+  TEST (SceneErrors, MeshBeyondTheMemoryLimitIsRefused)
+  {
+    const std::string m = error_of ("subsection Mesh\n set Subdivisions = 10000, 10000, 10000\nend\n" + dem);
+    EXPECT_NE (m.find ("1000000000000 cells refined 0 times"), std::string::npos) << m;
+    EXPECT_NE (m.find ("'Memory limit'"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, PackingBeyondTheMemoryLimitIsRefused)
+  {
+    const std::string m = error_of ("subsection Simulation\n set Memory limit = 1e9\nend\n"
+                                    "subsection DEM\n subsection Packing\n  set Radius = 0.0005\n end\nend\n");
+    EXPECT_NE (m.find ("subsection 'DEM/Packing', entry 'Radius'"), std::string::npos) << m;
+    // 0.64 / (4/3 pi 0.0005^3) in 1 m^3.
+    EXPECT_NE (m.find ("about 1.22231e+09 DEs"), std::string::npos) << m;
+    EXPECT_NE (m.find ("500000 DEs"), std::string::npos) << m;
+  }
+} // namespace

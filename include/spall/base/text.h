@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -14,7 +15,11 @@ namespace spall::base
     return b == std::string::npos ? std::string () : s.substr (b, e - b + 1);
   }
 
-  /** Reads @p text, blanks around it allowed, as a number into @p value; false if it is not one. */
+  /**
+   * Reads @p text, blanks around it allowed, as a number into @p value; false if it is
+   * not a finite one that a double holds (NaN, infinities, overflow and underflow, such
+   * as 1e-400000, are refused).
+   */
   inline bool
   read_number (const std::string &text, double &value)
   {
@@ -27,7 +32,7 @@ namespace spall::base
       {
         return false;
       }
-    return used > 0 && trim (text.substr (used)).empty ();
+    return used > 0 && trim (text.substr (used)).empty () && std::isfinite (value);
   }
 
   /** @p x with 17 significant digits: reads back as the same double. */

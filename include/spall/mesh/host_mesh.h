@@ -36,8 +36,11 @@ namespace spall::mesh
     HostMesh ();
 
     static void declare_parameters (dealii::ParameterHandler &prm);
-    /** Reads subsection `Mesh` and builds the triangulation. */
-    void parse_parameters (dealii::ParameterHandler &prm, const std::string &scene_file);
+    /**
+     * Reads subsection `Mesh` and builds the triangulation; refuses, before building it,
+     * a mesh of more than @p max_cells cells.
+     */
+    void parse_parameters (dealii::ParameterHandler &prm, const std::string &scene_file, double max_cells = 1e300);
 
     /** Builds a box [lower, upper] with @p subdivisions cells per direction. */
     void create_box (const base::Vec3 &lower, const base::Vec3 &upper,
@@ -96,6 +99,10 @@ namespace spall::mesh
 
   private:
     void finish_creation ();
+    /** Throws base::InputError if @p coarse_cells refined @p refinements times exceed the limit. */
+    void check_cell_count (double coarse_cells, unsigned int refinements, const std::string &where) const;
+
+    double max_cells = 1e300;
     /** Repartitions with @p weight per active cell (this rank's are used) and records them. Collective. */
     void repartition_with (const std::vector<unsigned int> &weight);
 
