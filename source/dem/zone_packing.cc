@@ -120,10 +120,11 @@ namespace spall::dem
       const double width = std::min ({upper.x - lower.x, upper.y - lower.y, upper.z - lower.z});
       base::check_input (width > 0., where + ": the DEM zone '" + zone.description () +
                                        "' lies outside the mesh and holds no DE; check 'Zone' and subsection 'Mesh'");
-      base::check_input (2. * radius < width,
+      // A single layer that fills the width exactly is a packing (a chain, a link test).
+      base::check_input (2. * radius <= width * (1. + 1e-9),
                          where + ", entry 'Radius': DEs of mean radius " + std::to_string (radius) +
                            " m are larger than the DEM zone '" + zone.description () + "', whose narrowest width in "
-                           "the mesh is " + std::to_string (width) + " m; allowed: a radius below "
+                           "the mesh is " + std::to_string (width) + " m; allowed: a radius up to "
                            "half of it (a useful packing has ten or more DEs across)");
     }
   } // namespace

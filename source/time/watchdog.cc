@@ -35,11 +35,12 @@ namespace spall::time
   std::string
   Watchdog::symptom (const bool finite, const double relative, const FastestPoint &fastest) const
   {
-    std::ostringstream message;
-    const std::string knob = " The time step factor c_stab = " + std::to_string (time_step_factor) +
-                             " (entry 'Time step factor' in subsection 'Simulation') is the likely cause: "
-                             "an isolated link is stable up to c_stab = 1, an assembly often below; "
-                             "reduce it (0.2 is the default) or check the stiffnesses and loads of the scene.";
+    std::ostringstream message, knob_text;
+    knob_text << " The time step factor c_stab = " << time_step_factor
+              << " (entry 'Time step factor' in subsection 'Simulation') is the likely cause: an isolated link is "
+                 "stable up to c_stab = 1, an assembly often below; reduce it (0.2 is the default) or check the "
+                 "stiffnesses and loads of the scene.";
+    const std::string knob = knob_text.str ();
     if (!finite)
       message << "the state or the energies are no longer finite (NaN or Inf)." << knob;
     else if (relative > tolerance)

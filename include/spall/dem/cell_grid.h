@@ -15,6 +15,12 @@ namespace spall::dem
    * sorted by cell (counting sort, CSR offsets). Used to find link and contact
    * candidates in O(N): with a cell size at least the largest interaction distance,
    * every pair within that distance lies in the same or adjacent cells.
+   *
+   * When the box would need more than 8 N + 1000 cells (a few DEs flown far from the
+   * rest, or a state gone unstable), only the occupied cells are kept, sorted by their
+   * integer coordinates and found by binary search: memory stays O(N) and the cells
+   * keep their size, so the pairs visited stay those of the DEs' neighbourhoods. Points
+   * with non-finite coordinates fall into one corner cell.
    */
   class CellGrid
   {
@@ -29,14 +35,29 @@ namespace spall::dem
     template <typename Visitor>
     void for_each_candidate_pair (Visitor &&visit) const;
 
+    /** True when only the occupied cells are stored. */
+    bool is_sparse () const { return sparse; }
+
   private:
-    std::int64_t cell_of (const Vec3 &x, int &cx, int &cy, int &cz) const;
+    /** Integer cell coordinates of @p x, clamped to the grid (NaN: 0). */
+    void coordinates_of (const Vec3 &x, std::int64_t c[3]) const;
+    /** Index in cell_start of the cell at @p c, or -1 if it holds no point. */
+    std::int64_t cell_index (const std::int64_t c[3]) const;
+    static std::uint64_t key_of (const std::int64_t c[3])
+    {
+      return (static_cast<std::uint64_t> (c[2]) << 42) | (static_cast<std::uint64_t> (c[1]) << 21) |
+             static_cast<std::uint64_t> (c[0]);
+    }
 
     const std::vector<Vec3> *points = nullptr;
     std::size_t n_points = 0;
     Vec3 origin;
     double inv_h = 1.;
-    int nx = 1, ny = 1, nz = 1;
+    /** Cells per direction (dense), or the coordinate range 2^21 (sparse). */
+    std::int64_t n[3] = {1, 1, 1};
+    bool sparse = false;
+    /** Sparse: the keys of the occupied cells, sorted. */
+    std::vector<std::uint64_t> occupied;
     std::vector<std::uint32_t> cell_start, sorted;
     std::vector<std::int64_t> point_cell;
   };
@@ -47,20 +68,22 @@ namespace spall::dem
   {
     for (std::size_t i = 0; i < n_points; ++i)
       {
-        int cx, cy, cz;
-        cell_of ((*points)[i], cx, cy, cz);
+        std::int64_t c[3];
+        coordinates_of ((*points)[i], c);
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
               {
-                const int x = cx + dx, y = cy + dy, z = cz + dz;
-                if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz)
+                const std::int64_t at[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
+                if (at[0] < 0 || at[1] < 0 || at[2] < 0 || at[0] >= n[0] || at[1] >= n[1] || at[2] >= n[2])
                   continue;
-                const std::int64_t c = (static_cast<std::int64_t> (z) * ny + y) * nx + x;
+                const std::int64_t cell = cell_index (at);
+                if (cell < 0)
+                  continue;
                 // A cell lists its points in increasing index (counting sort): the
                 // partners j > i start after a binary search.
-                const auto end = sorted.begin () + cell_start[c + 1];
-                for (auto k = std::upper_bound (sorted.begin () + cell_start[c], end, static_cast<std::uint32_t> (i));
+                const auto end = sorted.begin () + cell_start[cell + 1];
+                for (auto k = std::upper_bound (sorted.begin () + cell_start[cell], end, static_cast<std::uint32_t> (i));
                      k != end; ++k)
                   visit (i, static_cast<std::size_t> (*k));
               }
