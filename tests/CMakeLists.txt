@@ -84,6 +84,12 @@ add_restart_test(held_shear tests/mpi/held_shear.prm 2 mpi)
 add_restart_test(wall_impact tests/verification/wall_impact.prm 1 verification)
 add_restart_test(repartition tests/mpi/repartition.prm 2 mpi)
 add_restart_test(cantilever_pulse tests/mpi/cantilever_pulse.prm 2 mpi)
+# spall study stability on the one-link oscillator: its limit is c_stab = 1 (label unit).
+add_test(NAME cli/study_stability
+         COMMAND spall study stability ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.prm
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/cli_output/study_stability --tolerance 0.005)
+set_tests_properties(cli/study_stability PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "measured stability limit: c_stab = 1\\.00[0-4]")
 add_test(NAME restart/options
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart_options.sh $<TARGET_FILE:spall>
                  ${CMAKE_CURRENT_SOURCE_DIR}/verification/bar_wave.prm ${CMAKE_CURRENT_BINARY_DIR}/restart_output/options)

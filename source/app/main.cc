@@ -7,6 +7,7 @@
 #include <spall/scene/checkpoint.h>
 #include <spall/scene/pack_command.h>
 #include <spall/scene/scene.h>
+#include <spall/study/stability_limit.h>
 
 #include <filesystem>
 #include <iostream>
@@ -34,6 +35,9 @@ namespace
     "  spall calibrate fracture FILE.prm --output DIR\n"
     "                                       identify T, C0 (and zeta) of the cohesive law\n"
     "                                       from f_t, f_c (and G_F) (writes DIR/fracture.prm)\n"
+    "  spall study stability SCENE.prm --output DIR [--tolerance T] [--largest-factor C]\n"
+    "                                       the largest stable time step factor of the scene\n"
+    "                                       (bisection over runs), against the power iteration\n"
     "  spall info --parameters              every scene parameter: documentation, type,\n"
     "                                       range and default\n"
     "  spall --help | --version\n"
@@ -124,7 +128,9 @@ namespace
                                   "scene; run the changed one anew");
       }
     spall::scene::SceneFile file (scene_path);
-    spall::scene::Scene scene (file, output, std::cout, options.end_time);
+    spall::scene::SceneOverrides overrides;
+    overrides.end_time = options.end_time;
+    spall::scene::Scene scene (file, output, std::cout, overrides);
     if (only_check)
       {
         if (root)
@@ -195,6 +201,13 @@ main (int argc, char **argv)
             spall::calibration::calibrate_elastic_command (args[2], args[4], std::cout);
           else
             spall::calibration::calibrate_fracture_command (args[2], args[4], std::cout);
+          return 0;
+        }
+      if (args[0] == "study")
+        {
+          spall::base::check_input (args.size () >= 2 && args[1] == "stability",
+                                    std::string ("usage: spall study stability SCENE.prm --output DIR\n") + usage);
+          spall::study::stability_command (args, std::cout);
           return 0;
         }
       if (args[0] == "run" || args[0] == "check")

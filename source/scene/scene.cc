@@ -6,13 +6,12 @@
 #include <spall/fem/solid_part.h>
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
+#include <spall/scene/interruption.h>
 #include <spall/scene/output_estimate.h>
 #include <spall/scene/output_observers.h>
 #include <spall/scene/physical_ranges.h>
 #include <spall/scene/problem_size.h>
 #include <spall/scene/scene.h>
-
-#include <spall/scene/interruption.h>
 
 #include <chrono>
 #include <filesystem>
@@ -35,7 +34,7 @@ namespace spall::scene
   }
 
   Scene::Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log,
-                const std::optional<double> end_time)
+                const SceneOverrides &overrides)
     : scene_file (file.path ()), scene_text (file.source_text ()), log (log),
       is_root (dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0)
   {
@@ -43,10 +42,15 @@ namespace spall::scene
     declare_parameters (prm, file.contents ());
     file.parse_into (prm);
     simulation.parse_parameters (prm, scene_file.c_str ());
-    if (end_time)
-      simulation.end_time = *end_time;
+    if (overrides.end_time)
+      simulation.end_time = *overrides.end_time;
+    if (overrides.time_step_factor)
+      simulation.time_step_factor = *overrides.time_step_factor;
+    simulation.estimate_eigenfrequency = simulation.estimate_eigenfrequency || overrides.estimate_eigenfrequency;
     settings.parse_parameters (prm);
     checkpoint_settings.parse_parameters (prm);
+    if (!overrides.periodic_checkpoints)
+      checkpoint_settings = {0., 0., false};
     check_physical_ranges (prm, file.contents (), scene_file);
     if (!output_directory.empty ())
       settings.directory = output_directory;

@@ -68,10 +68,10 @@ namespace
           moved_x = p.position[i].x - p.initial_position[i].x;  // free: one motion
         }
     for (std::size_t i = 0; i < p.n_owned; ++i)
-      {
-        if (p.motion_group[i] >= 0)
+      if (p.motion_group[i] >= 0)
+        {
           EXPECT_NEAR (p.position[i].x - p.initial_position[i].x, moved_x, 1e-15);
-      }
+        }
     EXPECT_GT (n_platen, 100u);
     EXPECT_GT (moved_x, 0.);
     const auto px = run.column ("dem: momentum x"), t = run.column ("time");

@@ -18,6 +18,17 @@
 
 namespace spall::scene
 {
+  /** What a command changes in a scene without editing its file. */
+  struct SceneOverrides
+  {
+    std::optional<double> end_time;
+    /** c_stab, accepted above 1 (stability studies). */
+    std::optional<double> time_step_factor;
+    bool estimate_eigenfrequency = false;
+    /** False: no checkpoint but on a signal (trial runs of a study). */
+    bool periodic_checkpoints = true;
+  };
+
   /**
    * A scene built from its .prm file: the host mesh, the parts and interactions the
    * file asks for (and no others), the integrator and the outputs (VTU frames,
@@ -32,10 +43,10 @@ namespace spall::scene
 
     /**
      * Parses @p file and builds the scene. @p output_directory overrides the one of the
-     * file when not empty, @p end_time its end time. Nothing is written until run().
+     * file when not empty, @p overrides some of its entries. Nothing is written until run().
      */
     Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log,
-           std::optional<double> end_time = {});
+           const SceneOverrides &overrides = {});
     ~Scene ();
 
     enum class Outcome
