@@ -6,6 +6,8 @@
 #include <spall/scene/scene.h>
 #include <spall/study/stability_limit.h>
 
+#include <mpi.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -21,7 +23,10 @@ namespace spall::study
     run_trial (const std::string &scene_file, const std::string &directory, const std::optional<double> factor,
                const bool estimate, StabilityLimit &limit)
     {
-      std::filesystem::remove_all (directory);
+      // The trial of a factor tried before (a rerun of the study) starts afresh.
+      if (parallel::this_rank () == 0)
+        std::filesystem::remove_all (directory);
+      MPI_Barrier (MPI_COMM_WORLD);
       scene::SceneOverrides overrides;
       overrides.time_step_factor = factor;
       overrides.estimate_eigenfrequency = estimate;
