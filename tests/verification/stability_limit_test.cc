@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -59,5 +60,34 @@ namespace
     ASSERT_GT (limit.smallest_unstable, 0.);
     EXPECT_GT (limit.measured (), 0.97 * limit.power_iteration_factor);
     EXPECT_LT (limit.measured (), 1.05 * limit.power_iteration_factor);
+  }
+
+  TEST (StabilityLimit, AnAssemblyRunsLongAtNineTenthsOfItsMeasuredLimit)
+  {
+    // The extremes suite's long run: 2e4 steps in CI, 1e5 with SPALL_LONG_TESTS=1, at
+    // 0.9 of the block's measured limit. The run must complete and keep its energy
+    // balance: measured 7.8e-7 of its energy over 2e4 steps and 1.5e-5 over 1e5. The
+    // error grows faster than the step count (the contacts that close and open over the
+    // long run change the assembly whose limit was measured), hence a bound of 1e-4.
+    const std::string block =
+      with_entry (with_entry (read_scene ("bonded_block.prm"), "Random amplitude", "0.05"), "End time", "4e-4");
+    const auto limit = limit_of ("stability_block_long", block, 0.01);
+    const double factor = 0.9 * limit.largest_stable;
+    const double steps = std::getenv ("SPALL_LONG_TESTS") ? 1e5 : 2e4;
+    std::ostringstream end_time, c;
+    end_time.precision (17);
+    c.precision (17);
+    end_time << steps * factor * limit.smallest_critical_step;
+    c << factor;
+    std::string text = with_entry (with_entry (block, "End time", end_time.str ()), "Time step factor", c.str ());
+    text = with_entry (with_entry (text, "Watchdog interval", "10"), "History interval", "1e-4");
+    spall::testing::SceneRun run ("stability_block_long_run", text);
+    run.run ();
+    const double done = static_cast<double> (run.scene->integrator ().n_steps_done ());
+    EXPECT_NEAR (done, steps, 1.);
+    EXPECT_LT (run.scene->integrator ().watchdog ().worst_relative_error (), 1e-4);
+    std::cout << done << " steps at c_stab = " << factor << " (0.9 of " << limit.largest_stable
+              << "): worst relative balance error " << run.scene->integrator ().watchdog ().worst_relative_error ()
+              << "\n";
   }
 } // namespace
