@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <spall/base/exceptions.h>
+#include <spall/base/text.h>
 #include <spall/base/version.h>
 #include <spall/calibration/calibrate_command.h>
 #include <spall/scene/checkpoint.h>
@@ -78,17 +79,8 @@ namespace
         else if (arg == "--end-time" && has_value && !only_check)
           {
             const std::string &value = args[++a];
-            std::size_t used = 0;
             double t = -1.;
-            try
-              {
-                t = std::stod (value, &used);
-              }
-            catch (const std::exception &)
-              {
-                used = 0;
-              }
-            spall::base::check_input (used == value.size () && t > 0. && t <= 1e3,
+            spall::base::check_input (spall::base::read_number (value, t) && t > 0. && t <= 1e3,
                                       "--end-time '" + value + "': allowed is a time in (0, 1000] s");
             options.end_time = t;
           }

@@ -6,22 +6,32 @@
 #include <spall/io/archive.h>
 #include <spall/parallel/reductions.h>
 
+#include <cmath>
+
 namespace spall::dem
 {
   time::FastestPoint
   DemPart::fastest_point () const
   {
     time::FastestPoint fastest;
+    std::size_t at = particles.n_owned;
     for (std::size_t i = 0; i < particles.n_owned; ++i)
       {
         const double energy = 0.5 * particles.mass[i] * norm_square (particles.velocity[i]);
-        if (energy > fastest.kinetic_energy)
+        if (energy > fastest.kinetic_energy || !std::isfinite (energy))
           {
             fastest.kinetic_energy = energy;
-            fastest.speed = norm (particles.velocity[i]);
-            fastest.position = particles.position[i];
-            fastest.what = "DE " + std::to_string (particles.global_id[i]);
+            at = i;
+            if (!std::isfinite (energy))
+              break;
           }
+      }
+    if (at < particles.n_owned)
+      {
+        fastest.speed = norm (particles.velocity[at]);
+        fastest.position = particles.position[at];
+        fastest.kind = time::FastestPoint::Kind::de;
+        fastest.id = particles.global_id[at];
       }
     return fastest;
   }
@@ -31,7 +41,7 @@ namespace spall::dem
   // that it migrates, rebuilds and repartitions at the very steps the uninterrupted run
   // does and every sum over a rank adds the same terms.
   void
-  DemPart::save_state (io::ArchiveWriter &out)
+  DemPart::save_state (io::ArchiveWriter &out) const
   {
     out.section ("dem");
     out.put (static_cast<std::uint64_t> (n_global));

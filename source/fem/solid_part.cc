@@ -510,22 +510,29 @@ namespace spall::fem
   {
     // Per degree of freedom: ½ m_i v_i² of one component bounds the node's share.
     time::FastestPoint fastest;
-    const auto owned = dof_handler.locally_owned_dofs ();
+    unsigned int at = v.locally_owned_size ();
     for (unsigned int i = 0; i < v.locally_owned_size (); ++i)
       {
         const double energy = 0.5 * mass.local_element (i) * v.local_element (i) * v.local_element (i);
-        if (energy > fastest.kinetic_energy)
+        if (energy > fastest.kinetic_energy || !std::isfinite (energy))
           {
             fastest.kinetic_energy = energy;
-            fastest.speed = std::abs (v.local_element (i));
-            fastest.what = "FE degree of freedom " + std::to_string (owned.nth_index_in_set (i));
+            at = i;
+            if (!std::isfinite (energy))
+              break;
           }
+      }
+    if (at < v.locally_owned_size ())
+      {
+        fastest.speed = std::abs (v.local_element (at));
+        fastest.kind = time::FastestPoint::Kind::fe_dof;
+        fastest.id = dof_handler.locally_owned_dofs ().nth_index_in_set (at);
       }
     return fastest;
   }
 
   void
-  SolidPart::save_state (io::ArchiveWriter &out)
+  SolidPart::save_state (io::ArchiveWriter &out) const
   {
     out.section ("solid");
     out.put (static_cast<std::uint64_t> (dof_handler.n_dofs ()));

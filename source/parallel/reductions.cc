@@ -86,17 +86,8 @@ namespace spall::parallel
   }
 
   void
-  broadcast (std::vector<double> &values, const unsigned int root)
+  broadcast_bytes (void *data, const std::size_t n, const unsigned int root)
   {
-    MPI_Bcast (values.data (), static_cast<int> (values.size ()), MPI_DOUBLE, static_cast<int> (root), MPI_COMM_WORLD);
-  }
-
-  void
-  broadcast (std::string &text, const unsigned int root)
-  {
-    unsigned long size = text.size ();
-    MPI_Bcast (&size, 1, MPI_UNSIGNED_LONG, static_cast<int> (root), MPI_COMM_WORLD);
-    text.resize (size);
-    MPI_Bcast (text.data (), static_cast<int> (size), MPI_CHAR, static_cast<int> (root), MPI_COMM_WORLD);
+    MPI_Bcast (data, static_cast<int> (n), MPI_BYTE, static_cast<int> (root), MPI_COMM_WORLD);
   }
 } // namespace spall::parallel

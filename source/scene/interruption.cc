@@ -7,6 +7,8 @@ namespace spall::scene
   namespace
   {
     volatile std::sig_atomic_t signal_received = 0;
+    void (*previous_term) (int) = SIG_DFL;
+    void (*previous_int) (int) = SIG_DFL;
 
     void
     note_signal (const int signal)
@@ -19,14 +21,14 @@ namespace spall::scene
   InterruptionGuard::InterruptionGuard ()
   {
     signal_received = 0;
-    std::signal (SIGTERM, note_signal);
-    std::signal (SIGINT, note_signal);
+    previous_term = std::signal (SIGTERM, note_signal);
+    previous_int = std::signal (SIGINT, note_signal);
   }
 
   InterruptionGuard::~InterruptionGuard ()
   {
-    std::signal (SIGTERM, SIG_DFL);
-    std::signal (SIGINT, SIG_DFL);
+    std::signal (SIGTERM, previous_term);
+    std::signal (SIGINT, previous_int);
   }
 
   int

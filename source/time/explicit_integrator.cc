@@ -127,17 +127,13 @@ namespace spall::time
     FastestPoint fastest;
     for (const auto &part : parts)
       {
-        FastestPoint p = part->fastest_point ();
+        const FastestPoint p = part->fastest_point ();
         if (p.kinetic_energy > fastest.kinetic_energy || !std::isfinite (p.kinetic_energy))
-          fastest = std::move (p);
+          fastest = p;
       }
     // The rank holding the largest tells the others what and where it is.
-    const unsigned int holder = parallel::rank_of_max (fastest.kinetic_energy);
-    std::vector<double> numbers = {fastest.kinetic_energy, fastest.speed, fastest.position.x, fastest.position.y,
-                                   fastest.position.z};
-    parallel::broadcast (numbers, holder);
-    parallel::broadcast (fastest.what, holder);
-    return {numbers[0], numbers[1], {numbers[2], numbers[3], numbers[4]}, fastest.what};
+    parallel::broadcast (fastest, parallel::rank_of_max (fastest.kinetic_energy));
+    return fastest;
   }
 
   void

@@ -26,8 +26,19 @@ namespace spall::time
     point_text (const FastestPoint &p)
     {
       std::ostringstream text;
-      text << p.what << " at (" << p.position.x << ", " << p.position.y << ", " << p.position.z << ") m moves at "
-           << p.speed << " m/s";
+      text << (p.kind == FastestPoint::Kind::fe_dof ? "FE degree of freedom " : "DE ") << p.id << " at ("
+           << p.position.x << ", " << p.position.y << ", " << p.position.z << ") m moves at " << p.speed << " m/s";
+      return text.str ();
+    }
+
+    std::string
+    time_step_knob (const double time_step_factor)
+    {
+      std::ostringstream text;
+      text << " The time step factor c_stab = " << time_step_factor
+           << " (entry 'Time step factor' in subsection 'Simulation') is the likely cause: an isolated link is "
+              "stable up to c_stab = 1, an assembly often below; reduce it (0.2 is the default) or check the "
+              "stiffnesses and loads of the scene.";
       return text.str ();
     }
   } // namespace
@@ -35,26 +46,25 @@ namespace spall::time
   std::string
   Watchdog::symptom (const bool finite, const double relative, const FastestPoint &fastest) const
   {
-    std::ostringstream message, knob_text;
-    knob_text << " The time step factor c_stab = " << time_step_factor
-              << " (entry 'Time step factor' in subsection 'Simulation') is the likely cause: an isolated link is "
-                 "stable up to c_stab = 1, an assembly often below; reduce it (0.2 is the default) or check the "
-                 "stiffnesses and loads of the scene.";
-    const std::string knob = knob_text.str ();
-    if (!finite)
-      message << "the state or the energies are no longer finite (NaN or Inf)." << knob;
-    else if (relative > tolerance)
-      message << "the energy balance error is " << relative * 100. << " % of the energy of the run, above the "
-              << "watchdog tolerance of " << tolerance * 100. << " %." << knob;
     // Twice the budget: the point's ½ m v² is taken at the half step, half a step ahead
     // of the budget, which near the start of a run from rest is a few per cent.
-    else if (fastest.kinetic_energy > 2. * (1. + tolerance) * budget)
+    const bool too_much_energy = fastest.kinetic_energy > 2. * (1. + tolerance) * budget;
+    const bool too_fast = speed_limit > 0. && fastest.speed > speed_limit;
+    if (finite && relative <= tolerance && !too_much_energy && !too_fast)
+      return "";
+    std::ostringstream message;
+    if (!finite)
+      message << "the state or the energies are no longer finite (NaN or Inf)." << time_step_knob (time_step_factor);
+    else if (relative > tolerance)
+      message << "the energy balance error is " << relative * 100. << " % of the energy of the run, above the "
+              << "watchdog tolerance of " << tolerance * 100. << " %." << time_step_knob (time_step_factor);
+    else if (too_much_energy)
       message << point_text (fastest) << ": its kinetic energy " << fastest.kinetic_energy
               << " J is more than twice all the energy the run has received (" << budget
               << " J, initial energy and work of the loads), which no physics allows. An instability local to it: "
                  "a link, contact or wall there is stiffer than the step allows (small DEs are the stiffest)."
-              << knob;
-    else if (speed_limit > 0. && fastest.speed > speed_limit)
+              << time_step_knob (time_step_factor);
+    else
       message << point_text (fastest) << ", above the speed limit of " << speed_limit
               << " m/s (entry 'Speed limit' in subsection 'Simulation'). If the loads or the impact make this "
                  "speed physical, raise the limit; otherwise lower c_stab = "

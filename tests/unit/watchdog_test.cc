@@ -33,7 +33,7 @@ namespace
   FastestPoint
   de (const double kinetic_energy, const double speed)
   {
-    return {kinetic_energy, speed, {0.1, 0.2, 0.3}, "DE 42"};
+    return {kinetic_energy, speed, {0.1, 0.2, 0.3}, FastestPoint::Kind::de, 42};
   }
 
   TEST (Watchdog, BalancedRunPasses)

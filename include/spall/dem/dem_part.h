@@ -83,7 +83,7 @@ namespace spall::dem
     const MicroMacro &elastic_law () const { return law; }
 
     time::FastestPoint fastest_point () const override;
-    void save_state (io::ArchiveWriter &out) override;
+    void save_state (io::ArchiveWriter &out) const override;
     void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
     /**
      * The host mesh carries another part (an FE solid) whose degrees of freedom follow

@@ -74,7 +74,7 @@ namespace spall::fem
     double link_updates_per_step () const override { return static_cast<double> (dof_handler.n_dofs ()); }
 
     time::FastestPoint fastest_point () const override;
-    void save_state (io::ArchiveWriter &out) override;
+    void save_state (io::ArchiveWriter &out) const override;
     void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
 
     const dealii::DoFHandler<3> &dofs () const { return dof_handler; }

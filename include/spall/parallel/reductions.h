@@ -3,7 +3,7 @@
 #include <spall/base/vec3.h>
 
 #include <cstddef>
-#include <string>
+#include <type_traits>
 #include <vector>
 
 namespace spall::parallel
@@ -24,7 +24,14 @@ namespace spall::parallel
   bool all (bool local);
   /** The lowest rank holding the largest @p local (NaN counts as the largest). */
   unsigned int rank_of_max (double local);
-  /** Replaces @p values (the same size everywhere) by those of rank @p root. */
-  void broadcast (std::vector<double> &values, unsigned int root);
-  void broadcast (std::string &text, unsigned int root);
+  /** Replaces the @p n bytes at @p data by those of rank @p root. */
+  void broadcast_bytes (void *data, std::size_t n, unsigned int root);
+  /** Replaces @p value (plain data) by that of rank @p root. */
+  template <typename T>
+  void
+  broadcast (T &value, const unsigned int root)
+  {
+    static_assert (std::is_trivially_copyable_v<T>);
+    broadcast_bytes (&value, sizeof (T), root);
+  }
 } // namespace spall::parallel

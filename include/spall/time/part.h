@@ -3,6 +3,8 @@
 #include <spall/base/vec3.h>
 #include <spall/time/energy_ledger.h>
 
+#include <cstdint>
+
 #include <ostream>
 #include <string>
 #include <vector>
@@ -16,13 +18,23 @@ namespace spall::io
 
 namespace spall::time
 {
-  /** Where a part moves fastest: the largest ½ m |v|² of one of its points. */
+  /**
+   * Where a part moves fastest: the largest ½ m |v|² of one of its points. Plain data,
+   * so that the rank holding the largest sends it to the others in one message.
+   */
   struct FastestPoint
   {
+    enum class Kind : std::uint8_t
+    {
+      none,
+      de,
+      fe_dof
+    };
     double kinetic_energy = 0., speed = 0.;
     base::Vec3 position;
-    /** What the point is, for messages ("DE 1234", "FE node 56"). */
-    std::string what;
+    Kind kind = Kind::none;
+    /** The DE's global id or the FE degree of freedom's global index. */
+    std::uint64_t id = 0;
   };
 
   /**
@@ -112,13 +124,11 @@ namespace spall::time
     virtual FastestPoint fastest_point () const = 0;
 
     /**
-     * Checkpoint: writes everything the part needs to go on from the end of this step
-     * (positions, half-step velocities, history variables, energy accounts, output
-     * records). Collective: a part may first rearrange its distribution among the
-     * ranks in a way that depends only on its global state, so that a restarted run
-     * starts from the very arrangement of the uninterrupted one.
+     * Checkpoint: writes this rank's share of everything the part needs to go on from
+     * the end of this step (positions, half-step velocities, history variables, energy
+     * accounts, its distribution among the ranks, output records). Local.
      */
-    virtual void save_state (io::ArchiveWriter &out) = 0;
+    virtual void save_state (io::ArchiveWriter &out) const = 0;
     /**
      * Reads what save_state wrote, on the same scene and number of ranks; the output
      * records go on in @p output_directory. Collective.
