@@ -90,6 +90,11 @@ add_test(NAME cli/study_stability
                  --output ${CMAKE_CURRENT_BINARY_DIR}/cli_output/study_stability --tolerance 0.005)
 set_tests_properties(cli/study_stability PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "measured stability limit: c_stab = 1\\.00[0-4]")
+# spall study sweep: table, plots, reuse, refusal, runs on two ranks (label mpi).
+add_test(NAME cli/study_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_sweep.sh $<TARGET_FILE:spall>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output/study_sweep)
+set_tests_properties(cli/study_sweep PROPERTIES LABELS mpi TIMEOUT 300)
 add_test(NAME restart/options
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart_options.sh $<TARGET_FILE:spall>
                  ${CMAKE_CURRENT_SOURCE_DIR}/verification/bar_wave.prm ${CMAKE_CURRENT_BINARY_DIR}/restart_output/options)

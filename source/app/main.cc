@@ -9,6 +9,10 @@
 #include <spall/scene/pack_command.h>
 #include <spall/scene/scene.h>
 #include <spall/study/stability_limit.h>
+#include <spall/study/sweep_plan.h>
+#include <spall/study/sweep_report.h>
+
+#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
@@ -20,14 +24,17 @@ namespace
 {
   const char *usage =
     "usage:\n"
-    "  spall run SCENE.prm [--output DIR] [--force]\n"
+    "  spall run SCENE.prm [--output DIR] [--force] [--set PATH=VALUE]...\n"
     "                                       run a scene (also under mpirun -np N); --force\n"
-    "                                       overwrites the results of an earlier run\n"
+    "                                       overwrites the results of an earlier run; --set\n"
+    "                                       changes an entry, e.g. --set 'Simulation/Time step\n"
+    "                                       factor=0.1', without editing the file\n"
     "  spall run --restart DIR [--end-time T]\n"
     "                                       resume the run whose output is DIR from its last\n"
     "                                       checkpoint (same scene, same number of ranks),\n"
     "                                       up to its end time or to T\n"
-    "  spall check SCENE.prm                parse and build a scene without running it\n"
+    "  spall check SCENE.prm [--set PATH=VALUE]...\n"
+    "                                       parse and build a scene without running it\n"
     "  spall pack SCENE.prm --output FILE   pack the scene's DEM zone into a packing file\n"
     "                                       (read back with DEM/Packing/Type = file)\n"
     "  spall calibrate elastic FILE.prm --output DIR\n"
@@ -39,6 +46,12 @@ namespace
     "  spall study stability SCENE.prm --output DIR [--tolerance T] [--largest-factor C]\n"
     "                                       the largest stable time step factor of the scene\n"
     "                                       (bisection over runs), against the power iteration\n"
+    "  spall study sweep SCENE.prm --output DIR --vary PATH=V1,V2,... --result SPEC\n"
+    "                  [--reference LABEL=VALUE|finest] [--jobs N] [--ranks R]\n"
+    "                                       run the scene over a grid of values (several runs\n"
+    "                                       at once) and tabulate and plot results against\n"
+    "                                       wall time and memory, with errors against the\n"
+    "                                       reference and a Richardson estimate\n"
     "  spall info --parameters              every scene parameter: documentation, type,\n"
     "                                       range and default\n"
     "  spall --help | --version\n"
@@ -58,6 +71,7 @@ namespace
   struct RunOptions
   {
     std::string scene, output, restart;
+    std::vector<std::string> settings;
     std::optional<double> end_time;
     bool force = false;
   };
@@ -74,6 +88,8 @@ namespace
           options.force = true;
         else if (arg == "--output" && has_value && !only_check)
           options.output = args[++a];
+        else if (arg == "--set" && has_value)
+          options.settings.push_back (args[++a]);
         else if (arg == "--restart" && has_value && !only_check)
           options.restart = args[++a];
         else if (arg == "--end-time" && has_value && !only_check)
@@ -96,6 +112,8 @@ namespace
                                       : std::string ("missing scene file\n") + usage);
     spall::base::check_input (!restart || (options.output.empty () && !options.force),
                               "--restart DIR goes on in DIR: --output and --force do not apply");
+    spall::base::check_input (!restart || options.settings.empty (),
+                              "--restart DIR resumes the run with the settings it had: --set does not apply");
     spall::base::check_input (restart || !options.end_time,
                               "--end-time goes with --restart; in a new run, set 'End time' in the scene");
     return options;
@@ -107,19 +125,21 @@ namespace
     const RunOptions options = parse_run_options (args, only_check);
     const bool root = dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0;
     std::string checkpoint, scene_path = options.scene, output = options.output;
+    std::vector<std::string> settings = options.settings;
     if (!options.restart.empty ())
       {
         checkpoint = spall::scene::find_checkpoint (options.restart);
         const spall::scene::CheckpointHeader header = spall::scene::read_checkpoint_header (checkpoint);
         scene_path = header.scene_file;
+        settings = header.settings;
         output = options.restart;
-        spall::scene::SceneFile now (scene_path);
+        spall::scene::SceneFile now (scene_path, settings);
         spall::base::check_input (now.source_text () == header.scene_text,
                                   "scene file '" + scene_path + "' (or a file it includes) has changed since the "
                                   "checkpoint in '" + checkpoint + "' was written: a restart resumes the same "
                                   "scene; run the changed one anew");
       }
-    spall::scene::SceneFile file (scene_path);
+    spall::scene::SceneFile file (scene_path, settings);
     spall::scene::SceneOverrides overrides;
     overrides.end_time = options.end_time;
     spall::scene::Scene scene (file, output, std::cout, overrides);
@@ -144,11 +164,46 @@ namespace
                 << "/checkpoint; resume with: spall run --restart " << directory.string () << std::endl;
     return 4;
   }
+
+  /** The path of this program, for the runs of a study. */
+  std::string
+  this_executable (const char *argv0)
+  {
+    std::error_code error;
+    const std::filesystem::path self = std::filesystem::read_symlink ("/proc/self/exe", error);
+    return error ? std::string (argv0) : self.string ();
+  }
+
+  /**
+   * `spall study sweep`, before MPI starts: the study only starts and waits for its
+   * runs, and a process inside MPI should not fork others that start MPI themselves.
+   */
+  int
+  sweep_without_mpi (const std::vector<std::string> &args, const char *argv0)
+  {
+    try
+      {
+        spall::study::sweep_command (args, this_executable (argv0), std::cout);
+        return 0;
+      }
+    catch (const spall::base::InputError &e)
+      {
+        std::cerr << "spall: error: " << e.what () << std::endl;
+        return 2;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "spall: internal error: " << e.what () << std::endl;
+        return 1;
+      }
+  }
 } // namespace
 
 int
 main (int argc, char **argv)
 {
+  if (argc > 2 && std::string (argv[1]) == "study" && std::string (argv[2]) == "sweep")
+    return sweep_without_mpi (std::vector<std::string> (argv + 1, argv + argc), argv[0]);
   dealii::Utilities::MPI::MPI_InitFinalize mpi (argc, argv, 1);
   const bool root = dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0;
   const bool parallel_run = dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD) > 1;
@@ -198,7 +253,8 @@ main (int argc, char **argv)
       if (args[0] == "study")
         {
           spall::base::check_input (args.size () >= 2 && args[1] == "stability",
-                                    std::string ("usage: spall study stability SCENE.prm --output DIR\n") + usage);
+                                    std::string ("usage: spall study stability|sweep SCENE.prm --output DIR ...\n") +
+                                      usage);
           spall::study::stability_command (args, std::cout);
           return 0;
         }

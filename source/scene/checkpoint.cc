@@ -113,6 +113,9 @@ namespace spall::scene
       out.put (h.spall_version);
       out.put (h.scene_file);
       out.put (h.scene_text);
+      out.put (static_cast<std::uint64_t> (h.settings.size ()));
+      for (const std::string &setting : h.settings)
+        out.put (setting);
       out.put (h.n_ranks);
       out.put (h.step);
       out.put (h.time);
@@ -120,6 +123,8 @@ namespace spall::scene
       io::JsonObject json;
       json.set ("spall version", h.spall_version);
       json.set ("scene", h.scene_file);
+      for (std::size_t k = 0; k < h.settings.size (); ++k)
+        json.set ("set " + std::to_string (k + 1), h.settings[k]);
       json.set ("ranks", static_cast<double> (h.n_ranks));
       json.set ("step", static_cast<double> (h.step));
       json.set ("time", h.time);
@@ -178,6 +183,12 @@ namespace spall::scene
     in.get (h.spall_version);
     in.get (h.scene_file);
     in.get (h.scene_text);
+    std::uint64_t n_settings = 0;
+    in.get (n_settings);
+    base::check_input (n_settings < 100000, "checkpoint header '" + filename + "' is damaged (settings count)");
+    h.settings.resize (n_settings);
+    for (std::string &setting : h.settings)
+      in.get (setting);
     in.get (h.n_ranks);
     in.get (h.step);
     in.get (h.time);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace spall::scene
@@ -25,6 +26,14 @@ namespace spall::scene
       return resident_pages * static_cast<double> (sysconf (_SC_PAGESIZE));
     }
   } // namespace
+
+  double
+  peak_resident_bytes ()
+  {
+    rusage usage{};
+    getrusage (RUSAGE_SELF, &usage);
+    return parallel::sum (1024. * static_cast<double> (usage.ru_maxrss)); // ru_maxrss is in kB on Linux
+  }
 
   double
   directory_bytes (const std::string &directory)

@@ -35,7 +35,7 @@ namespace spall::scene
 
   Scene::Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log,
                 const SceneOverrides &overrides)
-    : scene_file (file.path ()), scene_text (file.source_text ()), log (log),
+    : scene_file (file.path ()), scene_text (file.source_text ()), scene_settings (file.settings ()), log (log),
       is_root (dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0)
   {
     dealii::ParameterHandler prm;
@@ -160,8 +160,12 @@ namespace spall::scene
     out.put (elapsed_wall_seconds ());
     for (const auto &part : all_parts)
       part->save_state (out);
-    CheckpointHeader header{SPALL_VERSION, std::filesystem::absolute (scene_file).string (), scene_text,
-                            dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD), stepper->n_steps_done (),
+    CheckpointHeader header{SPALL_VERSION,
+                            std::filesystem::absolute (scene_file).string (),
+                            scene_text,
+                            scene_settings,
+                            dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD),
+                            stepper->n_steps_done (),
                             stepper->time ()};
     write_checkpoint (settings.directory, name, header, out.bytes ());
   }
@@ -240,6 +244,8 @@ namespace spall::scene
     io::JsonObject summary;
     summary.set ("spall version", SPALL_VERSION);
     summary.set ("scene", scene_file);
+    for (std::size_t k = 0; k < scene_settings.size (); ++k)
+      summary.set ("set " + std::to_string (k + 1), scene_settings[k]);
     summary.set ("status", status);
     if (!message.empty ())
       summary.set ("message", message);
@@ -252,6 +258,7 @@ namespace spall::scene
     MPI_Barrier (MPI_COMM_WORLD); // every rank's last frame is written
     output.set ("bytes before the summary", is_root ? directory_bytes (settings.directory) : 0.);
     output.set ("resident memory after set-up", estimate.resident_bytes);
+    output.set ("peak resident memory of all ranks", peak_resident_bytes ());
     summary.set ("time", stepper->time ());
     summary.set ("dt", stepper->time_step ());
     summary.set ("smallest critical dt", stepper->smallest_critical_time_step ());

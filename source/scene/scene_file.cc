@@ -1,10 +1,14 @@
+#include <deal.II/base/utilities.h>
+
 #include <spall/base/exceptions.h>
 #include <spall/base/text.h>
 #include <spall/scene/name_suggestion.h>
 #include <spall/scene/scene_file.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace spall::scene
@@ -32,7 +36,8 @@ namespace spall::scene
     }
   } // namespace
 
-  SceneFile::SceneFile (const std::string &path) : file (path)
+  SceneFile::SceneFile (const std::string &path, const std::vector<std::string> &settings)
+    : file (path), overrides (settings)
   {
     const std::string original = read_text (path, "scene file");
     // deal.II opens an included file relative to the working directory; a scene's
@@ -72,7 +77,47 @@ namespace spall::scene
         text += line + "\n";
         scanned_text += line + "\n";
       }
+    scanned_text += append_settings ();
     scanned = base::SceneContents::scan (scanned_text);
+  }
+
+  std::string
+  SceneFile::append_settings ()
+  {
+    std::string blocks;
+    unsigned int line = static_cast<unsigned int> (std::count (text.begin (), text.end (), '\n')) + 1;
+    for (const std::string &setting : overrides)
+      {
+        const auto equal = setting.find ('=');
+        const std::string where = "--set '" + setting + "'";
+        base::check_input (equal != std::string::npos && setting.find_first_of ("\n#") == std::string::npos,
+                           where + ": expected SUBSECTION/.../ENTRY=VALUE, e.g. "
+                                   "'Simulation/Time step factor=0.1' (no '#', one line)");
+        const std::string names = setting.substr (0, equal);
+        const std::vector<std::string> path = dealii::Utilities::split_string_list (names, '/');
+        base::check_input (!path.empty () && names.back () != '/' && std::none_of (path.begin (), path.end (), [] (const std::string &n) { return n.empty (); }),
+                           where + ": a subsection or entry name is empty");
+        std::string block = "# " + where + "\n";
+        for (std::size_t k = 0; k + 1 < path.size (); ++k)
+          block += "subsection " + path[k] + "\n";
+        block += "set " + path.back () + " = " + base::trim (setting.substr (equal + 1)) + "\n";
+        for (std::size_t k = 0; k + 1 < path.size (); ++k)
+          block += "end\n";
+        setting_lines.push_back (line);
+        line += static_cast<unsigned int> (std::count (block.begin (), block.end (), '\n'));
+        blocks += block;
+      }
+    text += blocks;
+    return blocks;
+  }
+
+  const std::string *
+  SceneFile::setting_at_line (const unsigned int line) const
+  {
+    const auto after = std::upper_bound (setting_lines.begin (), setting_lines.end (), line);
+    if (after == setting_lines.begin ())
+      return nullptr;
+    return &overrides[static_cast<std::size_t> (after - setting_lines.begin ()) - 1];
   }
 
   void
@@ -90,7 +135,17 @@ namespace spall::scene
         std::string message = info.str ();
         while (!message.empty () && (message.back () == '\n' || message.back () == ' '))
           message.pop_back ();
-        throw base::InputError (file + ": " + message + suggestion_for (prm, text, message) +
+        std::smatch line;
+        const std::string *setting = std::regex_search (message, line, std::regex ("Line <([0-9]+)>"))
+                                       ? setting_at_line (static_cast<unsigned int> (std::stoul (line[1])))
+                                       : nullptr;
+        const std::string suggestion = suggestion_for (prm, text, message);
+        if (setting)
+          message = "--set '" + *setting + "' (for " + file + "): " +
+                    base::trim (std::regex_replace (message, std::regex ("Line <[0-9]+> of file <[^:]*:"), ""));
+        else
+          message = file + ": " + message;
+        throw base::InputError (message + suggestion +
                                 "\n(`spall info --parameters` lists every entry with its range)");
       }
   }

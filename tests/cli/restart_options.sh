@@ -4,7 +4,8 @@
 # - a finished run is taken further with --end-time: its last history row is then the
 #   same bytes as that of a run made to the later time in one go;
 # - a restart with another number of ranks, of a changed scene, or of a directory
-#   without a checkpoint stops with exit status 2 and says why.
+#   without a checkpoint, or with --set, stops with exit status 2 and says why;
+# - a run made with --set resumes with its settings.
 # usage: restart_options.sh SPALL SCENE WORKDIR   (SCENE: a short FE or DE scene with
 # 'End time' and a 'History interval' dividing it)
 set -uo pipefail
@@ -38,6 +39,14 @@ sed "s/^\( *set End time *=\).*/\1 $half/" "$scene" > "$work/first.prm"
   fail "the last history row after --end-time differs from the one-go run's"
 echo "--end-time: the last history row is the one-go run's"
 
+# A run made with --set resumes with its settings: the same last row again.
+"$spall" run "$scene" --output "$work/set" --set "Simulation/End time=$half" > "$work/set.log" 2>&1 ||
+  fail "--set run failed" "$work/set.log"
+"$spall" run --restart "$work/set" --end-time "$end" > "$work/set2.log" 2>&1 || fail "restart of a --set run failed" "$work/set2.log"
+[ "$(tail -1 "$work/set/history.csv")" = "$(tail -1 "$work/whole/history.csv")" ] ||
+  fail "the last history row of the restarted --set run differs from the one-go run's"
+echo "a --set run resumes with its settings"
+
 # Refusals.
 expect_refusal () { # LOG WORDS...
   local log=$1; shift
@@ -54,4 +63,6 @@ mkdir -p "$work/empty"
 status=$?; expect_refusal "$work/none.log" "holds no checkpoint"
 "$spall" run "$scene" --restart "$work/longer" > "$work/both.log" 2>&1
 status=$?; expect_refusal "$work/both.log" "give no scene file"
-echo "refused: another number of ranks, a changed scene, no checkpoint, a scene file beside --restart"
+"$spall" run --restart "$work/set" --set "Simulation/End time=1" > "$work/reset.log" 2>&1
+status=$?; expect_refusal "$work/reset.log" "--set does not apply"
+echo "refused: another number of ranks, a changed scene, no checkpoint, a scene file or --set beside --restart"

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace dealii
 {
@@ -63,6 +64,8 @@ namespace spall::scene
   struct CheckpointHeader
   {
     std::string spall_version, scene_file, scene_text;
+    /** The --set settings of the run (SceneFile), part of scene_text too. */
+    std::vector<std::string> settings;
     unsigned int n_ranks = 1;
     unsigned long step = 0;
     double time = 0.;

@@ -24,6 +24,9 @@ namespace spall::scene
   OutputEstimate estimate_output (const std::string &directory, double frame_interval, double history_interval,
                                   double end_time, double dt);
 
+  /** The peak resident memory of all ranks so far (getrusage's high-water mark, summed). Collective. */
+  double peak_resident_bytes ();
+
   /** Bytes of the regular files under @p directory, checkpoint folders excepted. */
   double directory_bytes (const std::string &directory);
 

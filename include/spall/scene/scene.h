@@ -91,6 +91,8 @@ namespace spall::scene
     std::vector<std::unique_ptr<time::Interaction>> all_interactions;
     std::unique_ptr<time::ExplicitIntegrator> stepper;
     std::string scene_text;
+    /** The --set settings it was built with (in scene_text too). */
+    std::vector<std::string> scene_settings;
     CheckpointSettings checkpoint_settings;
     std::unique_ptr<HistoryObserver> history;
     std::unique_ptr<FrameObserver> frames;

@@ -5,6 +5,7 @@
 #include <spall/base/scene_contents.h>
 
 #include <string>
+#include <vector>
 
 namespace spall::scene
 {
@@ -16,23 +17,37 @@ namespace spall::scene
    * A line `include FILE` at the top level reads FILE (relative to the scene file) in
    * its place, e.g. the calibration written by `spall calibrate elastic`; an included
    * file cannot include another.
+   *
+   * Settings "Subsection/.../Entry=value" (`spall run --set`, `spall study`) change
+   * entries without editing the file: they are appended to its text as subsection
+   * blocks, so they win over the file's own values and a subsection they name (a
+   * `Wall 3`) counts as present. An error in one names the setting.
    */
   class SceneFile
   {
   public:
     /** Reads @p path and its includes; throws base::InputError if one cannot be read. */
-    explicit SceneFile (const std::string &path);
+    explicit SceneFile (const std::string &path, const std::vector<std::string> &settings = {});
 
     /** Parses the file into @p prm (already declared); throws base::InputError. */
     void parse_into (dealii::ParameterHandler &prm) const;
 
     const std::string &path () const { return file; }
-    /** The text with its includes in place: what a restart compares. */
+    const std::vector<std::string> &settings () const { return overrides; }
+    /** The text with its includes in place and the settings appended: what a restart compares. */
     const std::string &source_text () const { return text; }
     const base::SceneContents &contents () const { return scanned; }
 
   private:
+    /** Appends the blocks of the settings to the text; records their first lines. */
+    std::string append_settings ();
+    /** The setting whose block holds line @p line of the text (from 1), or nullptr. */
+    const std::string *setting_at_line (unsigned int line) const;
+
     std::string file, text;
+    std::vector<std::string> overrides;
+    /** The first line of each setting's block in the text. */
+    std::vector<unsigned int> setting_lines;
     base::SceneContents scanned;
   };
 } // namespace spall::scene
