@@ -14,16 +14,17 @@ namespace spall::dem
   void
   RigidWall::declare_parameters (dealii::ParameterHandler &prm)
   {
-    base::declare_choice (prm, "Shape", "plane", "plane|box|cylinder",
+    base::declare_choice (prm, "Shape", "plane", "plane|box|cylinder|sphere",
                           "plane: through Point, normal Normal; box: a rigid block centred at "
                           "Point with half sides Half size, the DEs outside; cylinder: infinite, "
-                          "axis Axis through Point, radius Radius, the DEs on its Side.");
+                          "axis Axis through Point, radius Radius, the DEs on its Side; sphere: "
+                          "centre Point, radius Radius, the DEs outside (a projectile).");
     base::declare_vec3 (prm, "Point", {}, -1e4, 1e4, "m", "Reference point of the shape at t = 0.");
     base::declare_vec3 (prm, "Normal", {0., 0., 1.}, -1e4, 1e4, "-",
                         "Plane: its normal, towards the DEs it holds back (normalised).");
     base::declare_vec3 (prm, "Half size", {0.01, 0.01, 0.01}, 0., 1e4, "m", "Box: half its sides along x, y, z.");
     base::declare_vec3 (prm, "Axis", {0., 0., 1.}, -1e4, 1e4, "-", "Cylinder: direction of its axis.");
-    base::declare_double (prm, "Radius", 0.01, 0., 1e4, "m", "Cylinder: its radius.");
+    base::declare_double (prm, "Radius", 0.01, 0., 1e4, "m", "Cylinder, sphere: its radius.");
     base::declare_choice (prm, "Side", "outside", "outside|inside",
                           "Cylinder: the DEs stay outside it (a roller) or inside (a tube).");
     base::declare_choice (prm, "Motion", "velocity", "velocity|displacement",
@@ -36,6 +37,10 @@ namespace spall::dem
                           "Multiplier f(t) of V or D: " + base::TimeFunction::syntax () + ".");
     base::declare_double (prm, "Friction angle", 15., 0., 89., "deg",
                           "Coulomb friction between the wall and the DEs.");
+    base::declare_double (prm, "Stiffness factor", 1., 1e-6, 1e6, "-",
+                          "Contact stiffness of the wall over that of a link to the DE's mirror "
+                          "image (1): below 1 a softer pad, above 1 a stiffer body; the time "
+                          "step follows the stiffest contact.");
   }
 
   namespace
@@ -60,6 +65,12 @@ namespace spall::dem
         shape.kind = WallShape::Kind::box;
         shape.half_size = base::get_vec3 (prm, "Half size");
       }
+    else if (kind == "sphere")
+      {
+        shape.kind = WallShape::Kind::sphere;
+        shape.radius = prm.get_double ("Radius");
+        base::check_input (shape.radius > 0., where + ", entry 'Radius': a sphere needs a radius > 0");
+      }
     else
       {
         shape.kind = WallShape::Kind::cylinder;
@@ -73,6 +84,7 @@ namespace spall::dem
     motion = base::get_vec3 (prm, by_displacement ? "Displacement" : "Velocity");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
     tan_friction = std::tan (prm.get_double ("Friction angle") * M_PI / 180.);
+    stiffness_factor = prm.get_double ("Stiffness factor");
     law = link_law;
   }
 

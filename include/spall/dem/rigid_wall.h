@@ -17,13 +17,13 @@ namespace dealii
 namespace spall::dem
 {
   /**
-   * Subsection `Wall` (repeatable: `Wall 2`, ...): a rigid plane, box or cylinder
+   * Subsection `Wall` (repeatable: `Wall 2`, ...): a rigid plane, box, cylinder or sphere
    * (WallShape) with imposed motion, a platen, a support or an impactor, in frictional
    * contact with the DEs on its side. A DE of radius R whose centre is at distance
    * d < R from the surface is
    * pushed back with F_N = K_w (R - d), K_w the link stiffness of the micro-macro
    * relations with D0 = R (the DE's half of a link to its mirror image: the wall does
-   * not deform); the shear force is incremental with K_S = r K_w and capped by
+   * not deform) times the wall's `Stiffness factor`; the shear force is incremental with K_S = r K_w and capped by
    * F_N tan(phi) (radial return, the slip work dissipated), and is lost when the
    * contact opens.
    *
@@ -64,7 +64,7 @@ namespace spall::dem
     std::string name;
 
   private:
-    double stiffness (double radius) const { return law.normal_stiffness (radius, radius, radius); }
+    double stiffness (double radius) const { return stiffness_factor * law.normal_stiffness (radius, radius, radius); }
     Vec3
     point_at (const double time) const
     {
@@ -77,7 +77,7 @@ namespace spall::dem
     bool by_displacement = false;
     base::TimeFunction function;
     MicroMacro law;
-    double tan_friction = 0.;
+    double tan_friction = 0., stiffness_factor = 1.;
     /** The shear force of a DE in contact. */
     struct Contact
     {

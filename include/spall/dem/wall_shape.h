@@ -25,7 +25,8 @@ namespace spall::dem
    * - box: a rigid block, axis-aligned, centre c, half sides `half_size`, DEs outside
    *   (an impactor, a support);
    * - cylinder: of infinite length, axis `direction` through c, radius `radius`; the
-   *   DEs outside it (a roller, a bar) or inside it (a confining tube).
+   *   DEs outside it (a roller, a bar) or inside it (a confining tube);
+   * - sphere: centre c, radius `radius`, the DEs outside (a projectile, a falling rock).
    */
   struct WallShape
   {
@@ -33,7 +34,8 @@ namespace spall::dem
     {
       plane,
       box,
-      cylinder
+      cylinder,
+      sphere
     };
     Kind kind = Kind::plane;
     Vec3 direction{0., 0., 1.};
@@ -59,6 +61,11 @@ namespace spall::dem
               // On the axis any radial direction will do: take one normal to the axis.
               const Vec3 out = rho > 0. ? (1. / rho) * radial : any_normal_to (direction);
               return inside ? SurfacePoint{radius - rho, -1. * out} : SurfacePoint{rho - radius, out};
+            }
+          case Kind::sphere:
+            {
+              const double rho = norm (q);
+              return {rho - radius, rho > 0. ? (1. / rho) * q : direction};
             }
         }
       return {0., direction};
