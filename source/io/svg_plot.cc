@@ -73,7 +73,10 @@ namespace spall::io
         high += 0.08 * width;
       }
 
-      /** Tick values: decades on a log axis spanning two or more, 1-2-5 steps otherwise. */
+      /**
+       * Tick values: on a log axis decades (two or more of them), else 1, 2 and 5 of each
+       * decade (three ticks or more); otherwise 1-2-5 steps.
+       */
       std::vector<double>
       ticks () const
       {
@@ -84,6 +87,16 @@ namespace spall::io
             for (double e = std::ceil (low); e <= high; e += step)
               t.push_back (std::pow (10., e));
             return t;
+          }
+        if (log)
+          {
+            for (double e = std::floor (low); e <= high; ++e)
+              for (const double m : {1., 2., 5.})
+                if (std::log10 (m) + e >= low && std::log10 (m) + e <= high)
+                  t.push_back (m * std::pow (10., e));
+            if (t.size () >= 3)
+              return t;
+            t.clear ();
           }
         const double from = log ? std::pow (10., low) : low, to = log ? std::pow (10., high) : high;
         const double raw = (to - from) / 5., scale = std::pow (10., std::floor (std::log10 (raw)));
@@ -114,8 +127,15 @@ namespace spall::io
     draw_panel (std::ostringstream &svg, const PlotPanel &p, const double left, const double top)
     {
       Axis ax{p.log_x}, ay{p.log_y};
-      ax.fit (p.x, std::nullopt);
-      ay.fit (p.y, p.reference);
+      std::vector<double> shown_x, shown_y; // the axes span the points drawn
+      for (std::size_t k = 0; k < p.x.size () && k < p.y.size (); ++k)
+        if (ax.drawable (p.x[k]) && ay.drawable (p.y[k]))
+          {
+            shown_x.push_back (p.x[k]);
+            shown_y.push_back (p.y[k]);
+          }
+      ax.fit (shown_x, std::nullopt);
+      ay.fit (shown_y, p.reference);
       const double x0 = left + margin_left, y0 = top + panel_height - margin_bottom;
       const double w = panel_width - margin_left - margin_right, h = panel_height - margin_top - margin_bottom;
       auto px = [&] (const double v) { return x0 + ax.fraction (v) * w; };

@@ -34,10 +34,13 @@ namespace spall::study
         return e;
       }
     const double q = (f[0] - f[1]) / (f[1] - f[2]);
-    double low = 1e-3, high = 20.;
+    // Below an order of 0.5 the three runs are not in the asymptotic range (the
+    // extrapolation would run off far beyond them); above 20 it is round-off.
+    double low = 0.5, high = 20.;
     if (!(q > step_ratio (h, low) && q < step_ratio (h, high)))
       {
-        e.reason = q <= 0. ? "the sequence is not monotonic" : "the observed order is outside (0.001, 20)";
+        e.reason = q <= 0. ? "the sequence is not monotonic"
+                           : "the observed order is outside (0.5, 20): the runs are not in the asymptotic range";
         return e;
       }
     for (int k = 0; k < 200 && high - low > 1e-12 * high; ++k)

@@ -162,7 +162,11 @@ namespace spall::study
       error.y_label = "|relative error| vs " + analysis.reference_source;
       by_time.log_x = by_memory.log_x = error.log_x = error.log_y = true;
       by_time.reference = by_memory.reference = analysis.reference;
-      by_time.reference_label = by_memory.reference_label = "reference: " + analysis.reference_source;
+      std::ostringstream reference;
+      reference << "reference: " << analysis.reference_source;
+      if (analysis.reference)
+        reference << " " << std::setprecision (6) << *analysis.reference;
+      by_time.reference_label = by_memory.reference_label = reference.str ();
       for (std::size_t k = 0; k < runs.size (); ++k)
         {
           const std::string point = point_label (options, runs[k]);

@@ -123,6 +123,10 @@ TEST (Richardson, RefusesSequencesThatDoNotConverge)
 {
   EXPECT_FALSE (study::richardson ({0.4, 0.2, 0.1}, {1., 2., 1.5}).valid); // oscillates
   EXPECT_FALSE (study::richardson ({0.1, 0.2, 0.4}, {1., 2., 3.}).valid);  // steps grow
+  // f = 1 + h^0.1: too slow to extrapolate from three runs.
+  EXPECT_FALSE (study::richardson ({0.4, 0.2, 0.1}, {1. + std::pow (0.4, 0.1), 1. + std::pow (0.2, 0.1),
+                                                      1. + std::pow (0.1, 0.1)})
+                  .valid);
   const study::RichardsonEstimate converged = study::richardson ({0.4, 0.2, 0.1}, {1.1, 1., 1.});
   EXPECT_TRUE (converged.valid);
   EXPECT_DOUBLE_EQ (converged.extrapolated, 1.);
