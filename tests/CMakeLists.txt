@@ -31,6 +31,11 @@ foreach(scene ${SPALL_SCENES})
   file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${scene})
   add_test(NAME "parses/${name}" COMMAND spall check ${scene})
   set_tests_properties("parses/${name}" PROPERTIES LABELS unit)
+  # ... and `spall study sweep` runs it ([study]).
+  add_test(NAME "study/${name}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_scene.sh $<TARGET_FILE:spall> ${scene}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_output/study_scene/${name})
+  set_tests_properties("study/${name}" PROPERTIES LABELS verification)
 endforeach()
 
 # The distribution layer on two ranks (label mpi).

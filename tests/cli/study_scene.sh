@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# `spall study sweep` works on a shipped scene ([study]): two short end times, both runs
+# complete, the longer one makes more steps, and the table and plot are written.
+# usage: study_scene.sh SPALL SCENE WORKDIR
+set -uo pipefail
+spall=$1 scene=$2 work=$3
+fail () { echo "$1"; [ $# -gt 1 ] && cat "$2"; exit 1; }
+rm -rf "$work" && mkdir -p "$work"
+"$spall" study sweep "$scene" --output "$work/s" --vary "Simulation/End time=2e-6,6e-6" \
+  --result "steps = summary(steps)" --result "energy = final(kinetic translational)" > "$work/log" 2>&1 ||
+  fail "the sweep failed" "$work/log"
+python3 - "$work/s/study.csv" << 'PY' || exit 1
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+if [r["status"] for r in rows] != ["completed"] * 2:
+    sys.exit(f"statuses {[r['status'] for r in rows]}")
+steps = [float(r["steps"]) for r in rows]
+if not steps[1] > steps[0] >= 1:
+    sys.exit(f"steps {steps}: the longer run must make more")
+print(f"steps {steps}")
+PY
+[ -s "$work/s/result_2.svg" ] || fail "no plot" "$work/log"
