@@ -11,6 +11,7 @@
 #include <spall/study/stability_limit.h>
 #include <spall/study/sweep_plan.h>
 #include <spall/study/sweep_report.h>
+#include <spall/study/sweep_runner.h>
 
 #include <unistd.h>
 
@@ -190,6 +191,11 @@ namespace
       {
         std::cerr << "spall: error: " << e.what () << std::endl;
         return 2;
+      }
+    catch (const spall::study::StudyInterrupted &e)
+      {
+        std::cerr << "spall: " << e.what () << std::endl;
+        return 4;
       }
     catch (const std::exception &e)
       {

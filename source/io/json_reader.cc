@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -89,7 +90,10 @@ namespace spall::io
             flat.numbers[path] = yes ? 1. : 0.;
           }
         else if (text.compare (at, 4, "null") == 0)
-          at += 4;
+          {
+            at += 4; // spall writes NaN and infinities as null
+            flat.numbers[path] = std::numeric_limits<double>::quiet_NaN ();
+          }
         else
           flat.numbers[path] = number ();
       }

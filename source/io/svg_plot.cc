@@ -68,7 +68,10 @@ namespace spall::io
           c = {0., 1.};
         low = *std::min_element (c.begin (), c.end ());
         high = *std::max_element (c.begin (), c.end ());
-        const double width = high - low > 0. ? high - low : (log ? 1. : std::max (std::abs (low), 1e-300));
+        // A width far below the values (equal results, round-off apart) would give
+        // ticks that the loop cannot step through: give it a floor.
+        const double floor = log ? 1e-6 : 1e-9 * std::max ({std::abs (low), std::abs (high), 1e-300});
+        const double width = std::max (high - low, floor);
         low -= 0.08 * width;
         high += 0.08 * width;
       }
@@ -101,8 +104,13 @@ namespace spall::io
         const double from = log ? std::pow (10., low) : low, to = log ? std::pow (10., high) : high;
         const double raw = (to - from) / 5., scale = std::pow (10., std::floor (std::log10 (raw)));
         const double step = (raw / scale < 2. ? 2. : raw / scale < 5. ? 5. : 10.) * scale;
-        for (double v = std::ceil (from / step) * step; v <= to; v += step)
-          t.push_back (std::abs (v) < 1e-9 * step ? 0. : v);
+        for (int k = 0; k < 50; ++k) // never more than a dozen for a fitted range
+          {
+            const double v = (std::ceil (from / step) + k) * step;
+            if (v > to)
+              break;
+            t.push_back (std::abs (v) < 1e-9 * step ? 0. : v);
+          }
         return t;
       }
 
@@ -119,6 +127,8 @@ namespace spall::io
             if (k > 0)
               smallest_gap = std::min (smallest_gap, std::abs (t[k] - t[k - 1]));
           }
+        if (!(smallest_gap > 0.) || !(largest > 0.))
+          return 3;
         return std::clamp (static_cast<int> (std::ceil (std::log10 (largest / smallest_gap))) + 1, 2, 12);
       }
     };

@@ -109,7 +109,7 @@ namespace spall::scene
     write_header (const std::string &folder, const CheckpointHeader &h)
     {
       io::ArchiveWriter out;
-      out.section ("spall checkpoint header");
+      out.section ("spall checkpoint header 2");
       out.put (h.spall_version);
       out.put (h.scene_file);
       out.put (h.scene_text);
@@ -179,7 +179,7 @@ namespace spall::scene
     const std::string filename = checkpoint + "/header.bin";
     io::ArchiveReader in (read_file (filename), filename);
     CheckpointHeader h;
-    in.section ("spall checkpoint header");
+    in.section ("spall checkpoint header 2");
     in.get (h.spall_version);
     in.get (h.scene_file);
     in.get (h.scene_text);

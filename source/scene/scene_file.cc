@@ -73,11 +73,16 @@ namespace spall::scene
               }
             line = "include " + std::filesystem::absolute (target).string ();
             scanned_text += included + "\n";
+            identity += included + "\n";
           }
+        else
+          identity += line + "\n";
         text += line + "\n";
         scanned_text += line + "\n";
       }
-    scanned_text += append_settings ();
+    const std::string settings_text = append_settings ();
+    scanned_text += settings_text;
+    identity += settings_text;
     scanned = base::SceneContents::scan (scanned_text);
   }
 
@@ -135,14 +140,17 @@ namespace spall::scene
         std::string message = info.str ();
         while (!message.empty () && (message.back () == '\n' || message.back () == ' '))
           message.pop_back ();
+        // deal.II names the file of the line (the scene file, or one it includes),
+        // closing it with '>' or, for a subsection, with ': '.
         std::smatch line;
-        const std::string *setting = std::regex_search (message, line, std::regex ("Line <([0-9]+)>"))
-                                       ? setting_at_line (static_cast<unsigned int> (std::stoul (line[1])))
-                                       : nullptr;
+        const std::string *setting =
+          std::regex_search (message, line, std::regex ("Line <([0-9]+)> of file <(.*?)(>|: )")) && line[2] == file
+            ? setting_at_line (static_cast<unsigned int> (std::stoul (line[1])))
+            : nullptr;
         const std::string suggestion = suggestion_for (prm, text, message);
         if (setting)
           message = "--set '" + *setting + "' (for " + file + "): " +
-                    base::trim (std::regex_replace (message, std::regex ("Line <[0-9]+> of file <[^:]*:"), ""));
+                    base::trim (std::regex_replace (message, std::regex ("Line <[0-9]+> of file <.*?(>:?|: )"), ""));
         else
           message = file + ": " + message;
         throw base::InputError (message + suggestion +

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 
 extern char **environ;
 
@@ -42,25 +43,30 @@ namespace spall::study
     running[pid] = {id, std::chrono::steady_clock::now ()};
   }
 
-  std::pair<std::size_t, ProcessOutcome>
-  ProcessPool::wait_any ()
+  std::optional<std::pair<std::size_t, ProcessOutcome>>
+  ProcessPool::wait_any (const std::function<bool ()> &stop)
   {
     if (running.empty ())
       throw std::logic_error ("ProcessPool::wait_any: nothing is running");
     int status = 0;
-    pid_t pid = -1;
-    do
-      pid = waitpid (-1, &status, 0);
-    while (pid < 0 && errno == EINTR);
+    pid_t pid = 0;
+    while ((pid = waitpid (-1, &status, WNOHANG)) == 0 || (pid < 0 && errno == EINTR))
+      {
+        if (stop ())
+          return std::nullopt;
+        std::this_thread::sleep_for (std::chrono::milliseconds (50));
+      }
+    if (pid < 0)
+      throw std::runtime_error (std::string ("waiting for the runs of the study failed: ") + std::strerror (errno));
     const auto found = running.find (pid);
     if (found == running.end ())
-      throw std::runtime_error ("waitpid returned a process the study did not start");
+      throw std::runtime_error ("waitpid returned process " + std::to_string (pid) + ", which the study did not start");
     ProcessOutcome outcome;
     outcome.wall_seconds =
       std::chrono::duration<double> (std::chrono::steady_clock::now () - found->second.started).count ();
     outcome.exit_status = WIFEXITED (status) ? WEXITSTATUS (status) : 128 + WTERMSIG (status);
     const std::size_t id = found->second.id;
     running.erase (found);
-    return {id, outcome};
+    return std::make_pair (id, outcome);
   }
 } // namespace spall::study

@@ -67,13 +67,14 @@ namespace spall::study
   ResultSpec::parse (const std::string &text)
   {
     ResultSpec spec;
-    const auto open = text.find ('('), close = text.rfind (')');
+    // The label is what comes before the first '=' (it may hold parentheses: "f (MPa)").
+    const auto equal = text.find ('=');
+    const std::string expression = equal == std::string::npos ? text : text.substr (equal + 1);
+    spec.label = base::trim (equal == std::string::npos ? text : text.substr (0, equal));
+    const auto open = expression.find ('('), close = expression.rfind (')');
     base::check_input (open != std::string::npos && close != std::string::npos && close > open + 1,
                        grammar (text));
-    std::string head = text.substr (0, open);
-    const auto equal = head.find ('=');
-    spec.label = base::trim (equal == std::string::npos ? text : head.substr (0, equal));
-    head = base::trim (equal == std::string::npos ? head : head.substr (equal + 1));
+    std::string head = base::trim (expression.substr (0, open));
     if (!head.empty () && head[0] == '-')
       {
         spec.factor = -1.;
@@ -82,8 +83,8 @@ namespace spall::study
     const auto found = reductions.find (head);
     base::check_input (found != reductions.end (), grammar (text) + "; '" + head + "' is not a reduction");
     spec.reduction = found->second;
-    spec.argument = base::trim (text.substr (open + 1, close - open - 1));
-    const std::string tail = base::trim (text.substr (close + 1));
+    spec.argument = base::trim (expression.substr (open + 1, close - open - 1));
+    const std::string tail = base::trim (expression.substr (close + 1));
     if (!tail.empty ())
       {
         double factor = 0.;

@@ -37,10 +37,17 @@ namespace spall::study
     // Below an order of 0.5 the three runs are not in the asymptotic range (the
     // extrapolation would run off far beyond them); above 20 it is round-off.
     double low = 0.5, high = 20.;
-    if (!(q > step_ratio (h, low) && q < step_ratio (h, high)))
+    if (q >= step_ratio (h, high))
+      {
+        e.valid = true; // the finest two agree far better than the coarse two: converged
+        e.extrapolated = f[2];
+        e.order = std::numeric_limits<double>::infinity ();
+        return e;
+      }
+    if (!(q > step_ratio (h, low)))
       {
         e.reason = q <= 0. ? "the sequence is not monotonic"
-                           : "the observed order is outside (0.5, 20): the runs are not in the asymptotic range";
+                           : "the observed order is below 0.5: the runs are not in the asymptotic range";
         return e;
       }
     for (int k = 0; k < 200 && high - low > 1e-12 * high; ++k)

@@ -26,7 +26,9 @@ namespace spall::study
                        "--vary '" + text + "': expected PATH=V1,V2,... e.g. 'Simulation/Time step factor=0.4,0.2,0.1'");
     SweepParameter p;
     p.path = base::trim (text.substr (0, equal));
-    const std::string list = text.substr (equal + 1);
+    const std::string list = base::trim (text.substr (equal + 1));
+    base::check_input (list.empty () || (list.back () != ',' && list.back () != ';'),
+                       "--vary '" + text + "': the list ends with a separator (an empty value)");
     p.values = dealii::Utilities::split_string_list (list, list.find (';') != std::string::npos ? ';' : ',');
     base::check_input (!p.values.empty (), "--vary '" + text + "': no values");
     for (const std::string &v : p.values)
@@ -97,6 +99,11 @@ namespace spall::study
     base::check_input (!o.directory.empty (), std::string ("missing --output DIR\n") + sweep_usage);
     base::check_input (!o.parameters.empty (), std::string ("missing --vary: nothing to sweep\n") + sweep_usage);
     base::check_input (!o.results.empty (), std::string ("missing --result: nothing to tabulate\n") + sweep_usage);
+    for (std::size_t r = 0; r < o.results.size (); ++r)
+      for (std::size_t q = 0; q < r; ++q)
+        base::check_input (o.results[q].label != o.results[r].label,
+                           "--result: two results have the label '" + o.results[r].label + "'; give them distinct "
+                           "labels (LABEL = ...)");
     for (const auto &[label, value] : o.references)
       {
         bool known = false;

@@ -75,6 +75,16 @@ namespace spall::study
       return label;
     }
 
+    /** A CSV field in double quotes (quotes doubled). */
+    std::string
+    quoted (const std::string &field)
+    {
+      std::string q = "\"";
+      for (const char c : field)
+        q += c == '"' ? std::string ("\"\"") : std::string (1, c);
+      return q + "\"";
+    }
+
     void
     write_csv (const SweepOptions &options, const std::vector<SweepRun> &runs,
                const std::vector<ResultAnalysis> &analyses)
@@ -82,16 +92,17 @@ namespace spall::study
       std::ostringstream csv;
       csv << "run";
       for (const SweepParameter &p : options.parameters)
-        csv << "," << p.path;
+        csv << "," << quoted (p.path);
       csv << ",status,wall time [s],peak memory [B]";
       for (const ResultSpec &r : options.results)
-        csv << "," << r.label << "," << r.label << " error," << r.label << " error vs Richardson";
+        csv << "," << quoted (r.label) << "," << quoted (r.label + " error") << ","
+            << quoted (r.label + " error vs Richardson");
       csv << "\n";
       for (std::size_t k = 0; k < runs.size (); ++k)
         {
           csv << runs[k].point.name;
           for (const std::string &v : runs[k].point.values)
-            csv << ",\"" << v << "\"";
+            csv << "," << quoted (v);
           csv << "," << runs[k].status << "," << base::exact_text (runs[k].wall_seconds) << ","
               << runs[k].peak_memory;
           for (std::size_t r = 0; r < analyses.size (); ++r)
@@ -141,6 +152,8 @@ namespace spall::study
             {
               run.set (options.results[r].label, runs[k].results[r]);
               run.set (options.results[r].label + " error", analyses[r].errors[k]);
+              if (analyses[r].richardson.valid)
+                run.set (options.results[r].label + " error vs Richardson", analyses[r].richardson_errors[k]);
             }
         }
       io::write_file_atomically (options.directory + "/study.json", json.to_string () + "\n");

@@ -6,6 +6,7 @@
 #include <spall/base/version.h>
 #include <spall/io/json_reader.h>
 #include <spall/io/vtu_writer.h>
+#include <spall/scene/interruption.h>
 #include <spall/scene/output_estimate.h>
 #include <spall/scene/scene.h>
 #include <spall/study/process_pool.h>
@@ -57,12 +58,20 @@ namespace spall::study
     std::string
     run_key (const SweepOptions &options, const SweepPoint &point)
     {
-      const scene::SceneFile file (options.scene, point.settings);
-      dealii::ParameterHandler prm;
-      scene::Scene::declare_parameters (prm, file.contents ());
-      file.parse_into (prm);
-      return std::string ("spall ") + SPALL_VERSION + "\nranks " + std::to_string (options.ranks) + "\n" +
-             file.source_text ();
+      try
+        {
+          const scene::SceneFile file (options.scene, point.settings);
+          dealii::ParameterHandler prm;
+          scene::Scene::declare_parameters (prm, file.contents ());
+          file.parse_into (prm);
+          return std::string ("spall ") + SPALL_VERSION + "\nranks " + std::to_string (options.ranks) + "\n" +
+                 file.source_text ();
+        }
+      catch (const base::InputError &e)
+        {
+          // The run gets its --vary values as --set settings: name both.
+          throw base::InputError ("--vary, " + point.name + ": " + e.what ());
+        }
     }
 
     std::vector<std::string>
@@ -125,12 +134,18 @@ namespace spall::study
       log << std::flush;
     }
 
-    /** Runs at once: the jobs asked for, and no more than the memory holds at the largest peak seen. */
+    /**
+     * Runs at once: one until a run has ended (it measures what a run needs), then the
+     * jobs asked for, and no more than the memory holds at the largest peak seen
+     * (when the peak and the memory are known).
+     */
     std::size_t
-    runs_allowed (const unsigned int jobs, const double largest_peak, const double memory)
+    runs_allowed (const unsigned int jobs, const bool any_ended, const double largest_peak, const double memory)
     {
-      if (largest_peak <= 0.)
-        return 1; // the first run measures what one needs
+      if (!any_ended)
+        return 1;
+      if (largest_peak <= 0. || memory <= 0.)
+        return jobs;
       const double fit = std::floor (0.8 * memory / largest_peak);
       return std::max<std::size_t> (1, std::min<std::size_t> (jobs, static_cast<std::size_t> (std::max (fit, 1.))));
     }
@@ -160,7 +175,11 @@ namespace spall::study
         runs[k].point = grid[k];
         const std::string base = options.directory + "/" + grid[k].name;
         std::ifstream outcome (base + ".outcome");
-        if (read_text (base + ".key") == keys[k] && outcome >> runs[k].exit_status >> runs[k].wall_seconds)
+        // A run that ended, completed or unstable, is a result; one that failed or was
+        // interrupted is run again.
+        if (read_text (base + ".key") == keys[k] && outcome >> runs[k].exit_status >> runs[k].wall_seconds &&
+            (runs[k].exit_status == 0 || runs[k].exit_status == 3) &&
+            std::filesystem::exists (base + "/summary.json"))
           {
             runs[k].reused = true;
             collect (options, runs[k]);
@@ -171,10 +190,12 @@ namespace spall::study
           pending.push_back (k);
       }
     std::reverse (pending.begin (), pending.end ()); // taken from the back: grid order
+    const scene::InterruptionGuard guard;
+    const auto interrupted = [] { return scene::InterruptionGuard::received () != 0; };
     ProcessPool pool;
     while (!pending.empty () || pool.n_running () > 0)
       {
-        while (!pending.empty () && pool.n_running () < runs_allowed (jobs, largest_peak, memory))
+        while (!pending.empty () && pool.n_running () < runs_allowed (jobs, done > 0, largest_peak, memory))
           {
             const std::size_t k = pending.back ();
             pending.pop_back ();
@@ -183,7 +204,12 @@ namespace spall::study
             io::write_file_atomically (base + ".key", keys[k]);
             pool.start (k, run_command (options, grid[k], executable), base + ".log");
           }
-        const auto [k, outcome] = pool.wait_any ();
+        const auto ended = pool.wait_any (interrupted);
+        if (!ended)
+          throw StudyInterrupted ("interrupted by signal " + std::to_string (scene::InterruptionGuard::received ()) +
+                                  ": the running runs were stopped (they write checkpoints); the finished ones are "
+                                  "kept, and the same command goes on with the others");
+        const auto [k, outcome] = *ended;
         runs[k].exit_status = outcome.exit_status;
         runs[k].wall_seconds = outcome.wall_seconds;
         io::write_file_atomically (options.directory + "/" + grid[k].name + ".outcome",

@@ -56,6 +56,9 @@ TEST (ResultSpec, ParsesLabelSignReductionAndFactor)
   EXPECT_EQ (s.argument, "dem: Wall 2 force z");
   EXPECT_EQ (s.reduction, study::ResultSpec::Reduction::min);
   EXPECT_DOUBLE_EQ (s.factor, -7.0736e-4);
+  const study::ResultSpec units = study::ResultSpec::parse ("f (MPa) = absmax(u)");
+  EXPECT_EQ (units.label, "f (MPa)");
+  EXPECT_EQ (units.reduction, study::ResultSpec::Reduction::absmax);
   const study::ResultSpec plain = study::ResultSpec::parse ("summary(energy/balance error)");
   EXPECT_EQ (plain.label, "summary(energy/balance error)");
   EXPECT_FALSE (plain.needs_history ());
@@ -99,7 +102,7 @@ TEST (JsonReader, ReadsNestedObjectsArraysAndLiterals)
   EXPECT_EQ (j.strings.at ("a/c"), "x \"y\"");
   EXPECT_DOUBLE_EQ (j.numbers.at ("list/0"), 1.);
   EXPECT_DOUBLE_EQ (j.numbers.at ("list/1/k"), 1.);
-  EXPECT_EQ (j.numbers.count ("list/2"), 0U);
+  EXPECT_TRUE (std::isnan (j.numbers.at ("list/2"))); // spall writes NaN as null
   EXPECT_DOUBLE_EQ (j.numbers.at ("no"), 0.);
   for (const char *bad : {"{\"a\": }", "{\"a\": 1", "{\"a\" 1}", "{} x", "\"open"})
     EXPECT_THROW (io::parse_json (bad, "t"), std::runtime_error) << bad;
@@ -108,12 +111,12 @@ TEST (JsonReader, ReadsNestedObjectsArraysAndLiterals)
 TEST (Richardson, RecoversOrderAndLimitOfAPowerLaw)
 {
   // f = 1 + 2 h^2 at halving steps, and f = 3 - h^1.5 at uneven ones: exact.
-  const study::RichardsonEstimate square = study::richardson ({0.4, 0.2, 0.1}, {1.32, 1.08, 1.02});
+  const study::RichardsonEstimate square = study::richardson ({{0.4, 0.2, 0.1}}, {{1.32, 1.08, 1.02}});
   ASSERT_TRUE (square.valid);
   EXPECT_NEAR (square.order, 2., 1e-9);
   EXPECT_NEAR (square.extrapolated, 1., 1e-12);
   auto f = [] (double h) { return 3. - std::pow (h, 1.5); };
-  const study::RichardsonEstimate uneven = study::richardson ({0.3, 0.2, 0.05}, {f (0.3), f (0.2), f (0.05)});
+  const study::RichardsonEstimate uneven = study::richardson ({{0.3, 0.2, 0.05}}, {{f (0.3), f (0.2), f (0.05)}});
   ASSERT_TRUE (uneven.valid);
   EXPECT_NEAR (uneven.order, 1.5, 1e-9);
   EXPECT_NEAR (uneven.extrapolated, 3., 1e-12);
@@ -121,15 +124,19 @@ TEST (Richardson, RecoversOrderAndLimitOfAPowerLaw)
 
 TEST (Richardson, RefusesSequencesThatDoNotConverge)
 {
-  EXPECT_FALSE (study::richardson ({0.4, 0.2, 0.1}, {1., 2., 1.5}).valid); // oscillates
-  EXPECT_FALSE (study::richardson ({0.1, 0.2, 0.4}, {1., 2., 3.}).valid);  // steps grow
+  EXPECT_FALSE (study::richardson ({{0.4, 0.2, 0.1}}, {{1., 2., 1.5}}).valid); // oscillates
+  EXPECT_FALSE (study::richardson ({{0.1, 0.2, 0.4}}, {{1., 2., 3.}}).valid);  // steps grow
   // f = 1 + h^0.1: too slow to extrapolate from three runs.
-  EXPECT_FALSE (study::richardson ({0.4, 0.2, 0.1}, {1. + std::pow (0.4, 0.1), 1. + std::pow (0.2, 0.1),
-                                                      1. + std::pow (0.1, 0.1)})
+  EXPECT_FALSE (study::richardson ({{0.4, 0.2, 0.1}}, {{1. + std::pow (0.4, 0.1), 1. + std::pow (0.2, 0.1),
+                                                      1. + std::pow (0.1, 0.1)}})
                   .valid);
-  const study::RichardsonEstimate converged = study::richardson ({0.4, 0.2, 0.1}, {1.1, 1., 1.});
+  const study::RichardsonEstimate converged = study::richardson ({{0.4, 0.2, 0.1}}, {{1.1, 1., 1.}});
   EXPECT_TRUE (converged.valid);
   EXPECT_DOUBLE_EQ (converged.extrapolated, 1.);
+  // The finest two 1e-12 apart, the coarse two 0.1: converged faster than order 20.
+  const study::RichardsonEstimate round_off = study::richardson ({{0.4, 0.2, 0.1}}, {{1.1, 1. + 1e-12, 1.}});
+  EXPECT_TRUE (round_off.valid);
+  EXPECT_DOUBLE_EQ (round_off.extrapolated, 1.);
 }
 
 TEST (SweepPlan, GridHasEveryCombinationLastParameterFastest)
@@ -159,6 +166,12 @@ TEST (SweepPlan, CommandLineNeedsScenePathsResultsAndKnownReferences)
              std::string::npos);
   std::vector<std::string> no_vary (good.begin (), good.begin () + 5);
   EXPECT_NE (input_error ([&] { study::SweepOptions::parse (no_vary); }).find ("missing --vary"), std::string::npos);
+  std::vector<std::string> twice = good;
+  twice.insert (twice.begin () + 9, {"--result", "x = min(u)"});
+  EXPECT_NE (input_error ([&] { study::SweepOptions::parse (twice); }).find ("two results have the label 'x'"),
+             std::string::npos);
+  EXPECT_NE (input_error ([&] { study::SweepParameter::parse ("A/B=1,2,"); }).find ("ends with a separator"),
+             std::string::npos);
   std::vector<std::string> zero_jobs = good;
   zero_jobs[12] = "0";
   EXPECT_NE (input_error ([&] { study::SweepOptions::parse (zero_jobs); }).find ("--jobs '0'"), std::string::npos);
@@ -187,6 +200,20 @@ TEST (SceneSettings, OverrideTheFileAndNameThemselvesInErrors)
   EXPECT_NE (input_error ([&] { parsed_factor ({"Simulation//x=1"}); }).find ("name is empty"), std::string::npos);
 }
 
+TEST (SceneSettings, TheIdentityOfASceneHoldsItsIncludedFiles)
+{
+  // A study reuses a run and a restart resumes one only if the scene is the same,
+  // included files too: changing an included file changes source_text().
+  const std::string dir = std::string (SPALL_UNIT_OUTPUT) + "/scene_identity";
+  std::filesystem::create_directories (dir);
+  std::ofstream (dir + "/part.prm") << "subsection Simulation\n  set End time = 1e-3\nend\n";
+  std::ofstream (dir + "/scene.prm") << "include part.prm\n";
+  const std::string before = scene::SceneFile (dir + "/scene.prm").source_text ();
+  EXPECT_NE (before.find ("set End time = 1e-3"), std::string::npos);
+  std::ofstream (dir + "/part.prm") << "subsection Simulation\n  set End time = 2e-3\nend\n";
+  EXPECT_NE (scene::SceneFile (dir + "/scene.prm").source_text (), before);
+}
+
 TEST (SvgPlot, DrawsEveryDrawablePointAndTheReference)
 {
   io::PlotPanel p;
@@ -203,4 +230,17 @@ TEST (SvgPlot, DrawsEveryDrawablePointAndTheReference)
   EXPECT_NE (svg.find ("ref &lt;a&amp;b&gt;"), std::string::npos);
   EXPECT_EQ (svg.find ("nan"), std::string::npos);
   EXPECT_EQ (svg.rfind ("</svg>"), svg.size () - 7);
+}
+
+TEST (SvgPlot, ValuesRoundOffApartStillGiveAFewTicks)
+{
+  io::PlotPanel p;
+  p.x = {1., 2.};
+  p.y = {3.5444, 3.5444 + 4e-16};
+  const std::string svg = io::svg_figure ("t", {p});
+  std::size_t lines = 0;
+  for (std::size_t at = svg.find ("<line"); at != std::string::npos; at = svg.find ("<line", at + 1))
+    ++lines;
+  EXPECT_GE (lines, 2U);
+  EXPECT_LE (lines, 60U);
 }

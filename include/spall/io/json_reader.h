@@ -8,7 +8,7 @@ namespace spall::io
   /**
    * A JSON file read back flat, as `spall study` needs it: every number, string and
    * boolean under its path of keys joined by '/' ("energy/balance error"; array items
-   * by their index, "a/0"). Booleans read as 1 and 0, null as nothing.
+   * by their index, "a/0"). Booleans read as 1 and 0, null as NaN (spall writes NaN as null).
    */
   struct FlatJson
   {

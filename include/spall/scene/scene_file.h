@@ -34,8 +34,12 @@ namespace spall::scene
 
     const std::string &path () const { return file; }
     const std::vector<std::string> &settings () const { return overrides; }
-    /** The text with its includes in place and the settings appended: what a restart compares. */
-    const std::string &source_text () const { return text; }
+    /**
+     * The text with each include replaced by the file's contents and the settings
+     * appended (it parses as the scene does): what
+     * identifies the scene to a restart and to a study's reuse of a run.
+     */
+    const std::string &source_text () const { return identity; }
     const base::SceneContents &contents () const { return scanned; }
 
   private:
@@ -44,7 +48,8 @@ namespace spall::scene
     /** The setting whose block holds line @p line of the text (from 1), or nullptr. */
     const std::string *setting_at_line (unsigned int line) const;
 
-    std::string file, text;
+    /** What deal.II parses (includes as absolute paths), and source_text(). */
+    std::string file, text, identity;
     std::vector<std::string> overrides;
     /** The first line of each setting's block in the text. */
     std::vector<unsigned int> setting_lines;

@@ -3,7 +3,9 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,8 +35,11 @@ namespace spall::study
     /** Starts @p argv (argv[0] looked up in PATH) as job @p id; throws std::runtime_error if it cannot. */
     void start (std::size_t id, const std::vector<std::string> &argv, const std::string &log_file);
 
-    /** Waits for one running job to end: its id and outcome. */
-    std::pair<std::size_t, ProcessOutcome> wait_any ();
+    /**
+     * Waits for one running job to end: its id and outcome; nothing if @p stop says
+     * so first (polled 20 times a second: a signal to the study).
+     */
+    std::optional<std::pair<std::size_t, ProcessOutcome>> wait_any (const std::function<bool ()> &stop);
 
     std::size_t n_running () const { return running.size (); }
 

@@ -9,8 +9,9 @@ namespace spall::study
    * Richardson extrapolation of a result f computed at three steps h1 > h2 > h3 > 0
    * (coarse to fine), assuming f(h) = f* + C h^p: the observed order p solves
    * (f1 - f2)/(f2 - f3) = (h1^p - h2^p)/(h2^p - h3^p), which needs the three to
-   * converge monotonically at an order between 0.5 and 20; f* is the extrapolated
-   * value, and |f3 - f*| estimates the error of the finest run.
+   * converge monotonically at an order of 0.5 or more (above 20 the finest two agree
+   * to round-off: f* = f3, order infinite); f* is the extrapolated value, and
+   * |f3 - f*| estimates the error of the finest run.
    */
   struct RichardsonEstimate
   {

@@ -3,6 +3,7 @@
 #include <spall/study/sweep_plan.h>
 
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,13 +26,21 @@ namespace spall::study
     bool completed () const { return status == "completed"; }
   };
 
+  /** A study stopped by SIGTERM or SIGINT: its runs were told to checkpoint and stop. */
+  struct StudyInterrupted : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+
   /**
    * Runs every point of the grid as `spall run` child processes, @p options.jobs at
    * once, in DIR/run_NNN (log DIR/run_NNN.log). The first run goes alone: its peak
    * memory bounds how many more fit in the memory available. A point whose run ended
-   * in an earlier study with the same scene text, settings and ranks (DIR/run_NNN.key)
-   * is not run again. Each point's settings are checked before anything runs.
-   * @p executable is the spall program.
+   * in an earlier study (completed or unstable) with the same scene text, settings
+   * and ranks (DIR/run_NNN.key) is not run again. Each point's settings are checked
+   * before anything runs. @p executable is the spall program. On SIGTERM or SIGINT the
+   * running runs are terminated (they write their checkpoints) and StudyInterrupted
+   * is thrown.
    */
   std::vector<SweepRun> run_sweep (const SweepOptions &options, const std::string &executable, std::ostream &log);
 } // namespace spall::study
