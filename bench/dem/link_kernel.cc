@@ -2,11 +2,17 @@
 // cohesive links that dominates a DEM step, on a perturbed fcc assembly of N DEs
 // (12 neighbours, lambda 1.05: 6 links per DE as in a dense packing's interior), with
 // small random velocities and spins so that every link takes a shear increment.
-// Counters: link updates per second ("links/s") and bytes of per-link and per-DE
-// state the loop streams ("B/link").
+// Counter: link updates per second ("links/s").
+//
+// Also the carry of the shear force into the new contact plane, as spall does it
+// (rotate_shear_force: Rodrigues' form, series for the twist's cos and sin) against
+// the form it replaced (through the unit axis n_p, with a square root, a division and
+// std::cos and std::sin), on the same 100,000 random forces and normals: the ratio of
+// the two rates is what the change gave.
 //
 // usage: dem_link_kernel_bench [--benchmark_filter=...]    (Google Benchmark options)
 #include <spall/dem/cohesive_links.h>
+#include <spall/dem/shear_rotation.h>
 #include <spall/dem/test_packings.h>
 
 #include <benchmark/benchmark.h>
@@ -86,8 +92,65 @@ namespace
   {
     link_kernel (state, true);
   }
+  /** The carry of the shear force before [perf]: through n_p, std::cos and std::sin. */
+  Vec3
+  rotate_through_unit_axis (const Vec3 &f, const Vec3 &n_old, const Vec3 &n_new, const double twist)
+  {
+    Vec3 f1 = f;
+    const Vec3 axis = cross (n_old, n_new);
+    const double sin_angle = norm (axis);
+    if (sin_angle > 1e-15)
+      {
+        const Vec3 n_p = (1. / sin_angle) * axis;
+        f1 = dot (f, cross (n_p, n_old)) * cross (n_p, n_new) + dot (f, n_p) * n_p;
+      }
+    return twist == 0. ? f1 : std::cos (twist) * f1 + std::sin (twist) * cross (n_new, f1);
+  }
+
+  /** Forces in the old planes, and normals turned by at most 1e-3 rad, as in a step. */
+  struct RotationCase
+  {
+    std::vector<Vec3> force, n_old, n_new;
+    std::vector<double> twist;
+
+    RotationCase ()
+    {
+      std::mt19937_64 random (3);
+      std::normal_distribution<double> gauss;
+      for (int k = 0; k < 100000; ++k)
+        {
+          Vec3 a{gauss (random), gauss (random), gauss (random)};
+          a = (1. / norm (a)) * a;
+          Vec3 b = a + 1e-3 * Vec3{gauss (random), gauss (random), gauss (random)};
+          b = (1. / norm (b)) * b;
+          Vec3 f{gauss (random), gauss (random), gauss (random)};
+          n_old.push_back (a);
+          n_new.push_back (b);
+          force.push_back (f - dot (f, a) * a);
+          twist.push_back (1e-4 * gauss (random));
+        }
+    }
+  };
+
+  template <Vec3 (*rotate) (const Vec3 &, const Vec3 &, const Vec3 &, double)>
+  void
+  shear_carry (benchmark::State &state)
+  {
+    static const RotationCase c;
+    std::vector<Vec3> out (c.force.size ());
+    for (auto _ : state)
+      {
+        for (std::size_t k = 0; k < out.size (); ++k)
+          out[k] = rotate (c.force[k], c.n_old[k], c.n_new[k], c.twist[k]);
+        benchmark::DoNotOptimize (out.data ());
+      }
+    state.counters["links/s"] = benchmark::Counter (static_cast<double> (out.size () * state.iterations ()),
+                                                    benchmark::Counter::kIsRate);
+  }
 } // namespace
 
+BENCHMARK_TEMPLATE (shear_carry, rotate_shear_force);
+BENCHMARK_TEMPLATE (shear_carry, rotate_through_unit_axis);
 BENCHMARK (linear_links)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
 BENCHMARK (nonlinear_links)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
 BENCHMARK_MAIN ();

@@ -36,7 +36,8 @@ namespace
     "                                       up to its end time or to T\n"
     "  spall check SCENE.prm [--set PATH=VALUE]...\n"
     "                                       parse and build a scene without running it\n"
-    "  spall pack SCENE.prm --output FILE   pack the scene's DEM zone into a packing file\n"
+    "  spall pack SCENE.prm --output FILE [--set PATH=VALUE]...\n"
+    "                                       pack the scene's DEM zone into a packing file\n"
     "                                       (read back with DEM/Packing/Type = file)\n"
     "  spall calibrate elastic FILE.prm --output DIR\n"
     "                                       identify the micro-macro constants of the\n"
@@ -239,9 +240,16 @@ main (int argc, char **argv)
         }
       if (args[0] == "pack")
         {
-          spall::base::check_input (args.size () == 4 && args[2] == "--output",
-                                    std::string ("usage: spall pack SCENE.prm --output FILE\n") + usage);
-          spall::scene::pack_scene (spall::scene::SceneFile (args[1]), args[3], std::cout);
+          const std::string pack_usage = "usage: spall pack SCENE.prm --output FILE [--set PATH=VALUE]...\n";
+          spall::base::check_input (args.size () >= 4 && args.size () % 2 == 0 && args[2] == "--output",
+                                    pack_usage + usage);
+          std::vector<std::string> settings;
+          for (std::size_t a = 4; a < args.size (); a += 2)
+            {
+              spall::base::check_input (args[a] == "--set", "unknown option '" + args[a] + "'\n" + pack_usage);
+              settings.push_back (args[a + 1]);
+            }
+          spall::scene::pack_scene (spall::scene::SceneFile (args[1], settings), args[3], std::cout);
           return 0;
         }
       if (args[0] == "calibrate")

@@ -276,6 +276,7 @@ namespace spall::scene
     io::JsonObject &phases = summary.child ("wall time per phase"); // rank 0's
     for (const auto &[phase, seconds] : stepper->timer ().seconds ())
       phases.set (phase, seconds);
+    summary.set ("loop wall time", loop_seconds); // without the set-up: what the throughput divides by
     summary.set ("link updates per second", link_updates * steps_here / loop_seconds);
     io::JsonObject &energy = summary.child ("energy");
     energy.set ("kinetic", e.kinetic ());

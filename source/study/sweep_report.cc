@@ -199,13 +199,23 @@ namespace spall::study
                                  io::svg_figure (label + " (" + options.scene + ")", panels));
     }
 
+    /** Width of the column of parameter @p p: its name or its longest value, and a gap. */
+    int
+    column_width (const SweepParameter &p)
+    {
+      std::size_t widest = std::max<std::size_t> (10, p.name ().size ());
+      for (const std::string &v : p.values)
+        widest = std::max (widest, v.size ());
+      return static_cast<int> (widest) + 2;
+    }
+
     void
     print_table (const SweepOptions &options, const std::vector<SweepRun> &runs,
                  const std::vector<ResultAnalysis> &analyses, std::ostream &log)
     {
       log << "\n" << std::left << std::setw (9) << "run";
       for (const SweepParameter &p : options.parameters)
-        log << std::setw (std::max<int> (12, static_cast<int> (p.name ().size ()) + 2)) << p.name ();
+        log << std::setw (column_width (p)) << p.name ();
       log << std::setw (11) << "status" << std::setw (10) << "wall [s]" << std::setw (11) << "memory";
       for (const ResultSpec &r : options.results)
         log << std::setw (std::max<int> (26, static_cast<int> (r.label.size ()) + 2)) << r.label;
@@ -214,8 +224,7 @@ namespace spall::study
         {
           log << std::setw (9) << runs[k].point.name;
           for (std::size_t q = 0; q < options.parameters.size (); ++q)
-            log << std::setw (std::max<int> (12, static_cast<int> (options.parameters[q].name ().size ()) + 2))
-                << runs[k].point.values[q];
+            log << std::setw (column_width (options.parameters[q])) << runs[k].point.values[q];
           std::ostringstream wall;
           wall << std::setprecision (3) << runs[k].wall_seconds;
           log << std::setw (11) << runs[k].status << std::setw (10) << wall.str () << std::setw (11)
