@@ -33,9 +33,11 @@ work = sys.argv[1]
 s = json.load(open(f"{work}/spall/summary.json"))
 y = json.loads(next(l for l in open(f"{work}/yade.log") if l.startswith("YADE_RESULT")).split(" ", 1)[1])
 # The same measure for both: bonds made at the start times steps, over the time of the steps.
-spall_rate = s["dem"]["cohesive links"] * s["steps"] / s["loop wall time"] / s["ranks"]
+# spall's "cohesive links" are those still bonding at the end; the bonds made are all states.
+bonds = sum(s["dem"]["link states"].values())
+spall_rate = bonds * s["steps"] / s["loop wall time"] / s["ranks"]
 yade_rate = y["bonds"] * y["steps"] / y["seconds"] / y["threads"]
-print(f"spheres: spall {s['dem']['DEs']:.0f}, Yade {y['spheres']}; bonds: spall {s['dem']['cohesive links']:.0f}, "
+print(f"spheres: spall {s['dem']['DEs']:.0f}, Yade {y['spheres']}; bonds: spall {bonds:.0f}, "
       f"Yade {y['bonds']}; steps: spall {s['steps']:.0f}, Yade {y['steps']}")
 print(f"spall: {s['loop wall time']:.2f} s, {spall_rate:.3g} bond updates per core-second (nonlinear law, contacts)")
 print(f"Yade:  {y['seconds']:.2f} s, {yade_rate:.3g} bond updates per core-second (CPM, {y['threads']} thread)")
