@@ -34,12 +34,86 @@ namespace spall::scene
       rest = blank == std::string::npos ? std::string () : base::trim (code.substr (blank));
       return code.substr (0, blank);
     }
+
+    /** A --set setting taken apart: its subsection path and entry, and its value. */
+    struct Setting
+    {
+      std::vector<std::string> path;
+      std::string value;
+      /** The value `off` or `on` for a whole subsection. */
+      bool switches () const { return value == "off" || value == "on"; }
+    };
+
+    Setting
+    parse_setting (const std::string &setting)
+    {
+      const auto equal = setting.find ('=');
+      const std::string where = "--set '" + setting + "'";
+      base::check_input (equal != std::string::npos && setting.find_first_of ("\n#") == std::string::npos,
+                         where + ": expected SUBSECTION/.../ENTRY=VALUE, e.g. "
+                                 "'Simulation/Time step factor=0.1' (no '#', one line), or SUBSECTION=off|on");
+      const std::string names = setting.substr (0, equal);
+      Setting s{dealii::Utilities::split_string_list (names, '/'), base::trim (setting.substr (equal + 1))};
+      base::check_input (!s.path.empty () && names.back () != '/' &&
+                           std::none_of (s.path.begin (), s.path.end (), [] (const std::string &n) { return n.empty (); }),
+                         where + ": a subsection or entry name is empty");
+      return s;
+    }
+
+    /**
+     * Blanks (keeping the line count, hence deal.II's line numbers) the lines of every
+     * block `subsection ...` whose path is @p path; says whether there was one.
+     */
+    bool
+    blank_subsection (std::string &text, const std::vector<std::string> &path)
+    {
+      std::istringstream lines (text);
+      std::string line, result;
+      std::vector<std::string> open;
+      std::size_t blanking_below = 0; // depth at which the blanked block started; 0: none
+      bool found = false;
+      while (std::getline (lines, line))
+        {
+          std::string rest;
+          const std::string word = first_word (line, rest);
+          if (word == "subsection")
+            {
+              open.push_back (rest);
+              if (blanking_below == 0 && open == path)
+                {
+                  blanking_below = open.size ();
+                  found = true;
+                }
+            }
+          const bool blank = blanking_below > 0;
+          if (word == "end" && !open.empty ())
+            {
+              if (open.size () == blanking_below)
+                blanking_below = 0;
+              open.pop_back ();
+            }
+          result += (blank ? std::string () : line) + "\n";
+        }
+      text = result;
+      return found;
+    }
   } // namespace
 
   SceneFile::SceneFile (const std::string &path, const std::vector<std::string> &settings)
     : file (path), overrides (settings)
   {
-    const std::string original = read_text (path, "scene file");
+    std::string original = read_text (path, "scene file");
+    // A subsection switched off is taken out of the text here (its lines blanked).
+    std::vector<std::vector<std::string>> switched_off;
+    for (const std::string &setting : settings)
+      {
+        const Setting s = parse_setting (setting);
+        if (s.value == "off")
+          {
+            blank_subsection (original, s.path);
+            switched_off.push_back (s.path);
+          }
+      }
     // deal.II opens an included file relative to the working directory; a scene's
     // includes are relative to the scene, so each `include` line gets the resolved
     // path (the line count, hence deal.II's line numbers, stays the same). The scan of
@@ -63,6 +137,15 @@ namespace spall::scene
                                                    ? std::filesystem::path (rest)
                                                    : directory / rest;
             const std::string included = read_text (target.string (), "file included at " + where + ",");
+            for (const auto &off : switched_off)
+              {
+                std::string copy = included, name;
+                for (const std::string &part : off)
+                  name += (name.empty () ? "" : "/") + part;
+                base::check_input (!blank_subsection (copy, off),
+                                   "--set '" + name + "=off': the subsection is in the file included at " + where +
+                                     " (" + target.string () + "); take it out there");
+              }
             std::istringstream inner (included);
             for (std::string inner_line; std::getline (inner, inner_line);)
               {
@@ -93,21 +176,21 @@ namespace spall::scene
     unsigned int line = static_cast<unsigned int> (std::count (text.begin (), text.end (), '\n')) + 1;
     for (const std::string &setting : overrides)
       {
-        const auto equal = setting.find ('=');
-        const std::string where = "--set '" + setting + "'";
-        base::check_input (equal != std::string::npos && setting.find_first_of ("\n#") == std::string::npos,
-                           where + ": expected SUBSECTION/.../ENTRY=VALUE, e.g. "
-                                   "'Simulation/Time step factor=0.1' (no '#', one line)");
-        const std::string names = setting.substr (0, equal);
-        const std::vector<std::string> path = dealii::Utilities::split_string_list (names, '/');
-        base::check_input (!path.empty () && names.back () != '/' && std::none_of (path.begin (), path.end (), [] (const std::string &n) { return n.empty (); }),
-                           where + ": a subsection or entry name is empty");
-        std::string block = "# " + where + "\n";
-        for (std::size_t k = 0; k + 1 < path.size (); ++k)
-          block += "subsection " + path[k] + "\n";
-        block += "set " + path.back () + " = " + base::trim (setting.substr (equal + 1)) + "\n";
-        for (std::size_t k = 0; k + 1 < path.size (); ++k)
-          block += "end\n";
+        const Setting s = parse_setting (setting);
+        // An entry: its subsections and a `set` line. A subsection switched on: the
+        // empty block, which makes it present with its defaults. Off: nothing (it
+        // was taken out of the text).
+        const std::size_t depth = s.switches () ? s.path.size () : s.path.size () - 1;
+        std::string block = "# --set '" + setting + "'\n";
+        if (s.value != "off")
+          {
+            for (std::size_t k = 0; k < depth; ++k)
+              block += "subsection " + s.path[k] + "\n";
+            if (!s.switches ())
+              block += "set " + s.path.back () + " = " + s.value + "\n";
+            for (std::size_t k = 0; k < depth; ++k)
+              block += "end\n";
+          }
         setting_lines.push_back (line);
         line += static_cast<unsigned int> (std::count (block.begin (), block.end (), '\n'));
         blocks += block;
@@ -147,7 +230,18 @@ namespace spall::scene
           std::regex_search (message, line, std::regex ("Line <([0-9]+)> of file <(.*?)(>|: )")) && line[2] == file
             ? setting_at_line (static_cast<unsigned int> (std::stoul (line[1])))
             : nullptr;
-        const std::string suggestion = suggestion_for (prm, text, message);
+        std::string suggestion = suggestion_for (prm, text, message);
+        if (setting && message.find ("No entry with name") != std::string::npos)
+          {
+            // An entry path that names a subsection: it is switched, not set.
+            const Setting parsed = parse_setting (*setting);
+            std::string parent;
+            for (std::size_t k = 0; k + 1 < parsed.path.size (); ++k)
+              parent += (k ? "/" : "") + parsed.path[k];
+            const std::vector<std::string> subsections = declared_names (prm, parent, true);
+            if (std::find (subsections.begin (), subsections.end (), parsed.path.back ()) != subsections.end ())
+              suggestion = " '" + parsed.path.back () + "' is a subsection: switch it with =off or =on.";
+          }
         if (setting)
           message = "--set '" + *setting + "' (for " + file + "): " +
                     base::trim (std::regex_replace (message, std::regex ("Line <[0-9]+> of file <.*?(>:?|: )"), ""));

@@ -244,3 +244,26 @@ TEST (SvgPlot, ValuesRoundOffApartStillGiveAFewTicks)
   EXPECT_GE (lines, 2U);
   EXPECT_LE (lines, 60U);
 }
+
+TEST (SceneSettings, SubsectionsSwitchOffAndOn)
+{
+  const std::string dir = std::string (SPALL_UNIT_OUTPUT) + "/scene_switches";
+  std::filesystem::create_directories (dir);
+  std::ofstream (dir + "/scene.prm") << "subsection DEM\n  subsection Rolling resistance\n"
+                                        "    set Plastic coefficient = 7\n  end\n  set Contacts = false\nend\n";
+  auto has = [&] (const std::vector<std::string> &settings, const std::string &path) {
+    return scene::SceneFile (dir + "/scene.prm", settings).contents ().has (path);
+  };
+  EXPECT_TRUE (has ({}, "DEM/Rolling resistance"));
+  EXPECT_FALSE (has ({"DEM/Rolling resistance=off"}, "DEM/Rolling resistance"));
+  EXPECT_FALSE (has ({}, "DEM/Strain rate effect"));
+  EXPECT_TRUE (has ({"DEM/Strain rate effect=on"}, "DEM/Strain rate effect"));
+  // What follows the switched-off block stays, at its line (error messages keep their lines).
+  const scene::SceneFile off (dir + "/scene.prm", {"DEM/Rolling resistance=off"});
+  dealii::ParameterHandler prm;
+  scene::Scene::declare_parameters (prm, off.contents ());
+  off.parse_into (prm);
+  prm.enter_subsection ("DEM");
+  EXPECT_FALSE (prm.get_bool ("Contacts"));
+  EXPECT_EQ (std::count (off.source_text ().begin (), off.source_text ().end (), '\n'), 7); // 6 + the setting's comment
+}

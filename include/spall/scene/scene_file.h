@@ -21,7 +21,10 @@ namespace spall::scene
    * Settings "Subsection/.../Entry=value" (`spall run --set`, `spall study`) change
    * entries without editing the file: they are appended to its text as subsection
    * blocks, so they win over the file's own values and a subsection they name (a
-   * `Wall 3`) counts as present. An error in one names the setting.
+   * `Wall 3`) counts as present. "Subsection/...=off" takes a subsection of the file
+   * out (its lines are blanked; one in an included file is refused), "=on" adds it
+   * with its defaults: a part or effect switched off or on. An error in one names the
+   * setting.
    */
   class SceneFile
   {
