@@ -149,6 +149,35 @@ namespace spall::study
       const double fit = std::floor (0.8 * memory / largest_peak);
       return std::max<std::size_t> (1, std::min<std::size_t> (jobs, static_cast<std::size_t> (std::max (fit, 1.))));
     }
+
+    /**
+     * Takes @p run from an earlier study in the same folder if it ended there, completed
+     * or unstable, with the same key; a run that failed or was interrupted is run again.
+     */
+    bool
+    reuse_earlier_run (const SweepOptions &options, const std::string &key, SweepRun &run)
+    {
+      const std::string base = options.directory + "/" + run.point.name;
+      std::ifstream outcome (base + ".outcome");
+      if (read_text (base + ".key") != key || !(outcome >> run.exit_status >> run.wall_seconds) ||
+          (run.exit_status != 0 && run.exit_status != 3) || !std::filesystem::exists (base + "/summary.json"))
+        return false;
+      run.reused = true;
+      collect (options, run);
+      return true;
+    }
+
+    /** Keeps the outcome of a run that ended beside its folder, and collects its results. */
+    void
+    record_end (const SweepOptions &options, const ProcessOutcome &outcome, SweepRun &run)
+    {
+      run.exit_status = outcome.exit_status;
+      run.wall_seconds = outcome.wall_seconds;
+      io::write_file_atomically (options.directory + "/" + run.point.name + ".outcome",
+                                 std::to_string (outcome.exit_status) + " " + base::exact_text (outcome.wall_seconds) +
+                                   "\n");
+      collect (options, run);
+    }
   } // namespace
 
   std::vector<SweepRun>
@@ -173,16 +202,8 @@ namespace spall::study
     for (std::size_t k = 0; k < grid.size (); ++k)
       {
         runs[k].point = grid[k];
-        const std::string base = options.directory + "/" + grid[k].name;
-        std::ifstream outcome (base + ".outcome");
-        // A run that ended, completed or unstable, is a result; one that failed or was
-        // interrupted is run again.
-        if (read_text (base + ".key") == keys[k] && outcome >> runs[k].exit_status >> runs[k].wall_seconds &&
-            (runs[k].exit_status == 0 || runs[k].exit_status == 3) &&
-            std::filesystem::exists (base + "/summary.json"))
+        if (reuse_earlier_run (options, keys[k], runs[k]))
           {
-            runs[k].reused = true;
-            collect (options, runs[k]);
             largest_peak = std::max (largest_peak, runs[k].peak_memory);
             report_end (options, runs[k], ++done, grid.size (), log);
           }
@@ -210,12 +231,7 @@ namespace spall::study
                                   ": the running runs were stopped (they write checkpoints); the finished ones are "
                                   "kept, and the same command goes on with the others");
         const auto [k, outcome] = *ended;
-        runs[k].exit_status = outcome.exit_status;
-        runs[k].wall_seconds = outcome.wall_seconds;
-        io::write_file_atomically (options.directory + "/" + grid[k].name + ".outcome",
-                                   std::to_string (outcome.exit_status) + " " + base::exact_text (outcome.wall_seconds) +
-                                     "\n");
-        collect (options, runs[k]);
+        record_end (options, outcome, runs[k]);
         largest_peak = std::max (largest_peak, runs[k].peak_memory);
         report_end (options, runs[k], ++done, grid.size (), log);
       }
