@@ -97,6 +97,34 @@ namespace spall::scene
       text = result;
       return found;
     }
+
+    /**
+     * The text of the file @p target included at @p where: it must not include another,
+     * nor hold a subsection of @p switched_off (which only the scene's own text can lose).
+     */
+    std::string
+    read_included (const std::filesystem::path &target, const std::string &where,
+                   const std::vector<std::vector<std::string>> &switched_off)
+    {
+      const std::string included = read_text (target.string (), "file included at " + where + ",");
+      for (const auto &off : switched_off)
+        {
+          std::string copy = included, name;
+          for (const std::string &part : off)
+            name += (name.empty () ? "" : "/") + part;
+          base::check_input (!blank_subsection (copy, off), "--set '" + name + "=off': the subsection is in the file "
+                                                              "included at " + where + " (" + target.string () +
+                                                              "); take it out there");
+        }
+      std::istringstream inner (included);
+      for (std::string inner_line; std::getline (inner, inner_line);)
+        {
+          std::string unused;
+          base::check_input (first_word (inner_line, unused) != "include",
+                             target.string () + " (included at " + where + "): an included file must not include another");
+        }
+      return included;
+    }
   } // namespace
 
   SceneFile::SceneFile (const std::string &path, const std::vector<std::string> &settings)
@@ -136,24 +164,7 @@ namespace spall::scene
             const std::filesystem::path target = std::filesystem::path (rest).is_absolute ()
                                                    ? std::filesystem::path (rest)
                                                    : directory / rest;
-            const std::string included = read_text (target.string (), "file included at " + where + ",");
-            for (const auto &off : switched_off)
-              {
-                std::string copy = included, name;
-                for (const std::string &part : off)
-                  name += (name.empty () ? "" : "/") + part;
-                base::check_input (!blank_subsection (copy, off),
-                                   "--set '" + name + "=off': the subsection is in the file included at " + where +
-                                     " (" + target.string () + "); take it out there");
-              }
-            std::istringstream inner (included);
-            for (std::string inner_line; std::getline (inner, inner_line);)
-              {
-                std::string unused;
-                base::check_input (first_word (inner_line, unused) != "include",
-                                   target.string () + " (included at " + where +
-                                     "): an included file must not include another");
-              }
+            const std::string included = read_included (target, where, switched_off);
             line = "include " + std::filesystem::absolute (target).string ();
             scanned_text += included + "\n";
             identity += included + "\n";
