@@ -1,10 +1,9 @@
+#include <spall/io/file_text.h>
 #include <spall/io/json_reader.h>
 
 #include <cctype>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 namespace spall::io
@@ -175,11 +174,9 @@ namespace spall::io
   FlatJson
   read_json (const std::string &filename)
   {
-    std::ifstream in (filename);
-    if (!in)
+    std::string text;
+    if (!read_file (filename, text))
       throw std::runtime_error ("cannot read '" + filename + "'");
-    std::ostringstream buffer;
-    buffer << in.rdbuf ();
-    return parse_json (buffer.str (), filename);
+    return parse_json (text, filename);
   }
 } // namespace spall::io

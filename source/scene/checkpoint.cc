@@ -2,6 +2,7 @@
 
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
+#include <spall/io/file_text.h>
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
 #include <spall/parallel/exchange.h>
@@ -13,7 +14,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -98,11 +98,9 @@ namespace spall::scene
     std::string
     read_file (const std::string &filename)
     {
-      std::ifstream in (filename, std::ios::binary);
-      base::check_input (static_cast<bool> (in), "cannot read checkpoint file '" + filename + "'");
-      std::ostringstream bytes;
-      bytes << in.rdbuf ();
-      return bytes.str ();
+      std::string bytes;
+      base::check_input (io::read_file (filename, bytes), "cannot read checkpoint file '" + filename + "'");
+      return bytes;
     }
 
     void

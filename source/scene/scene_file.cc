@@ -2,6 +2,7 @@
 
 #include <spall/base/exceptions.h>
 #include <spall/base/text.h>
+#include <spall/io/file_text.h>
 #include <spall/scene/name_suggestion.h>
 #include <spall/scene/scene_file.h>
 
@@ -18,11 +19,9 @@ namespace spall::scene
     std::string
     read_text (const std::string &path, const std::string &what)
     {
-      std::ifstream in (path);
-      base::check_input (static_cast<bool> (in), "cannot open the " + what + " '" + path + "'");
-      std::ostringstream buffer;
-      buffer << in.rdbuf ();
-      return buffer.str ();
+      std::string text;
+      base::check_input (io::read_file (path, text), "cannot open the " + what + " '" + path + "'");
+      return text;
     }
 
     /** The first word of a parameter-file line, without comment ("" for none). */

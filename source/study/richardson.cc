@@ -25,21 +25,16 @@ namespace spall::study
         e.reason = "the steps do not decrease";
         return e;
       }
-    const double scale = std::max ({std::abs (f[0]), std::abs (f[1]), std::abs (f[2])});
-    if (std::abs (f[1] - f[2]) <= 1e-14 * scale)
-      {
-        e.valid = true; // the two finest agree to round-off: converged
-        e.extrapolated = f[2];
-        e.order = std::numeric_limits<double>::infinity ();
-        return e;
-      }
-    const double q = (f[0] - f[1]) / (f[1] - f[2]);
     // Below an order of 0.5 the three runs are not in the asymptotic range (the
-    // extrapolation would run off far beyond them); above 20 it is round-off.
+    // extrapolation would run off far beyond them); above 20, or when the two finest
+    // agree to round-off, the finest is converged.
     double low = 0.5, high = 20.;
-    if (q >= step_ratio (h, high))
+    const double scale = std::max ({std::abs (f[0]), std::abs (f[1]), std::abs (f[2])});
+    const bool round_off = std::abs (f[1] - f[2]) <= 1e-14 * scale;
+    const double q = round_off ? 0. : (f[0] - f[1]) / (f[1] - f[2]);
+    if (round_off || q >= step_ratio (h, high))
       {
-        e.valid = true; // the finest two agree far better than the coarse two: converged
+        e.valid = true;
         e.extrapolated = f[2];
         e.order = std::numeric_limits<double>::infinity ();
         return e;

@@ -4,6 +4,7 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/text.h>
 #include <spall/base/version.h>
+#include <spall/io/file_text.h>
 #include <spall/io/json_reader.h>
 #include <spall/io/vtu_writer.h>
 #include <spall/scene/interruption.h>
@@ -25,13 +26,13 @@ namespace spall::study
 {
   namespace
   {
+    /** The file's text, "" if it cannot be read (no key or log yet). */
     std::string
     read_text (const std::string &filename)
     {
-      std::ifstream in (filename);
-      std::ostringstream text;
-      text << in.rdbuf ();
-      return text.str ();
+      std::string text;
+      io::read_file (filename, text);
+      return text;
     }
 
     /** Bytes the kernel says new processes may use (MemAvailable). */

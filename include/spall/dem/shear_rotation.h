@@ -41,7 +41,8 @@ namespace spall::dem
    * n_new applied to the part of F in the old plane; for normals less than 120 degrees
    * apart (every step of a run) it is written in Rodrigues' form with a = n_old x n_new,
    * c = n_old.n_new: R v = c v + a x v + (a.v)/(1 + c) a, with no square root and no
-   * special case for parallel normals; beyond, through n_p.
+   * special case for parallel normals; beyond, through n_p (and F unchanged when the
+   * normal is reversed exactly).
    */
   inline Vec3
   rotate_shear_force (const Vec3 &f, const Vec3 &n_old, const Vec3 &n_new, const double twist_angle)
@@ -54,11 +55,13 @@ namespace spall::dem
         const Vec3 in_plane = f - dot (f, n_old) * n_old;
         f1 = c * in_plane + cross (axis, in_plane) + (dot (axis, in_plane) / (1. + c)) * axis;
       }
-    else
+    else if (norm (axis) > 1e-15)
       {
         const Vec3 n_p = (1. / norm (axis)) * axis;
         f1 = dot (f, cross (n_p, n_old)) * cross (n_p, n_new) + dot (f, n_p) * n_p;
       }
+    else
+      f1 = f; // reversed normal: no plane of rotation to carry it through
     if (twist_angle == 0.)
       return f1;
     double cos_twist, sin_twist;
