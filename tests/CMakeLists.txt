@@ -68,6 +68,8 @@ add_mpi_comparison(held_shear tests/mpi/held_shear.prm)
 add_mpi_comparison(bar_wave tests/verification/bar_wave.prm)
 add_mpi_comparison(cantilever_pulse tests/mpi/cantilever_pulse.prm)
 add_mpi_comparison(wall_impact tests/verification/wall_impact.prm)
+add_mpi_comparison(bar_vibration tests/verification/bar_clamped_vibration.prm)
+add_mpi_comparison(rc_cube tests/mpi/rc_cube_spin.prm)
 
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite

@@ -36,8 +36,13 @@ namespace spall::parallel
   void
   sum_in_place (std::vector<double> &values)
   {
-    MPI_Allreduce (MPI_IN_PLACE, values.data (), static_cast<int> (values.size ()), MPI_DOUBLE,
-                   MPI_SUM, MPI_COMM_WORLD);
+    sum_in_place (values.data (), values.size ());
+  }
+
+  void
+  sum_in_place (double *values, const std::size_t n)
+  {
+    MPI_Allreduce (MPI_IN_PLACE, values, static_cast<int> (n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   }
 
   std::size_t

@@ -1,5 +1,7 @@
 #include <deal.II/base/mpi.h>
 
+#include <spall/bars/bar_part.h>
+#include <spall/bond/bond_interaction.h>
 #include <spall/base/exceptions.h>
 #include <spall/base/version.h>
 #include <spall/dem/dem_part.h>
@@ -31,6 +33,8 @@ namespace spall::scene
     parallel::LoadBalanceSettings::declare_parameters (prm);
     dem::DemPart::declare_parameters (prm, contents);
     fem::SolidPart::declare_parameters (prm, contents);
+    bars::BarPart::declare_parameters (prm, contents);
+    bond::BondSettings::declare_parameters (prm);
   }
 
   Scene::Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log,
@@ -80,8 +84,24 @@ namespace spall::scene
         if (dem)
           dem->freeze_partition ();
       }
+    bars::BarPart *bar_network = nullptr;
+    if (file.contents ().has ("Bars"))
+      {
+        auto part = std::make_unique<bars::BarPart> (prm, file.contents (), *host, scene_file);
+        bar_network = part.get ();
+        all_parts.push_back (std::move (part));
+      }
+    if (file.contents ().has ("Bond"))
+      {
+        base::check_input (dem && bar_network, scene_file + ": subsection 'Bond' ties the DEs to the bars; the "
+                                                            "scene needs the subsections 'DEM' and 'Bars' too");
+        bond::BondSettings bond_settings;
+        bond_settings.parse_parameters (prm, scene_file + ", subsection 'Bond'");
+        all_interactions.push_back (
+          std::make_unique<bond::BondInteraction> (bond_settings, *dem, *bar_network, scene_file));
+      }
     base::check_input (!all_parts.empty (),
-                       scene_file + ": the scene has no part; add a subsection 'DEM' or 'Solid'");
+                       scene_file + ": the scene has no part; add a subsection 'DEM', 'Solid' or 'Bars'");
     stepper = std::make_unique<time::ExplicitIntegrator> (simulation, all_parts, all_interactions,
                                                           log, is_root);
   }
@@ -105,6 +125,8 @@ namespace spall::scene
       }
     for (const auto &part : all_parts)
       part->describe (log); // collective; rank 0 writes
+    for (const auto &interaction : all_interactions)
+      interaction->describe (log);
     history = std::make_unique<HistoryObserver> (settings.directory + "/history.csv", settings.history_interval,
                                                  all_parts, is_root);
     frames = std::make_unique<FrameObserver> (settings.directory, settings.frame_interval, all_parts);
@@ -160,6 +182,8 @@ namespace spall::scene
     out.put (elapsed_wall_seconds ());
     for (const auto &part : all_parts)
       part->save_state (out);
+    for (const auto &interaction : all_interactions)
+      interaction->save_state (out);
     CheckpointHeader header{SPALL_VERSION,
                             std::filesystem::absolute (scene_file).string (),
                             scene_text,
@@ -185,6 +209,8 @@ namespace spall::scene
     in.get (earlier_wall_seconds);
     for (const auto &part : all_parts)
       part->load_state (in, settings.directory);
+    for (const auto &interaction : all_interactions)
+      interaction->load_state (in);
     base::check_input (in.at_end (), "checkpoint file '" + in.source () + "' holds more than the scene reads: "
                                      "it was written for another scene or by another version");
   }
@@ -287,6 +313,8 @@ namespace spall::scene
     energy.set ("worst relative balance error", stepper->watchdog ().worst_relative_error ());
     for (const auto &part : all_parts)
       part->add_summary (summary);
+    for (const auto &interaction : all_interactions)
+      interaction->add_summary (summary);
     if (is_root)
       io::write_file_atomically (settings.directory + "/summary.json", summary.to_string () + "\n");
   }

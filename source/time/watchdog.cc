@@ -26,7 +26,10 @@ namespace spall::time
     point_text (const FastestPoint &p)
     {
       std::ostringstream text;
-      text << (p.kind == FastestPoint::Kind::fe_dof ? "FE degree of freedom " : "DE ") << p.id << " at ("
+      text << (p.kind == FastestPoint::Kind::fe_dof     ? "FE degree of freedom "
+               : p.kind == FastestPoint::Kind::bar_node ? "bar node "
+                                                        : "DE ")
+           << p.id << " at ("
            << p.position.x << ", " << p.position.y << ", " << p.position.z << ") m moves at " << p.speed << " m/s";
       return text.str ();
     }

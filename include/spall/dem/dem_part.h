@@ -79,6 +79,13 @@ namespace spall::dem
     double link_updates_per_step () const override;
 
     const ParticleStore &store () const { return particles; }
+    /** The DEs' force accumulators, for interactions (bond, coupling) to add to. */
+    std::vector<Vec3> &forces () { return particles.force; }
+    /**
+     * Counts the events that reorder the DEs or move them between ranks: an
+     * interaction that indexes DEs refreshes its indices when it changes.
+     */
+    std::size_t n_redistributions () const { return redistributions; }
     const CohesiveLinks &links () const { return cohesive; }
     const MicroMacro &elastic_law () const { return law; }
 

@@ -17,6 +17,7 @@ namespace spall::parallel
   base::Vec3 sum (const base::Vec3 &local);
   /** Element-wise sum of @p values over the ranks, in place. */
   void sum_in_place (std::vector<double> &values);
+  void sum_in_place (double *values, std::size_t n);
   std::size_t sum (std::size_t local);
   double min (double local);
   double max (double local);

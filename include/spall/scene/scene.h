@@ -64,6 +64,7 @@ namespace spall::scene
 
     const time::ExplicitIntegrator &integrator () const { return *stepper; }
     const std::vector<std::unique_ptr<time::Part>> &parts () const { return all_parts; }
+    const std::vector<std::unique_ptr<time::Interaction>> &interactions () const { return all_interactions; }
     const std::string &output_directory () const { return settings.directory; }
     double wall_time () const { return wall_seconds; }
 

@@ -28,12 +28,13 @@ namespace spall::time
     {
       none,
       de,
-      fe_dof
+      fe_dof,
+      bar_node
     };
     double kinetic_energy = 0., speed = 0.;
     base::Vec3 position;
     Kind kind = Kind::none;
-    /** The DE's global id or the FE degree of freedom's global index. */
+    /** The DE's global id, the FE degree of freedom's global index or the bar node's index. */
     std::uint64_t id = 0;
   };
 
@@ -145,8 +146,17 @@ namespace spall::time
   public:
     virtual ~Interaction () = default;
     virtual std::string name () const = 0;
+    /** Local, as the parts'. */
     virtual double critical_time_step () const = 0;
+    /** @p dt_increment = 0 evaluates forces without advancing history (t = 0). */
     virtual void add_forces (double time, double dt_increment) = 0;
+    /** Local: this rank's share. */
     virtual void add_energies (EnergyLedger &ledger) const = 0;
+    /** Collective, as the parts'. */
+    virtual void add_summary (io::JsonObject &summary) const = 0;
+    virtual void describe (std::ostream &out) const = 0;
+    /** Checkpoint of this rank's share, as the parts'. */
+    virtual void save_state (io::ArchiveWriter &out) const = 0;
+    virtual void load_state (io::ArchiveReader &in) = 0;
   };
 } // namespace spall::time

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <spall/base/vec3.h>
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace spall::bars
+{
+  /** How a node is held: free, pinned (translations fixed), clamped (rotations too). */
+  enum class Support : std::uint8_t
+  {
+    free,
+    pinned,
+    clamped
+  };
+
+  /**
+   * Subsection `Bars/Bar [N]`: a straight bar from `From` to `To`, cut into elements of
+   * equal length, of diameter `Diameter` and of the steel of subsection `Bars/<Steel>`;
+   * its two ends may be pinned or clamped (a welded end plate, a support).
+   */
+  struct StraightBar
+  {
+    static void declare_parameters (dealii::ParameterHandler &prm);
+    void parse_parameters (const dealii::ParameterHandler &prm, const std::string &where);
+
+    std::string name, steel;
+    base::Vec3 from, to;
+    unsigned int n_elements = 1;
+    double diameter = 0.;
+    Support start = Support::free, end = Support::free;
+  };
+
+  /**
+   * The nodes and elements of every bar of a scene. Nodes of different bars closer than
+   * a tolerance are one node: bars that meet there are tied (welded or wired), as
+   * stirrups to longitudinal bars.
+   */
+  class BarNetwork
+  {
+  public:
+    /** @p tolerance: the distance under which two nodes are one [m]. */
+    explicit BarNetwork (double tolerance) : tolerance (tolerance) {}
+
+    /** Appends @p bar as bar number @p bar_index (elements remember it). */
+    void add (const StraightBar &bar, unsigned int bar_index);
+
+    std::vector<base::Vec3> nodes;
+    std::vector<Support> supports;
+    std::vector<std::array<std::uint32_t, 2>> elements;
+    std::vector<std::uint32_t> element_bar;
+
+  private:
+    /** The node at @p x, made if none is within the tolerance. */
+    std::uint32_t node_at (const base::Vec3 &x);
+
+    double tolerance;
+    /** Nodes by their position rounded to the tolerance (a hash grid of cells 2 × tolerance). */
+    std::map<std::tuple<long long, long long, long long>, std::vector<std::uint32_t>> grid;
+  };
+} // namespace spall::bars

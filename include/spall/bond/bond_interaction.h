@@ -1,0 +1,100 @@
+#pragma once
+
+#include <spall/bond/bond_laws.h>
+#include <spall/bond/bond_settings.h>
+#include <spall/time/part.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace spall::dem
+{
+  class DemPart;
+}
+
+namespace spall::bars
+{
+  class BarPart;
+}
+
+namespace spall::bond
+{
+  /**
+   * One steel–concrete bond link (MODEL §4): a DE and the bar element it projected on at
+   * t = 0, its anchor and its two springs. Plain data, so that it can be sent between
+   * ranks as bytes.
+   */
+  struct BondLink
+  {
+    std::uint64_t de_id = 0;
+    /** The element of the anchor P_S, and the one the normal spring acts on now. */
+    std::uint32_t element = 0, normal_element = 0;
+    /** d and D at creation (the anchor's s0, D0), h0 and S_int = pi R^2. */
+    double s0 = 0., d0 = 0., h0 = 0., surface = 0.;
+    double k_n = 0., k_s = 0.;
+    /** Viscous damping coefficients 2 xi sqrt(k m) of the two springs. */
+    double c_n = 0., c_s = 0.;
+    NormalBondState normal;
+    TangentialBondState tangential;
+    /** The DE projects beyond the neighbours of its element: the link is gone. */
+    bool detached = false;
+  };
+
+  /**
+   * The bond between the DEM assembly and the bar network (subsection `Bond`). At t = 0
+   * a DE is bonded to the element of each bar it projects on when its centre lies within
+   * D_int = lambda_a R_a of the axis (thesis eq. 3.11). Each step the tangential spring
+   * acts on its element through its anchor (s = s0 D / D0), the normal spring on the
+   * element C projects on now: its element or a neighbour; beyond them the link
+   * detaches (§3.4.3). The forces go to the DE and to the bar nodes only, balanced in
+   * force and moment (bond_forces).
+   *
+   * Under MPI every rank holds every link; the rank owning the DE advances it. When the
+   * DEs are redistributed, the owners send their links' states to all, so that a DE's
+   * new owner goes on from its current state.
+   */
+  class BondInteraction : public time::Interaction
+  {
+  public:
+    BondInteraction (const BondSettings &settings, dem::DemPart &dem, bars::BarPart &bars,
+                     const std::string &scene_file);
+
+    std::string name () const override { return "bond"; }
+    double critical_time_step () const override { return link_time_step; }
+    void add_forces (double time, double dt_increment) override;
+    void add_energies (time::EnergyLedger &ledger) const override;
+    void add_summary (io::JsonObject &summary) const override;
+    void describe (std::ostream &out) const override;
+    void save_state (io::ArchiveWriter &out) const override;
+    void load_state (io::ArchiveReader &in) override;
+
+    const std::vector<BondLink> &bond_links () const { return links; }
+    /** The creation distance factor lambda_a of each bar kind's links, as used. */
+    double creation_factor_used () const { return lambda_used; }
+
+  private:
+    /** The links of this rank's DEs at t = 0, then every rank's, sorted by DE and element. */
+    void create_links (const BondSettings &settings);
+    /** Local index of each link's DE if this rank owns it, else `not_here`. */
+    void index_owned_des ();
+    /** Sends the states of this rank's links to every rank (after a redistribution). */
+    void share_states ();
+    /** The element among @p link's element and its neighbours that the DE projects on now, or not_here. */
+    std::uint32_t normal_element_of (const BondLink &link, const base::Vec3 &c) const;
+    void compute_time_step ();
+
+    static constexpr std::uint32_t not_here = 0xFFFFFFFFu;
+
+    dem::DemPart *dem;
+    bars::BarPart *bars;
+    NormalBondLaw normal_law;
+    TangentialBondLaw tangential_law;
+    std::vector<BondLink> links;
+    std::vector<std::uint32_t> local_de;
+    std::size_t indexed_at_redistribution = 0;
+    double lambda_used = 0., link_time_step = 0.;
+    /** Energy taken by the damping of this rank's links since t = 0. */
+    double damped = 0.;
+  };
+} // namespace spall::bond

@@ -1,0 +1,550 @@
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+
+#include <spall/bars/bar_part.h>
+#include <spall/base/declare_instances.h>
+#include <spall/base/exceptions.h>
+#include <spall/base/parameters.h>
+#include <spall/io/vtu_writer.h>
+#include <spall/mesh/region.h>
+#include <spall/parallel/exchange.h>
+#include <spall/parallel/reductions.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+
+namespace spall::bars
+{
+  void
+  BarPart::declare_parameters (dealii::ParameterHandler &prm, const base::SceneContents &contents)
+  {
+    prm.enter_subsection ("Bars");
+    base::declare_double (prm, "Mass damping", 0., 0., 1e9, "1/s",
+                          "Mass-proportional damping alpha of the bar nodes (force -alpha m v), for quasi-static "
+                          "loading; 0 (none) by default.");
+    base::declare_double (prm, "Tie tolerance", 1e-6, 1e-12, 1., "m",
+                          "Nodes of different bars closer than this are one node: the bars are tied there.");
+    base::declare_vec3 (prm, "Initial velocity", {}, -1e5, 1e5, "m/s", "Uniform initial velocity V of the bars.");
+    base::declare_vec3 (prm, "Initial angular velocity", {}, -1e6, 1e6, "rad/s",
+                        "Initial rigid rotation W about 'Rotation centre': v = V + W x (x - c), omega = W.");
+    base::declare_vec3 (prm, "Rotation centre", {}, -1e4, 1e4, "m", "Centre c of the initial rotation.");
+    base::declare_instances<Steel> (prm, contents, "Bars", "Steel");
+    base::declare_instances<StraightBar> (prm, contents, "Bars", "Bar");
+    base::declare_instances<BarImposedVelocity> (prm, contents, "Bars", "Imposed velocity");
+    base::declare_instances<BarPointLoad> (prm, contents, "Bars", "Point load");
+    base::declare_instances<BarProbe> (prm, contents, "Bars", "Probe");
+    prm.leave_subsection ();
+  }
+
+  BarPart::BarPart (dealii::ParameterHandler &prm, const base::SceneContents &contents, const mesh::HostMesh &mesh,
+                    const std::string &scene_file)
+  {
+    prm.enter_subsection ("Bars");
+    mass_damping = prm.get_double ("Mass damping");
+    read_layout (prm, contents, scene_file);
+    compute_masses ();
+    read_loads_and_probes (prm, contents, mesh, scene_file);
+    set_initial_velocity (base::get_vec3 (prm, "Initial velocity"), base::get_vec3 (prm, "Initial angular velocity"),
+                          base::get_vec3 (prm, "Rotation centre"));
+    prm.leave_subsection ();
+    element_time_step = compute_element_time_step ();
+  }
+
+  BarPart::~BarPart () = default;
+
+  void
+  BarPart::read_layout (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+                        const std::string &scene_file)
+  {
+    std::map<std::string, Steel> steels;
+    for (const auto &name : contents.instances ("Bars", "Steel"))
+      {
+        prm.enter_subsection (name);
+        steels[name].name = name;
+        steels[name].parse_parameters (prm, scene_file + ", subsection 'Bars/" + name + "'");
+        prm.leave_subsection ();
+      }
+    BarNetwork network (prm.get_double ("Tie tolerance"));
+    std::map<std::pair<double, std::string>, std::uint32_t> kind_of;
+    std::vector<std::uint32_t> bar_kind;
+    for (const auto &name : contents.instances ("Bars", "Bar"))
+      {
+        const std::string where = scene_file + ", subsection 'Bars/" + name + "'";
+        prm.enter_subsection (name);
+        StraightBar bar;
+        bar.name = name;
+        bar.parse_parameters (prm, where);
+        prm.leave_subsection ();
+        const auto steel = steels.find (bar.steel);
+        base::check_input (steel != steels.end (), where + ", entry 'Steel': there is no subsection 'Bars/" +
+                                                     bar.steel + "'; add one with the steel's data");
+        const auto [kind, made] = kind_of.emplace (std::make_pair (bar.diameter, bar.steel), kinds.size ());
+        if (made)
+          kinds.push_back ({CircularSection (bar.diameter), steel->second});
+        bar_kind.push_back (kind->second);
+        network.add (bar, static_cast<unsigned int> (bar_kind.size () - 1));
+      }
+    base::check_input (!network.elements.empty (),
+                       scene_file + ", subsection 'Bars': no bar; add a subsection 'Bar' with its ends");
+    elements = network.elements;
+    element_bar = network.element_bar;
+    for (const auto bar : element_bar)
+      element_kind.push_back (bar_kind[bar]);
+    // A bar's elements are consecutive (BarNetwork::add), each starting where the last ended.
+    neighbours.assign (elements.size (), {{no_element, no_element}});
+    for (std::size_t e = 1; e < elements.size (); ++e)
+      if (element_bar[e] == element_bar[e - 1] && elements[e][0] == elements[e - 1][1])
+        {
+          neighbours[e][0] = static_cast<std::uint32_t> (e - 1);
+          neighbours[e - 1][1] = static_cast<std::uint32_t> (e);
+        }
+    initial_position = position = network.nodes;
+    const std::size_t n = position.size ();
+    velocity.assign (n, {});
+    angular_velocity.assign (n, {});
+    force.assign (n, {});
+    moment.assign (n, {});
+    orientation.assign (n, Quaternion{});
+    for (std::size_t e = 0; e < elements.size (); ++e)
+      {
+        references.push_back (beam_reference (position[elements[e][0]], position[elements[e][1]]));
+        fibre_offset.push_back (fibres.size ());
+        fibres.resize (fibres.size () + n_section_points * kinds[element_kind[e]].section.fibres.size ());
+      }
+    last_response.assign (elements.size (), {});
+    last_deformation.assign (elements.size (), {});
+    inverse_mass.assign (n, 1.);
+    inverse_inertia.assign (n, 1.);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (network.supports[i] != Support::free)
+          inverse_mass[i] = 0.;
+        if (network.supports[i] == Support::clamped)
+          inverse_inertia[i] = 0.;
+      }
+  }
+
+  void
+  BarPart::set_initial_velocity (const base::Vec3 &v, const base::Vec3 &w, const base::Vec3 &centre)
+  {
+    // Held nodes take theirs (0 or imposed) in start_half_step.
+    for (std::size_t i = 0; i < position.size (); ++i)
+      {
+        if (inverse_mass[i] > 0.)
+          velocity[i] = v + base::cross (w, position[i] - centre);
+        if (inverse_inertia[i] > 0.)
+          angular_velocity[i] = w;
+      }
+  }
+
+  void
+  BarPart::compute_masses ()
+  {
+    mass.assign (position.size (), 0.);
+    inertia.assign (position.size (), 0.);
+    for (std::size_t e = 0; e < elements.size (); ++e)
+      {
+        const BarKind &kind = kinds[element_kind[e]];
+        const double half = 0.5 * kind.steel.density * references[e].length;
+        for (const auto node : elements[e])
+          {
+            mass[node] += half * kind.section.area;
+            inertia[node] += half * kind.section.polar_moment;
+          }
+      }
+    // Held dofs keep an inverse of 0 (read_layout and the imposed velocities set them).
+    for (std::size_t i = 0; i < mass.size (); ++i)
+      {
+        inverse_mass[i] = inverse_mass[i] > 0. ? 1. / mass[i] : 0.;
+        inverse_inertia[i] = inverse_inertia[i] > 0. ? 1. / inertia[i] : 0.;
+      }
+  }
+
+  void
+  BarPart::read_loads_and_probes (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+                                  const mesh::HostMesh &mesh, const std::string &scene_file)
+  {
+    auto select_nodes = [&] (const std::string &region_text, const std::string &where) {
+      const mesh::Region region = mesh::Region::parse (region_text, where + ", entry 'Region'", mesh);
+      std::vector<std::uint32_t> nodes;
+      for (std::size_t i = 0; i < initial_position.size (); ++i)
+        if (region.contains (initial_position[i]))
+          nodes.push_back (static_cast<std::uint32_t> (i));
+      base::check_input (!nodes.empty (), where + ": region '" + region_text + "' holds no bar node");
+      return nodes;
+    };
+    for (const auto &name : contents.instances ("Bars", "Imposed velocity"))
+      {
+        const std::string where = scene_file + ", subsection 'Bars/" + name + "'";
+        prm.enter_subsection (name);
+        BarImposedVelocity motion;
+        motion.name = name;
+        motion.parse_parameters (prm, where);
+        prm.leave_subsection ();
+        motion.nodes = select_nodes (motion.region, where);
+        motion.last_reaction.assign (motion.nodes.size (), {});
+        for (const auto node : motion.nodes)
+          {
+            base::check_input (inverse_mass[node] > 0., where + ": a node is already held by a support or another "
+                                                               "imposed velocity; their regions must not overlap");
+            inverse_mass[node] = 0.;
+            if (motion.hold_rotations)
+              inverse_inertia[node] = 0.;
+          }
+        imposed.push_back (motion);
+      }
+    for (const auto &name : contents.instances ("Bars", "Point load"))
+      {
+        const std::string where = scene_file + ", subsection 'Bars/" + name + "'";
+        prm.enter_subsection (name);
+        BarPointLoad load;
+        load.name = name;
+        load.parse_parameters (prm, where);
+        prm.leave_subsection ();
+        load.nodes = select_nodes (load.region, where);
+        point_loads.push_back (load);
+      }
+    for (const auto &name : contents.instances ("Bars", "Probe"))
+      {
+        prm.enter_subsection (name);
+        BarProbe probe;
+        probe.parse_parameters (prm, name);
+        prm.leave_subsection ();
+        double closest = std::numeric_limits<double>::max ();
+        const std::size_t n = probe.at_node () ? position.size () : elements.size ();
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            const base::Vec3 x = probe.at_node () ? initial_position[i]
+                                                  : 0.5 * (initial_position[elements[i][0]] +
+                                                           initial_position[elements[i][1]]);
+            if (base::norm (x - probe.point) < closest)
+              {
+                closest = base::norm (x - probe.point);
+                probe.index = static_cast<std::uint32_t> (i);
+              }
+          }
+        probes.push_back (probe);
+      }
+  }
+
+  double
+  BarPart::compute_element_time_step () const
+  {
+    // Per element with half its mass and inertia at each end: axial and torsional
+    // modes are 2 c / l, the bending one the largest eigenvalue of the 4 × 4
+    // (v_a, theta_a, v_b, theta_b) block. The network's frequency is below the largest
+    // element's (Irons' theorem).
+    double dt = std::numeric_limits<double>::max ();
+    for (std::size_t e = 0; e < elements.size (); ++e)
+      {
+        const BarKind &kind = kinds[element_kind[e]];
+        const double l = references[e].length, rho = kind.steel.density;
+        const double E = kind.steel.youngs_modulus, G = kind.steel.shear_modulus ();
+        const double m = 0.5 * rho * kind.section.area * l, j = 0.5 * rho * kind.section.polar_moment * l;
+        const double ei = E * kind.section.second_moment;
+        const double k[4][4] = {{12. * ei / (l * l * l), 6. * ei / (l * l), -12. * ei / (l * l * l), 6. * ei / (l * l)},
+                                {6. * ei / (l * l), 4. * ei / l, -6. * ei / (l * l), 2. * ei / l},
+                                {-12. * ei / (l * l * l), -6. * ei / (l * l), 12. * ei / (l * l * l), -6. * ei / (l * l)},
+                                {6. * ei / (l * l), 2. * ei / l, -6. * ei / (l * l), 4. * ei / l}};
+        const double lumped[4] = {m, j, m, j};
+        dealii::LAPACKFullMatrix<double> scaled (4, 4);
+        for (unsigned int a = 0; a < 4; ++a)
+          for (unsigned int b = 0; b < 4; ++b)
+            scaled (a, b) = k[a][b] / std::sqrt (lumped[a] * lumped[b]);
+        scaled.compute_eigenvalues ();
+        double omega_square = std::max (4. * E / (rho * l * l), 4. * G / (rho * l * l));
+        for (unsigned int a = 0; a < 4; ++a)
+          omega_square = std::max (omega_square, scaled.eigenvalue (a).real ());
+        dt = std::min (dt, 2. / std::sqrt (omega_square));
+      }
+    return dt;
+  }
+
+  BeamNodalForces
+  BarPart::element_forces (const std::size_t e, const std::vector<base::Vec3> &x, const std::vector<Quaternion> &q,
+                           BeamDeformation &deformation, BeamResponse &response, FibreState *advanced) const
+  {
+    const auto [a, b] = elements[e];
+    const BarKind &kind = kinds[element_kind[e]];
+    deformation = beam_deformation (x[a], x[b], q[a], q[b], references[e]);
+    response = beam_response (deformation, references[e].length, kind.section, kind.steel,
+                              fibres.data () + fibre_offset[e], advanced);
+    return beam_nodal_forces (deformation, response.axial, response.moment_a, response.moment_b);
+  }
+
+  void
+  BarPart::add_element_forces (const bool commit)
+  {
+    for (std::size_t e = 0; e < elements.size (); ++e)
+      {
+        const auto [a, b] = elements[e];
+        BeamDeformation deformation;
+        BeamResponse response;
+        const BeamNodalForces nodal = element_forces (e, position, orientation, deformation, response,
+                                                      commit ? fibres.data () + fibre_offset[e] : nullptr);
+        force[a] += nodal.force_a;
+        force[b] += nodal.force_b;
+        moment[a] += nodal.moment_a;
+        moment[b] += nodal.moment_b;
+        if (commit)
+          {
+            // Trapezoidal work of the generalised forces over the step: the elastic
+            // energy, plus what plasticity and rupture took.
+            const BeamResponse &old = last_response[e];
+            const BeamDeformation &before = last_deformation[e];
+            internal_work += 0.5 * ((old.axial + response.axial) * (deformation.elongation - before.elongation) +
+                                    base::dot (old.moment_a + response.moment_a,
+                                               deformation.rotation_a - before.rotation_a) +
+                                    base::dot (old.moment_b + response.moment_b,
+                                               deformation.rotation_b - before.rotation_b));
+          }
+        last_response[e] = response;
+        last_deformation[e] = deformation;
+      }
+  }
+
+  void
+  BarPart::predict_positions (const double dt)
+  {
+    for (std::size_t i = 0; i < position.size (); ++i)
+      {
+        position[i] += dt * velocity[i];
+        orientation[i] = normalised (quaternion_from_rotation_vector (dt * angular_velocity[i]) * orientation[i]);
+      }
+  }
+
+  void
+  BarPart::zero_forces ()
+  {
+    std::fill (force.begin (), force.end (), base::Vec3{});
+    std::fill (moment.begin (), moment.end (), base::Vec3{});
+    std::fill (coupling.begin (), coupling.end (), base::Vec3{});
+  }
+
+  void
+  BarPart::add_internal_forces (double, const double dt_increment)
+  {
+    add_element_forces (dt_increment > 0.);
+  }
+
+  void
+  BarPart::add_external_forces (const double time, const double dt)
+  {
+    if (!coupling.empty ())
+      {
+        // Each rank added the interactions of its DEs: sum them, identically everywhere.
+        parallel::sum_in_place (reinterpret_cast<double *> (coupling.data ()), 3 * coupling.size ());
+        for (std::size_t i = 0; i < coupling.size (); ++i)
+          force[i] += coupling[i];
+      }
+    for (auto &load : point_loads)
+      {
+        const double g = load.function.value (time), share = 1. / static_cast<double> (load.nodes.size ());
+        double power = 0.;
+        for (const auto node : load.nodes)
+          {
+            force[node] += g * share * load.force;
+            moment[node] += g * share * load.moment;
+            power += share * (base::dot (load.force, velocity[node]) + base::dot (load.moment, angular_velocity[node]));
+          }
+        // ½ (F^n + F^{n+1})·(x^{n+1} − x^n), as the other parts' loads.
+        load.work += 0.5 * dt * (g + load.last_factor) * power;
+        load.last_factor = g;
+      }
+    for (auto &motion : imposed)
+      {
+        motion.reaction = base::Vec3{};
+        double power = 0.;
+        for (std::size_t k = 0; k < motion.nodes.size (); ++k)
+          {
+            const auto node = motion.nodes[k];
+            // What must be added to the force to give the imposed acceleration.
+            const base::Vec3 r =
+              dt > 0. ? (mass[node] / dt) * (imposed_velocity (motion, time + 0.5 * dt) - velocity[node]) - force[node]
+                      : -1. * force[node];
+            power += base::dot (r + motion.last_reaction[k], velocity[node]);
+            motion.last_reaction[k] = r;
+            motion.reaction += r;
+          }
+        motion.work += 0.5 * dt * power;
+      }
+  }
+
+  void
+  BarPart::update_velocities (const double time_mid, const double dt)
+  {
+    // ½ m v_old·v_new, the kinetic energy central differences conserve; the damping
+    // force -alpha m v uses the half-step velocity, explicitly.
+    double twice_translational = 0., twice_rotational = 0., damping_power = 0.;
+    for (std::size_t i = 0; i < position.size (); ++i)
+      {
+        const base::Vec3 v_new =
+          inverse_mass[i] > 0. ? velocity[i] + dt * inverse_mass[i] * (force[i] - mass_damping * mass[i] * velocity[i])
+                               : velocity[i];
+        const base::Vec3 w_new =
+          inverse_inertia[i] > 0.
+            ? angular_velocity[i] +
+                dt * inverse_inertia[i] * (moment[i] - mass_damping * inertia[i] * angular_velocity[i])
+            : base::Vec3{};
+        if (inverse_mass[i] > 0.)
+          damping_power += mass[i] * base::dot (velocity[i], velocity[i] + v_new);
+        if (inverse_inertia[i] > 0.)
+          damping_power += inertia[i] * base::dot (angular_velocity[i], angular_velocity[i] + w_new);
+        twice_translational += mass[i] * base::dot (velocity[i], v_new);
+        twice_rotational += inertia[i] * base::dot (angular_velocity[i], w_new);
+        velocity[i] = v_new;
+        angular_velocity[i] = w_new;
+      }
+    damped += 0.5 * dt * mass_damping * damping_power;
+    for (const auto &motion : imposed)
+      for (const auto node : motion.nodes)
+        {
+          const base::Vec3 v_new = imposed_velocity (motion, time_mid);
+          twice_translational += mass[node] * base::dot (velocity[node], v_new - velocity[node]);
+          velocity[node] = v_new;
+        }
+    kinetic_translational = 0.5 * twice_translational;
+    kinetic_rotational = 0.5 * twice_rotational;
+  }
+
+  void
+  BarPart::start_half_step (const double dt)
+  {
+    for (std::size_t i = 0; i < position.size (); ++i)
+      {
+        velocity[i] -= 0.5 * dt * inverse_mass[i] * force[i];
+        angular_velocity[i] -= 0.5 * dt * inverse_inertia[i] * moment[i];
+      }
+    for (std::size_t i = 0; i < position.size (); ++i)
+      {
+        if (inverse_mass[i] == 0.)
+          velocity[i] = base::Vec3{};
+        if (inverse_inertia[i] == 0.)
+          angular_velocity[i] = base::Vec3{};
+      }
+    for (const auto &motion : imposed)
+      for (const auto node : motion.nodes)
+        velocity[node] = imposed_velocity (motion, -0.5 * dt);
+  }
+
+  void
+  BarPart::add_energies (time::EnergyLedger &ledger) const
+  {
+    // Every rank holds the whole network: rank 0 counts it.
+    if (parallel::this_rank () != 0)
+      return;
+    double elastic = 0.;
+    for (const auto &response : last_response)
+      elastic += response.elastic_energy;
+    ledger.kinetic_translational += kinetic_translational;
+    ledger.kinetic_rotational += kinetic_rotational;
+    ledger.elastic += elastic;
+    ledger.dissipated += internal_work - elastic + damped;
+    for (const auto &load : point_loads)
+      ledger.external_work += load.work;
+    for (const auto &motion : imposed)
+      ledger.external_work += motion.work;
+  }
+
+  bool
+  BarPart::state_is_finite () const
+  {
+    for (std::size_t i = 0; i < position.size (); ++i)
+      for (unsigned int d = 0; d < 3; ++d)
+        if (!std::isfinite (position[i][d]) || !std::isfinite (velocity[i][d]) ||
+            !std::isfinite (angular_velocity[i][d]))
+          return false;
+    return true;
+  }
+
+  std::size_t
+  BarPart::n_dofs () const
+  {
+    return parallel::this_rank () == 0 ? 6 * position.size () : 0;
+  }
+
+  void
+  BarPart::apply_scaled_stiffness (const std::vector<double> &x, std::vector<double> &y) const
+  {
+    if (parallel::this_rank () != 0)
+      return;
+    // K s by central differences of the internal forces about the current state, with
+    // s = M^{-1/2} x small against the elements (trial fibres: nothing is committed).
+    const std::size_t n = position.size ();
+    double largest = 0.;
+    for (std::size_t i = 0; i < n; ++i)
+      for (unsigned int d = 0; d < 3; ++d)
+        largest = std::max ({largest, std::abs (std::sqrt (inverse_mass[i]) * x[6 * i + d]),
+                             std::abs (std::sqrt (inverse_inertia[i]) * x[6 * i + 3 + d]) * references[0].length});
+    const double step = largest > 0. ? 1e-7 * references[0].length / largest : 0.;
+    auto forces = [&] (const double sign, std::vector<base::Vec3> &f, std::vector<base::Vec3> &m) {
+      scratch_x.resize (n);
+      scratch_q.resize (n);
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          const base::Vec3 dx{x[6 * i], x[6 * i + 1], x[6 * i + 2]}, dr{x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]};
+          scratch_x[i] = position[i] + (sign * step * std::sqrt (inverse_mass[i])) * dx;
+          scratch_q[i] = quaternion_from_rotation_vector ((sign * step * std::sqrt (inverse_inertia[i])) * dr) *
+                         orientation[i];
+        }
+      f.assign (n, {});
+      m.assign (n, {});
+      BeamDeformation deformation;
+      BeamResponse response;
+      for (std::size_t e = 0; e < elements.size (); ++e)
+        {
+          const auto [a, b] = elements[e];
+          const BeamNodalForces nodal = element_forces (e, scratch_x, scratch_q, deformation, response, nullptr);
+          f[a] += nodal.force_a;
+          f[b] += nodal.force_b;
+          m[a] += nodal.moment_a;
+          m[b] += nodal.moment_b;
+        }
+    };
+    if (step == 0.)
+      {
+        std::fill (y.begin (), y.begin () + 6 * n, 0.);
+        return;
+      }
+    forces (1., scratch_f, scratch_m);
+    forces (-1., scratch_f0, scratch_m0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          y[6 * i + d] = -std::sqrt (inverse_mass[i]) * (scratch_f[i][d] - scratch_f0[i][d]) / (2. * step);
+          y[6 * i + 3 + d] = -std::sqrt (inverse_inertia[i]) * (scratch_m[i][d] - scratch_m0[i][d]) / (2. * step);
+        }
+  }
+
+  void
+  BarPart::power_iteration_start (std::vector<double> &x) const
+  {
+    for (std::size_t k = 0; k < n_dofs (); ++k)
+      {
+        std::mt19937_64 random (0xB5AD4ECEDA1CE2A9ULL + k);
+        x[k] = std::uniform_real_distribution<double> (-1., 1.) (random);
+      }
+  }
+
+  time::FastestPoint
+  BarPart::fastest_point () const
+  {
+    time::FastestPoint fastest;
+    if (parallel::this_rank () != 0)
+      return fastest;
+    for (std::size_t i = 0; i < position.size (); ++i)
+      {
+        const double energy = 0.5 * mass[i] * base::norm_square (velocity[i]);
+        if (energy > fastest.kinetic_energy || !std::isfinite (energy))
+          {
+            fastest = {energy, base::norm (velocity[i]), position[i], time::FastestPoint::Kind::bar_node, i};
+            if (!std::isfinite (energy))
+              break;
+          }
+      }
+    return fastest;
+  }
+} // namespace spall::bars

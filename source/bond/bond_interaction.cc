@@ -1,0 +1,349 @@
+#include <spall/bars/bar_part.h>
+#include <spall/base/exceptions.h>
+#include <spall/bond/bond_geometry.h>
+#include <spall/bond/bond_interaction.h>
+#include <spall/dem/dem_part.h>
+#include <spall/io/archive.h>
+#include <spall/io/json_writer.h>
+#include <spall/parallel/exchange.h>
+#include <spall/parallel/reductions.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <ostream>
+#include <tuple>
+#include <unordered_map>
+
+namespace spall::bond
+{
+  namespace
+  {
+    /** The order of the links on every rank: by DE, then element. */
+    bool
+    link_order (const BondLink &a, const BondLink &b)
+    {
+      return std::tie (a.de_id, a.element) < std::tie (b.de_id, b.element);
+    }
+  } // namespace
+
+  BondInteraction::BondInteraction (const BondSettings &settings, dem::DemPart &dem_part, bars::BarPart &bar_part,
+                                    const std::string &scene_file)
+    : dem (&dem_part), bars (&bar_part), normal_law (settings.normal), tangential_law (*settings.curve)
+  {
+    create_links (settings);
+    base::check_input (parallel::sum (links.empty () ? 0ul : 1ul) > 0,
+                       scene_file + ", subsection 'Bond': no DE lies within the creation distance of a bar; "
+                                    "check that the bars run through the DEM zone");
+    bars->use_interaction_forces ();
+    index_owned_des ();
+    compute_time_step ();
+    // The damping coefficients need the masses of compute_time_step's pass.
+    for (auto &link : links)
+      {
+        link.c_n *= settings.damping_ratio;
+        link.c_s *= settings.damping_ratio;
+      }
+    if (settings.damping_ratio > 0.)
+      link_time_step *= std::sqrt (1. + settings.damping_ratio * settings.damping_ratio) - settings.damping_ratio;
+  }
+
+  void
+  BondInteraction::create_links (const BondSettings &settings)
+  {
+    const dem::ParticleStore &des = dem->store ();
+    double smallest_radius = std::numeric_limits<double>::max ();
+    for (std::size_t i = 0; i < des.n_owned; ++i)
+      smallest_radius = std::min (smallest_radius, des.radius[i]);
+    smallest_radius = parallel::min (smallest_radius);
+    const auto &x = bars->positions ();
+    const auto &nodes = bars->element_nodes ();
+    // Elements by the cells of a grid that their creation cylinders touch.
+    std::vector<double> reach (nodes.size ());
+    double cell = 0.;
+    for (std::size_t e = 0; e < nodes.size (); ++e)
+      {
+        const double bar_radius = 0.5 * bars->element_diameter (e);
+        const double lambda = settings.creation_factor ? *settings.creation_factor
+                                                       : bond_creation_coefficient (bar_radius, smallest_radius);
+        lambda_used = std::max (lambda_used, lambda);
+        reach[e] = lambda * bar_radius;
+        cell = std::max ({cell, reach[e], base::norm (x[nodes[e][1]] - x[nodes[e][0]])});
+      }
+    auto cell_of = [cell] (const base::Vec3 &p) {
+      return std::make_tuple (std::llround (std::floor (p.x / cell)), std::llround (std::floor (p.y / cell)),
+                              std::llround (std::floor (p.z / cell)));
+    };
+    std::map<std::tuple<long long, long long, long long>, std::vector<std::uint32_t>> grid;
+    for (std::size_t e = 0; e < nodes.size (); ++e)
+      {
+        const base::Vec3 a = x[nodes[e][0]], b = x[nodes[e][1]];
+        const base::Vec3 low{std::min (a.x, b.x) - reach[e], std::min (a.y, b.y) - reach[e], std::min (a.z, b.z) - reach[e]};
+        const base::Vec3 high{std::max (a.x, b.x) + reach[e], std::max (a.y, b.y) + reach[e],
+                              std::max (a.z, b.z) + reach[e]};
+        const auto [i0, j0, k0] = cell_of (low);
+        const auto [i1, j1, k1] = cell_of (high);
+        for (long long i = i0; i <= i1; ++i)
+          for (long long j = j0; j <= j1; ++j)
+            for (long long k = k0; k <= k1; ++k)
+              grid[{i, j, k}].push_back (static_cast<std::uint32_t> (e));
+      }
+    // For each owned DE, the nearest element of each bar it projects on within reach.
+    std::vector<BondLink> mine;
+    for (std::size_t i = 0; i < des.n_owned; ++i)
+      {
+        const auto found = grid.find (cell_of (des.position[i]));
+        if (found == grid.end ())
+          continue;
+        std::map<std::uint32_t, std::pair<double, std::uint32_t>> nearest_by_bar;
+        for (const std::uint32_t e : found->second)
+          {
+            const BondKinematics k = bond_kinematics (x[nodes[e][0]], x[nodes[e][1]], des.position[i]);
+            if (k.projection < 0. || k.projection > k.length || k.distance > reach[e])
+              continue;
+            const std::uint32_t bar = bars->element_bars ()[e];
+            const auto known = nearest_by_bar.find (bar);
+            if (known == nearest_by_bar.end () || k.distance < known->second.first)
+              nearest_by_bar[bar] = {k.distance, e};
+          }
+        for (const auto &[bar, nearest] : nearest_by_bar)
+          {
+            const std::uint32_t e = nearest.second;
+            const BondKinematics k = bond_kinematics (x[nodes[e][0]], x[nodes[e][1]], des.position[i]);
+            BondLink link;
+            link.de_id = des.global_id[i];
+            link.element = link.normal_element = e;
+            link.s0 = k.projection;
+            link.d0 = k.length;
+            link.h0 = k.distance;
+            link.surface = interaction_surface (des.radius[i]);
+            // A DE centred nearer the axis than its radius gets the stiffness at h = R:
+            // K_N = E S / h0 would grow without bound, and the step would vanish.
+            link.k_n = normal_law.stiffness (link.surface, std::max (k.distance, des.radius[i]));
+            link.k_s = tangential_law.stiffness (link.surface);
+            mine.push_back (link);
+          }
+      }
+    links = parallel::all_gather (mine);
+    std::sort (links.begin (), links.end (), link_order);
+  }
+
+  void
+  BondInteraction::index_owned_des ()
+  {
+    const dem::ParticleStore &des = dem->store ();
+    std::unordered_map<std::uint64_t, std::uint32_t> owned;
+    owned.reserve (des.n_owned);
+    for (std::size_t i = 0; i < des.n_owned; ++i)
+      owned.emplace (des.global_id[i], static_cast<std::uint32_t> (i));
+    local_de.assign (links.size (), not_here);
+    for (std::size_t l = 0; l < links.size (); ++l)
+      {
+        const auto found = owned.find (links[l].de_id);
+        if (found != owned.end ())
+          local_de[l] = found->second;
+      }
+    indexed_at_redistribution = dem->n_redistributions ();
+  }
+
+  void
+  BondInteraction::share_states ()
+  {
+    // The links are sorted by DE id, so each finds its place by a binary search.
+    std::vector<BondLink> mine;
+    for (std::size_t l = 0; l < links.size (); ++l)
+      if (local_de[l] != not_here)
+        mine.push_back (links[l]);
+    for (const BondLink &link : parallel::all_gather (mine))
+      *std::lower_bound (links.begin (), links.end (), link, link_order) = link;
+  }
+
+  void
+  BondInteraction::compute_time_step ()
+  {
+    // Each spring between its DE and the bar side (bond_bar_mass: the two nodes with
+    // the weights of the foot, or of the anchor and the lever h/D of the couple).
+    const dem::ParticleStore &des = dem->store ();
+    const auto &m = bars->masses ();
+    const auto &nodes = bars->element_nodes ();
+    link_time_step = std::numeric_limits<double>::max ();
+    for (std::size_t l = 0; l < links.size (); ++l)
+      if (local_de[l] != not_here)
+        {
+          BondLink &link = links[l];
+          const double m_c = des.mass[local_de[l]];
+          const double m_a = m[nodes[link.element][0]], m_b = m[nodes[link.element][1]];
+          const double w = link.s0 / link.d0;
+          const double normal_side = bond_bar_mass (m_a, m_b, w);
+          const double tangential_side = bond_bar_mass (m_a, m_b, w, link.h0 / link.d0);
+          link_time_step = std::min ({link_time_step, bond_critical_step (link.k_n, m_c, normal_side),
+                                      bond_critical_step (link.k_s, m_c, tangential_side)});
+          // 2 sqrt(k m_eff), times xi in the constructor.
+          link.c_n = 2. * std::sqrt (link.k_n / (1. / m_c + 1. / normal_side));
+          link.c_s = 2. * std::sqrt (link.k_s / (1. / m_c + 1. / tangential_side));
+        }
+  }
+
+  std::uint32_t
+  BondInteraction::normal_element_of (const BondLink &link, const base::Vec3 &c) const
+  {
+    const auto &x = bars->positions ();
+    const auto &nodes = bars->element_nodes ();
+    const auto &next = bars->element_neighbours ();
+    std::uint32_t e = link.normal_element;
+    // At most two hand-overs: from a neighbour across the element to the other neighbour.
+    for (unsigned int hop = 0; hop < 3; ++hop)
+      {
+        const BondKinematics k = bond_kinematics (x[nodes[e][0]], x[nodes[e][1]], c);
+        const std::uint32_t candidate =
+          k.projection < 0. ? next[e][0] : (k.projection > k.length ? next[e][1] : e);
+        if (candidate == e)
+          return e;
+        const bool neighbourhood = candidate == link.element || candidate == next[link.element][0] ||
+                                   candidate == next[link.element][1];
+        if (candidate == bars::BarPart::no_element || !neighbourhood)
+          return not_here;
+        e = candidate;
+      }
+    return e;
+  }
+
+  void
+  BondInteraction::add_forces (double, const double dt_increment)
+  {
+    if (dem->n_redistributions () != indexed_at_redistribution)
+      {
+        share_states ();
+        index_owned_des ();
+      }
+    const dem::ParticleStore &des = dem->store ();
+    std::vector<base::Vec3> &de_force = dem->forces ();
+    std::vector<base::Vec3> &bar_force = bars->interaction_forces ();
+    const auto &x = bars->positions ();
+    const auto &v = bars->velocities ();
+    const auto &nodes = bars->element_nodes ();
+    const bool advance = dt_increment > 0.;
+    for (std::size_t l = 0; l < links.size (); ++l)
+      {
+        const std::uint32_t i = local_de[l];
+        if (i == not_here || links[l].detached)
+          continue;
+        // At t = 0 (no increment) the forces are evaluated on a copy: the states stay.
+        BondLink trial;
+        BondLink &link = advance ? links[l] : (trial = links[l]);
+        const base::Vec3 c = des.position[i];
+        const std::uint32_t e_n = normal_element_of (link, c);
+        if (e_n == not_here)
+          {
+            link.detached = true;
+            continue;
+          }
+        link.normal_element = e_n;
+        const auto [a, b] = nodes[link.element];
+        const auto [an, bn] = nodes[e_n];
+        const BondKinematics anchor = bond_kinematics (x[a], x[b], c), foot = bond_kinematics (x[an], x[bn], c);
+        const double s = anchor_coordinate (anchor, link.s0, link.d0);
+        double f_s = tangential_law.update (anchor.projection - s, link.surface, link.tangential);
+        double f_n = normal_law.update (foot.distance - link.h0, link.k_n, link.surface, link.normal);
+        if (link.c_n > 0.)
+          {
+            // Relative velocity of C against the foot and the anchor (half-step velocities).
+            const double wn = foot.projection / foot.length, ws = s / anchor.length;
+            const double h_rate = base::dot (des.velocity[i] - ((1. - wn) * v[an] + wn * v[bn]), foot.e_n);
+            const double slip_rate = base::dot (des.velocity[i] - ((1. - ws) * v[a] + ws * v[b]), anchor.e_t);
+            f_n -= link.c_n * h_rate;
+            f_s -= link.c_s * slip_rate;
+            if (advance)
+              damped += dt_increment * (link.c_n * h_rate * h_rate + link.c_s * slip_rate * slip_rate);
+          }
+        const BondForces tangential = bond_forces (anchor, s, 0., f_s);
+        const BondForces normal = bond_forces (foot, s, f_n, 0.);
+        de_force[i] += tangential.on_c + normal.on_c;
+        bar_force[a] += tangential.on_a;
+        bar_force[b] += tangential.on_b;
+        bar_force[an] += normal.on_a;
+        bar_force[bn] += normal.on_b;
+      }
+  }
+
+  void
+  BondInteraction::add_energies (time::EnergyLedger &ledger) const
+  {
+    for (std::size_t l = 0; l < links.size (); ++l)
+      if (local_de[l] != not_here)
+        {
+          const BondLink &link = links[l];
+          const double elastic = normal_law.elastic_energy (link.k_n, link.normal) +
+                                 tangential_law.elastic_energy (link.surface, link.tangential);
+          const double work = link.normal.work + link.tangential.work;
+          // A detached link let go of what it held: all its work is spent.
+          ledger.elastic += link.detached ? 0. : elastic;
+          ledger.dissipated += link.detached ? work : work - elastic;
+        }
+    ledger.dissipated += damped;
+  }
+
+  void
+  BondInteraction::add_summary (io::JsonObject &summary) const
+  {
+    io::JsonObject &s = summary.child ("bond");
+    double detached = 0., ruptured = 0., largest_slip = 0.;
+    for (std::size_t l = 0; l < links.size (); ++l)
+      if (local_de[l] != not_here)
+        {
+          detached += links[l].detached ? 1. : 0.;
+          ruptured += links[l].normal.broken ? 1. : 0.;
+          largest_slip = std::max (largest_slip, links[l].tangential.max_slip);
+        }
+    s.set ("links", static_cast<double> (links.size ()));
+    s.set ("normal springs broken", parallel::sum (ruptured));
+    s.set ("detached", parallel::sum (detached));
+    s.set ("largest slip", parallel::max (largest_slip));
+    s.set ("creation factor lambda_a", lambda_used);
+    s.set ("critical time step", parallel::min (link_time_step));
+  }
+
+  void
+  BondInteraction::describe (std::ostream &out) const
+  {
+    const double dt = parallel::min (link_time_step);
+    if (parallel::this_rank () != 0)
+      return;
+    out << "bond: " << links.size () << " steel-concrete links (lambda_a = " << lambda_used
+        << "), K_S from the first point of the bond-slip curve (" << tangential_law.curve ().elastic_slip ()
+        << " m, " << tangential_law.curve ().elastic_stress () << " Pa); critical step " << dt << " s\n";
+    // A bar that no DE holds is likely misplaced (outside the DEM zone, or a typo in its ends).
+    std::vector<std::size_t> per_bar;
+    for (const std::uint32_t bar : bars->element_bars ())
+      per_bar.resize (std::max<std::size_t> (per_bar.size (), bar + 1));
+    for (const auto &link : links)
+      ++per_bar[bars->element_bars ()[link.element]];
+    for (std::size_t bar = 0; bar < per_bar.size (); ++bar)
+      if (per_bar[bar] == 0)
+        out << "bond: warning: bar " << bar + 1 << " (in the order of the 'Bars/Bar' subsections) has no bond "
+            << "link: no DE lies within the creation distance of it; is it outside the DEM zone?\n";
+  }
+
+  void
+  BondInteraction::save_state (io::ArchiveWriter &out) const
+  {
+    out.section ("bond");
+    out.put (links);
+    out.put (damped);
+  }
+
+  void
+  BondInteraction::load_state (io::ArchiveReader &in)
+  {
+    in.section ("bond");
+    const std::size_t n = links.size ();
+    in.get (links);
+    base::check_input (links.size () == n, "checkpoint file '" + in.source () + "' holds " +
+                                             std::to_string (links.size ()) + " bond links, the scene " +
+                                             std::to_string (n));
+    in.get (damped);
+    // This rank's file holds the current states of the links of the DEs it owns.
+    index_owned_des ();
+  }
+} // namespace spall::bond

@@ -1,0 +1,230 @@
+// Bars of co-rotational beam elements ([rebar], MODEL §3) against Euler–Bernoulli and
+// 1D plasticity: a cantilever's static deflection, a full circle under an end moment
+// (large rotations), a clamped beam's first period and energy, axial yield with
+// hardening and rupture, a spinning cross of bars (momenta), and the element estimate
+// of the critical step against the power iteration.
+#include <spall/bars/bar_part.h>
+#include <spall/base/text.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene_runner.h"
+
+namespace
+{
+  using spall::testing::read_scene;
+  using spall::testing::SceneRun;
+  using spall::testing::with_block;
+  using spall::testing::with_entry;
+
+  const spall::bars::BarPart &
+  bars_of (const SceneRun &run)
+  {
+    for (const auto &part : run.scene->parts ())
+      if (const auto *bars = dynamic_cast<const spall::bars::BarPart *> (part.get ()))
+        return *bars;
+    throw std::logic_error ("no bars");
+  }
+
+  /** E I of a steel bar of 20 mm. */
+  const double youngs = 210e9, diameter = 0.02, second_moment = M_PI * std::pow (diameter, 4) / 64.;
+
+  TEST (BarCantilever, StaticTipDeflection)
+  {
+    SceneRun run ("bar_cantilever", read_scene ("bar_cantilever.prm"));
+    run.run ();
+    const double expected = 10. / (3. * youngs * second_moment); // P L^3 / (3 E I), L = 1 m
+    const double tip = -run.column ("bars: tip").back ();
+    std::cout << "cantilever tip " << tip * 1e3 << " mm, P L^3 / 3 E I = " << expected * 1e3 << " mm ("
+              << (tip / expected - 1.) * 100. << " %)\n";
+    EXPECT_NEAR (tip, expected, 1e-3 * expected);
+    EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-9 * run.column ("external work").back ());
+  }
+
+  // An end moment M = pi E I / L bends the elastic cantilever into a half circle: the tip
+  // turns by 180° and comes to rest above the clamp (thesis §3.3: the bars must stay
+  // sound under large rotations). The elements, each turned by pi / n, make half of a
+  // regular polygon of side L / n, whose diameter is (L / n) / sin(pi / 2n) = 2 L / pi
+  // (1 + 0.10 %). (A full turn under this fixed-axis moment leaves the plane near 2 pi:
+  // in 3D a moment of fixed direction is not conservative.)
+  TEST (BarCantilever, EndMomentBendsItIntoAHalfCircle)
+  {
+    const double length = 0.2, moment = M_PI * youngs * second_moment / length;
+    const unsigned int n = 20;
+    std::string text = with_entry (read_scene ("bar_cantilever.prm"), "To", "0.2, 0, 0");
+    text = with_entry (text, "Yield stress", "1e11"); // elastic: the test is about rotations
+    text = with_entry (text, "Region", "sphere 0.2 0 0 1e-4");
+    text = with_entry (text, "Force", "0, 0, 0");
+    text = with_entry (text, "Time function", "table 0:0, 0.03:1");
+    text = with_entry (text, "End time", "0.05");
+    text = with_entry (text, "Mass damping", "3000");
+    text = with_entry (text, "Point", "0.2, 0, 0");
+    text = with_block (text, "Point load", "    set Moment = 0, 0, " + spall::base::exact_text (moment) + "\n");
+    SceneRun run ("bar_half_circle", text);
+    run.run ();
+    const auto &bars = bars_of (run);
+    const spall::base::Vec3 tip = bars.positions ()[n], root = bars.positions ()[0];
+    const double diameter_of_polygon = (length / n) / std::sin (M_PI / (2. * n));
+    std::cout << "half circle: tip at (" << (tip.x - root.x) / length << ", " << (tip.y - root.y) / length
+              << ") L from the clamp, polygon diameter " << diameter_of_polygon / length << " L; elastic energy "
+              << run.column ("elastic").back () << " J (M^2 L / 2 E I = "
+              << moment * moment * length / (2. * youngs * second_moment) << " J)\n";
+    EXPECT_NEAR (tip.x - root.x, 0., 1e-4 * length);
+    EXPECT_NEAR (tip.y - root.y, diameter_of_polygon, 1e-4 * length);
+    EXPECT_NEAR (tip.z - root.z, 0., 1e-9 * length);
+    EXPECT_NEAR (run.column ("elastic").back (), moment * moment * length / (2. * youngs * second_moment),
+                 1e-3 * moment * moment * length / (2. * youngs * second_moment));
+  }
+
+  TEST (BarClampedBeam, FirstPeriodAndEnergy)
+  {
+    SceneRun run ("bar_clamped_vibration", read_scene ("bar_clamped_vibration.prm"));
+    run.run ();
+    const double rho = 7850., area = M_PI * diameter * diameter / 4.;
+    const double expected = 2. * M_PI / (4.7300407 * 4.7300407 * std::sqrt (youngs * second_moment / (rho * area)));
+    const auto t = run.column ("time"), z = run.column ("bars: middle");
+    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
+               el = run.column ("elastic");
+    std::vector<double> crossings;
+    double e_min = 1e300, e_max = 0.;
+    for (std::size_t k = 1; k < t.size (); ++k)
+      if (t[k] > 0.006) // after the pulse
+        {
+          if (z[k - 1] < 0. && z[k] >= 0.)
+            crossings.push_back (t[k - 1] - z[k - 1] * (t[k] - t[k - 1]) / (z[k] - z[k - 1]));
+          e_min = std::min (e_min, kt[k] + kr[k] + el[k]);
+          e_max = std::max (e_max, kt[k] + kr[k] + el[k]);
+        }
+    ASSERT_GE (crossings.size (), 11u);
+    const double period = (crossings.back () - crossings.front ()) / static_cast<double> (crossings.size () - 1);
+    std::cout << "clamped beam: first period " << period * 1e3 << " ms (Euler-Bernoulli " << expected * 1e3
+              << " ms, " << (period / expected - 1.) * 100. << " %) over " << crossings.size () - 1
+              << " periods; energy drift " << (e_max - e_min) / e_max << "\n";
+    EXPECT_NEAR (period, expected, 5e-3 * expected);
+    EXPECT_LT (e_max - e_min, 1e-6 * e_max);
+  }
+
+  TEST (BarClampedBeam, ElementStepIsBelowThePowerIterationStep)
+  {
+    std::string text = with_entry (read_scene ("bar_clamped_vibration.prm"), "End time", "1e-5");
+    text = with_block (text, "Simulation", "  set Estimate eigenfrequency = true\n  set Power iterations = 3000\n");
+    SceneRun run ("bar_eigen", text);
+    run.run ();
+    const double element = run.scene->integrator ().smallest_critical_time_step ();
+    const double assembly = 2. / run.scene->integrator ().eigenfrequency ().omega_max;
+    std::cout << "bar critical step: element estimate " << element << " s, power iteration " << assembly << " s\n";
+    EXPECT_LE (element, assembly * (1. + 1e-6));
+    EXPECT_GT (element, 0.5 * assembly);
+  }
+
+  // Axial pull of the tie test's bar: elastic E A e, then A (f_y + H e) / (1 + H / E),
+  // then nothing once a fibre strain passes the rupture strain (0.05).
+  TEST (BarYield, PlateauHardeningAndRupture)
+  {
+    SceneRun run ("bar_yield", read_scene ("bar_yield.prm"));
+    run.run ();
+    const double area = M_PI * 0.01 * 0.01 / 4., fy = 400e6, h = 1e9, e = 210e9;
+    const auto strain = run.column ("bars: strain"), force = run.column ("bars: force"), t = run.column ("time");
+    std::size_t n_checked = 0;
+    for (std::size_t k = 0; k < t.size (); ++k)
+      if (t[k] < 0.05)
+        {
+          const double expected =
+            strain[k] < fy / e ? e * area * strain[k] : area * (fy + h * strain[k]) / (1. + h / e);
+          EXPECT_NEAR (force[k], expected, 1e-6 * area * fy) << "at t = " << t[k];
+          ++n_checked;
+        }
+    EXPECT_GT (n_checked, 400u);
+    EXPECT_LT (std::abs (force.back ()), 1e-3 * area * fy);
+    const double work = run.column ("external work").back ();
+    EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-6 * work);
+    // Once cut, what the bar received went into plasticity and rupture.
+    EXPECT_NEAR (run.column ("dissipated").back (), work, 1e-3 * work);
+    const auto &bars = bars_of (run);
+    std::cout << "yield: plateau at " << force[t.size () / 10] << " N (A f_y = " << area * fy
+              << " N); after rupture " << force.back () << " N\n";
+    EXPECT_GT (bars.axial_force (0), -1.);
+  }
+
+  // Two tied bars, a cross in the x-y plane, spinning about z while flying: the
+  // centripetal loads are axial, so the bars stay straight; momenta are conserved to
+  // round-off (the elements' forces balance in force and moment) and so is the energy.
+  TEST (BarRigidMotion, SpinningCrossConservesMomentaAndStaysStraight)
+  {
+    const std::string text = R"(
+subsection Simulation
+  set End time         = 0.0126
+  set Time step factor = 0.5
+end
+subsection Bars
+  set Initial velocity         = 3, -2, 1
+  set Initial angular velocity = 0, 0, 500
+  set Rotation centre          = 0, 0, 0
+  subsection Steel
+    set Yield stress = 500e6
+  end
+  subsection Bar
+    set From     = -0.1, 0, 0
+    set To       = 0.1, 0, 0
+    set Elements = 8
+    set Diameter = 0.01
+  end
+  subsection Bar 2
+    set From     = 0, -0.1, 0
+    set To       = 0, 0.1, 0
+    set Elements = 8
+    set Diameter = 0.01
+  end
+end
+subsection Output
+  set History interval = 1e-4
+end
+)";
+    SceneRun run ("bar_spin", text);
+    run.run ();
+    const auto &bars = bars_of (run);
+    ASSERT_EQ (bars.n_nodes (), 17u); // tied at the centre
+    double scale = 0.;
+    for (std::size_t i = 0; i < bars.n_nodes (); ++i)
+      scale += bars.masses ()[i] * norm (bars.velocities ()[i]);
+    auto change = [&run] (const std::string &column) {
+      const auto v = run.column (column);
+      double m = 0.;
+      for (const double x : v)
+        m = std::max (m, std::abs (x - v.front ()));
+      return m;
+    };
+    for (const char *c : {"x", "y", "z"})
+      {
+        EXPECT_LT (change (std::string ("bars: momentum ") + c), 1e-12 * scale);
+        EXPECT_LT (change (std::string ("bars: angular momentum ") + c),
+                   1e-10 * std::abs (run.column ("bars: angular momentum z").front ()));
+      }
+    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
+               el = run.column ("elastic");
+    double drift = 0.;
+    for (std::size_t k = 0; k < kt.size (); ++k)
+      drift = std::max (drift, std::abs (kt[k] + kr[k] + el[k] - kt[0] - kr[0] - el[0]));
+    EXPECT_LT (drift, 1e-6 * (kt[0] + kr[0]));
+    // One revolution = 12.6 ms: each bar's nodes still lie on the line of its ends.
+    double bend = 0.;
+    const auto &x = bars.positions ();
+    for (const auto &[first, last] : {std::pair<std::size_t, std::size_t>{0, 8}, {9, 16}})
+      {
+        const spall::base::Vec3 a = x[first], axis = (1. / norm (x[last] - a)) * (x[last] - a);
+        for (std::size_t i = first; i <= last; ++i)
+          {
+            const spall::base::Vec3 r = x[i] - a;
+            bend = std::max (bend, norm (r - dot (r, axis) * axis));
+          }
+      }
+    std::cout << "spinning cross: energy drift " << drift / (kt[0] + kr[0]) << ", largest deviation from straight "
+              << bend << " m\n";
+    // What is left is the time discretisation of the rotation (the nodes move along
+    // chords, their triads by exact rotations); curling would be of order L.
+    EXPECT_LT (bend, 1e-6 * 0.2);
+  }
+} // namespace

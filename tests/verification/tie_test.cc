@@ -1,0 +1,118 @@
+// Tie test ([rebar], thesis §3.4.6, examples/rebar/tie_test.prm): a 50 x 50 x 300 mm
+// concrete prism pulled by its Ø10 bar. Before cracking it is as stiff as the
+// homogenised section; the concrete then cracks across at a finite number of regularly
+// spaced places, within the Eurocode 2 / fib range of spacings; at the end the force
+// is the bar's yield force 400 MPa A = 31.4 kN.
+#include <spall/dem/dem_part.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene_runner.h"
+
+namespace
+{
+  using spall::testing::read_scene;
+  using spall::testing::SceneRun;
+
+  const double prism = 0.3, side = 0.05, bar_diameter = 0.01, free_length = 0.01;
+
+  /**
+   * The centres of the transverse cracks: runs of planes x = const where more than half
+   * the DE links that cross the plane (at their initial positions) are broken.
+   */
+  std::vector<double>
+  crack_positions (const spall::dem::DemPart &dem)
+  {
+    const auto &links = dem.links ();
+    const auto &x0 = dem.store ().initial_position;
+    std::vector<double> cracks;
+    double run_start = -1.;
+    const double step = 1e-3;
+    for (double x = 0.005; x < prism - 0.005; x += step)
+      {
+        std::size_t crossing = 0, broken = 0;
+        for (std::size_t l = 0; l < links.size (); ++l)
+          {
+            const double a = x0[links.first[l]].x, b = x0[links.second[l]].x;
+            if (std::min (a, b) < x && x < std::max (a, b))
+              {
+                ++crossing;
+                broken += links.state[l] == spall::dem::LinkState::broken ? 1 : 0;
+              }
+          }
+        const bool cracked = crossing > 0 && 2 * broken > crossing;
+        if (cracked && run_start < 0.)
+          run_start = x;
+        if (!cracked && run_start >= 0.)
+          {
+            cracks.push_back (0.5 * (run_start + x - step));
+            run_start = -1.;
+          }
+      }
+    return cracks;
+  }
+
+  TEST (TieTest, StiffnessCracksAndYieldPlateau)
+  {
+    SceneRun run ("tie_test", read_scene ("../../examples/rebar/tie_test.prm"));
+    run.run ();
+    const auto force = run.column ("bars: Imposed velocity 2 reaction x");
+    const auto left = run.column ("bars: left end"), right = run.column ("bars: right end");
+    const double bar_area = M_PI * bar_diameter * bar_diameter / 4., concrete_area = side * side - bar_area;
+    const double e_c = 30e9, e_s = 210e9, yield_force = 400e6 * bar_area;
+
+    // Stiffness before the first crack: the slope of F against the bar ends' separation
+    // up to half the peak of that phase, against the homogenised prism and the free bar ends.
+    std::size_t peak = 0;
+    while (peak + 1 < force.size () && force[peak + 1] >= force[peak])
+      ++peak;
+    double sum_fu = 0., sum_uu = 0.;
+    for (std::size_t k = 0; k <= peak; ++k)
+      if (force[k] < 0.5 * force[peak])
+        {
+          const double u = right[k] - left[k];
+          sum_fu += force[k] * u;
+          sum_uu += u * u;
+        }
+    const double stiffness = sum_fu / sum_uu;
+    const double homogenised =
+      1. / (prism / (e_c * concrete_area + e_s * bar_area) + 2. * free_length / (e_s * bar_area));
+
+    // Cracks and their spacing against the estimates for this section (cover c = 20 mm,
+    // rho = A_s / A_c): Eurocode 2 s_r,max = 3.4 c + 0.425 k1 k2 phi / rho (k1 = 0.8,
+    // k2 = 1), fib MC2010 s_r,max = 2 (c + phi f_ctm / (4 tau_bms rho)), tau_bms = 1.8 f_ctm;
+    // mean spacings lie between half and all of s_r,max.
+    const auto &dem = dynamic_cast<const spall::dem::DemPart &> (*run.scene->parts ()[0]);
+    const std::vector<double> cracks = crack_positions (dem);
+    const double cover = 0.5 * side - 0.5 * bar_diameter, rho = bar_area / concrete_area;
+    const double ec2 = 3.4 * cover + 0.425 * 0.8 * bar_diameter / rho;
+    const double fib = 2. * (cover + bar_diameter / (4. * 1.8 * rho));
+    double mean_spacing = 0.;
+    if (cracks.size () > 1)
+      mean_spacing = (cracks.back () - cracks.front ()) / static_cast<double> (cracks.size () - 1);
+
+    // The final force: the mean over the last fifth of the run.
+    double plateau = 0.;
+    const std::size_t from = force.size () * 4 / 5;
+    for (std::size_t k = from; k < force.size (); ++k)
+      plateau += force[k] / static_cast<double> (force.size () - from);
+
+    std::cout << "tie test: stiffness " << stiffness << " N/m (homogenised " << homogenised << ", "
+              << (stiffness / homogenised - 1.) * 100. << " %); first crack at " << force[peak] << " N; "
+              << cracks.size () << " cracks at";
+    for (const double x : cracks)
+      std::cout << " " << x * 1e3;
+    std::cout << " mm, mean spacing " << mean_spacing * 1e3 << " mm (range " << 0.5 * std::min (ec2, fib) * 1e3
+              << " .. " << std::max (ec2, fib) * 1e3 << " mm); final force " << plateau << " N (yield "
+              << yield_force << " N, " << (plateau / yield_force - 1.) * 100. << " %)\n";
+    EXPECT_NEAR (stiffness, homogenised, 0.05 * homogenised);
+    EXPECT_GE (cracks.size (), 2u);
+    EXPECT_LE (cracks.size (), 6u);
+    EXPECT_GE (mean_spacing, 0.5 * std::min (ec2, fib));
+    EXPECT_LE (mean_spacing, std::max (ec2, fib));
+    EXPECT_NEAR (plateau, yield_force, 0.03 * yield_force);
+  }
+} // namespace
