@@ -1,8 +1,10 @@
 // Tie test ([rebar], thesis §3.4.6, examples/rebar/tie_test.prm): a 50 x 50 x 300 mm
 // concrete prism pulled by its Ø10 bar. Before cracking it is as stiff as the
-// homogenised section; the concrete then cracks across at a finite number of regularly
+// homogenised section with the bond's compliance (shear lag); the concrete then cracks
+// across at a finite number of regularly
 // spaced places, within the Eurocode 2 / fib range of spacings; at the end the force
 // is the bar's yield force 400 MPa A = 31.4 kN.
+#include <spall/bond/bond_interaction.h>
 #include <spall/dem/dem_part.h>
 
 #include <gtest/gtest.h>
@@ -78,8 +80,19 @@ namespace
           sum_uu += u * u;
         }
     const double stiffness = sum_fu / sum_uu;
-    const double homogenised =
-      1. / (prism / (e_c * concrete_area + e_s * bar_area) + 2. * free_length / (e_s * bar_area));
+    const double ea_s = e_s * bar_area, ea_c = e_c * concrete_area;
+    const double homogenised = 1. / (prism / (ea_s + ea_c) + 2. * free_length / ea_s);
+    // The bond is not perfect: the bar hands its force to the concrete over a transfer
+    // length 1/beta, beta² = k (1/E_s A_s + 1/E_c A_c), k = K_S per unit length of bar
+    // = (tau_1 / u_1) pi d (the elastic slope of the bond-slip law on the bar's surface).
+    // Shear lag gives the bar's elongation F / E_s A_s (L - a (L - (2/beta) tanh(beta L/2))),
+    // a = E_c A_c / (E_s A_s + E_c A_c): the reference here; perfect bond (beta -> inf)
+    // is the homogenised prism.
+    const auto &bond = dynamic_cast<const spall::bond::BondInteraction &> (*run.scene->interactions ().at (0));
+    const double k = bond.tangential_slope () * M_PI * bar_diameter;
+    const double beta = std::sqrt (k * (1. / ea_s + 1. / ea_c)), a = ea_c / (ea_s + ea_c);
+    const double shear_lag =
+      1. / ((prism - a * (prism - 2. / beta * std::tanh (0.5 * beta * prism))) / ea_s + 2. * free_length / ea_s);
 
     // Cracks and their spacing against the estimates for this section (cover c = 20 mm,
     // rho = A_s / A_c): Eurocode 2 s_r,max = 3.4 c + 0.425 k1 k2 phi / rho (k1 = 0.8,
@@ -100,17 +113,26 @@ namespace
     for (std::size_t k = from; k < force.size (); ++k)
       plateau += force[k] / static_cast<double> (force.size () - from);
 
-    std::cout << "tie test: stiffness " << stiffness << " N/m (homogenised " << homogenised << ", "
-              << (stiffness / homogenised - 1.) * 100. << " %); first crack at " << force[peak] << " N; "
+    std::cout << "tie test: stiffness " << stiffness << " N/m (shear lag " << shear_lag << ", "
+              << (stiffness / shear_lag - 1.) * 100. << " %; perfect bond, the homogenised prism: " << homogenised
+              << "); first crack at " << force[peak] << " N; "
               << cracks.size () << " cracks at";
     for (const double x : cracks)
       std::cout << " " << x * 1e3;
     std::cout << " mm, mean spacing " << mean_spacing * 1e3 << " mm (range " << 0.5 * std::min (ec2, fib) * 1e3
               << " .. " << std::max (ec2, fib) * 1e3 << " mm); final force " << plateau << " N (yield "
               << yield_force << " N, " << (plateau / yield_force - 1.) * 100. << " %)\n";
-    EXPECT_NEAR (stiffness, homogenised, 0.05 * homogenised);
+    EXPECT_NEAR (stiffness, shear_lag, 0.05 * shear_lag);
     EXPECT_GE (cracks.size (), 2u);
     EXPECT_LE (cracks.size (), 6u);
+    // Regularly spaced: no gap between neighbouring cracks twice another.
+    double widest = 0., narrowest = 1e300;
+    for (std::size_t c = 1; c < cracks.size (); ++c)
+      {
+        widest = std::max (widest, cracks[c] - cracks[c - 1]);
+        narrowest = std::min (narrowest, cracks[c] - cracks[c - 1]);
+      }
+    EXPECT_LT (widest, 2. * narrowest);
     EXPECT_GE (mean_spacing, 0.5 * std::min (ec2, fib));
     EXPECT_LE (mean_spacing, std::max (ec2, fib));
     EXPECT_NEAR (plateau, yield_force, 0.03 * yield_force);

@@ -70,6 +70,8 @@ namespace spall::bond
     void load_state (io::ArchiveReader &in) override;
 
     const std::vector<BondLink> &bond_links () const { return links; }
+    /** tau_1 / u_1 of the bond-slip curve: K_S per unit of interaction surface [Pa/m]. */
+    double tangential_slope () const { return tangential_law.curve ().elastic_slope (); }
     /** The creation distance factor lambda_a of each bar kind's links, as used. */
     double creation_factor_used () const { return lambda_used; }
 
