@@ -91,6 +91,9 @@ add_restart_test(held_shear tests/mpi/held_shear.prm 2 mpi)
 add_restart_test(wall_impact tests/verification/wall_impact.prm 1 verification)
 add_restart_test(repartition tests/mpi/repartition.prm 2 mpi)
 add_restart_test(cantilever_pulse tests/mpi/cantilever_pulse.prm 2 mpi)
+# Bars and bond links: fibres, orientations, bond states (and on 2 ranks their owners).
+add_restart_test(pull_out examples/rebar/pull_out.prm 1 verification)
+add_restart_test(pull_out examples/rebar/pull_out.prm 2 mpi)
 # spall study stability on the one-link oscillator: its limit is c_stab = 1 (label unit).
 add_test(NAME cli/study_stability
          COMMAND spall study stability ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.prm

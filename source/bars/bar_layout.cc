@@ -4,6 +4,7 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace spall::bars
@@ -33,36 +34,49 @@ namespace spall::bars
     base::declare_choice (prm, "End", "free", "free|pinned|clamped", "Support at 'To'.");
   }
 
-  void
-  StraightBar::parse_parameters (const dealii::ParameterHandler &prm, const std::string &where)
+  unsigned int
+  elements_for (const double length, const double element_length)
   {
-    from = base::get_vec3 (prm, "From");
-    to = base::get_vec3 (prm, "To");
+    return std::max (1u, static_cast<unsigned int> (std::ceil (length / element_length - 1e-9)));
+  }
+
+  BarPolyline
+  StraightBar::parse_parameters (const dealii::ParameterHandler &prm, const std::string &name,
+                                 const std::string &where)
+  {
+    BarPolyline bar;
+    bar.name = name;
+    const base::Vec3 from = base::get_vec3 (prm, "From"), to = base::get_vec3 (prm, "To");
     const double length = base::norm (to - from);
     base::check_input (length > 0., where + ": entries 'From' and 'To' are the same point; a bar needs a length");
+    bar.points = {from, to};
     const long n = prm.get_integer ("Elements");
-    n_elements = n > 0 ? static_cast<unsigned int> (n)
-                       : static_cast<unsigned int> (std::ceil (length / prm.get_double ("Element length") - 1e-9));
-    diameter = prm.get_double ("Diameter");
-    steel = prm.get ("Steel");
-    start = parse_support (prm.get ("Start"));
-    end = parse_support (prm.get ("End"));
+    bar.n_elements = {n > 0 ? static_cast<unsigned int> (n) : elements_for (length, prm.get_double ("Element length"))};
+    bar.diameter = prm.get_double ("Diameter");
+    bar.steel = prm.get ("Steel");
+    bar.start = parse_support (prm.get ("Start"));
+    bar.end = parse_support (prm.get ("End"));
+    return bar;
   }
 
   void
-  BarNetwork::add (const StraightBar &bar, const unsigned int bar_index)
+  BarNetwork::add (const BarPolyline &bar, const unsigned int bar_index)
   {
-    std::uint32_t previous = node_at (bar.from);
+    std::uint32_t previous = node_at (bar.points.front ());
     supports[previous] = std::max (supports[previous], bar.start);
-    for (unsigned int k = 1; k <= bar.n_elements; ++k)
+    for (std::size_t segment = 0; segment + 1 < bar.points.size (); ++segment)
       {
-        const double s = static_cast<double> (k) / bar.n_elements;
-        const std::uint32_t next = node_at ((1. - s) * bar.from + s * bar.to);
-        base::check_input (next != previous, "bar '" + bar.name + "': its elements are shorter than the node "
-                                             "merging tolerance; use fewer elements");
-        elements.push_back ({previous, next});
-        element_bar.push_back (bar_index);
-        previous = next;
+        const base::Vec3 &from = bar.points[segment], &to = bar.points[segment + 1];
+        for (unsigned int k = 1; k <= bar.n_elements[segment]; ++k)
+          {
+            const double s = static_cast<double> (k) / bar.n_elements[segment];
+            const std::uint32_t next = node_at ((1. - s) * from + s * to);
+            base::check_input (next != previous, "bar '" + bar.name + "': its elements are shorter than the node "
+                                                 "merging tolerance; use fewer elements");
+            elements.push_back ({{previous, next}});
+            element_bar.push_back (bar_index);
+            previous = next;
+          }
       }
     supports[previous] = std::max (supports[previous], bar.end);
   }

@@ -1,6 +1,9 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/lac/lapack_full_matrix.h>
 
+#include <spall/bars/bar_cage.h>
+#include <spall/bars/bar_grid.h>
+#include <spall/bars/bar_mesh_file.h>
 #include <spall/bars/bar_part.h>
 #include <spall/base/declare_instances.h>
 #include <spall/base/exceptions.h>
@@ -33,6 +36,9 @@ namespace spall::bars
     base::declare_vec3 (prm, "Rotation centre", {}, -1e4, 1e4, "m", "Centre c of the initial rotation.");
     base::declare_instances<Steel> (prm, contents, "Bars", "Steel");
     base::declare_instances<StraightBar> (prm, contents, "Bars", "Bar");
+    base::declare_instances<BarGrid> (prm, contents, "Bars", "Grid");
+    base::declare_instances<BarCage> (prm, contents, "Bars", "Cage");
+    base::declare_instances<BarMeshFile> (prm, contents, "Bars", "Mesh file");
     base::declare_instances<BarImposedVelocity> (prm, contents, "Bars", "Imposed velocity");
     base::declare_instances<BarPointLoad> (prm, contents, "Bars", "Point load");
     base::declare_instances<BarProbe> (prm, contents, "Bars", "Probe");
@@ -67,28 +73,42 @@ namespace spall::bars
         steels[name].parse_parameters (prm, scene_file + ", subsection 'Bars/" + name + "'");
         prm.leave_subsection ();
       }
+    std::vector<BarPolyline> layout;
+    auto read = [&] (const std::string &prefix, auto parse) {
+      for (const auto &name : contents.instances ("Bars", prefix))
+        {
+          prm.enter_subsection (name);
+          for (auto &bar : parse (prm, name, scene_file + ", subsection 'Bars/" + name + "'"))
+            layout.push_back (bar);
+          prm.leave_subsection ();
+        }
+    };
+    read ("Bar", [] (const auto &p, const std::string &name, const std::string &where) {
+      return std::vector<BarPolyline>{StraightBar::parse_parameters (p, name, where)};
+    });
+    read ("Grid", BarGrid::parse_parameters);
+    read ("Cage", BarCage::parse_parameters);
+    read ("Mesh file", [&scene_file] (const auto &p, const std::string &name, const std::string &where) {
+      return BarMeshFile::parse_parameters (p, name, where, scene_file);
+    });
+
     BarNetwork network (prm.get_double ("Tie tolerance"));
     std::map<std::pair<double, std::string>, std::uint32_t> kind_of;
     std::vector<std::uint32_t> bar_kind;
-    for (const auto &name : contents.instances ("Bars", "Bar"))
+    for (const BarPolyline &bar : layout)
       {
-        const std::string where = scene_file + ", subsection 'Bars/" + name + "'";
-        prm.enter_subsection (name);
-        StraightBar bar;
-        bar.name = name;
-        bar.parse_parameters (prm, where);
-        prm.leave_subsection ();
         const auto steel = steels.find (bar.steel);
-        base::check_input (steel != steels.end (), where + ", entry 'Steel': there is no subsection 'Bars/" +
-                                                     bar.steel + "'; add one with the steel's data");
+        base::check_input (steel != steels.end (), scene_file + ", the steel of '" + bar.name +
+                                                     "': there is no subsection 'Bars/" + bar.steel +
+                                                     "'; add one with the steel's data");
         const auto [kind, made] = kind_of.emplace (std::make_pair (bar.diameter, bar.steel), kinds.size ());
         if (made)
           kinds.push_back ({CircularSection (bar.diameter), steel->second});
         bar_kind.push_back (kind->second);
         network.add (bar, static_cast<unsigned int> (bar_kind.size () - 1));
       }
-    base::check_input (!network.elements.empty (),
-                       scene_file + ", subsection 'Bars': no bar; add a subsection 'Bar' with its ends");
+    base::check_input (!network.elements.empty (), scene_file + ", subsection 'Bars': no bar; add a subsection "
+                                                                "'Bar' with its ends, a 'Grid', a 'Cage' or a 'Mesh file'");
     elements = network.elements;
     element_bar = network.element_bar;
     for (const auto bar : element_bar)

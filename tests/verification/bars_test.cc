@@ -1,11 +1,12 @@
 // Bars of co-rotational beam elements ([rebar], MODEL §3) against Euler–Bernoulli and
-// 1D plasticity: a cantilever's static deflection, a full circle under an end moment
+// 1D plasticity: a cantilever's static deflection, a half circle under an end moment
 // (large rotations), a clamped beam's first period and energy, axial yield with
-// hardening and rupture, a spinning cross of bars (momenta), and the element estimate
-// of the critical step against the power iteration.
+// hardening and rupture, a spinning cross of bars (momenta), the element estimate of
+// the critical step against the power iteration; and the layouts (grid, cage, gmsh).
 #include <spall/bars/bar_part.h>
 #include <spall/base/text.h>
 
+#include <gmsh.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -226,5 +227,131 @@ end
     // What is left is the time discretisation of the rotation (the nodes move along
     // chords, their triads by exact rotations); curling would be of order L.
     EXPECT_LT (bend, 1e-6 * 0.2);
+  }
+} // namespace
+
+namespace
+{
+  // The generated layouts: a slab's two tied meshes and a beam's cage, counted by hand.
+  TEST (BarLayouts, GridAndCageCountsAndTies)
+  {
+    const std::string text = R"(
+subsection Simulation
+  set End time = 1e-6
+end
+subsection Bars
+  subsection Steel
+    set Yield stress = 500e6
+  end
+  subsection Grid
+    set Lower corner = 0, 0, 0
+    set Upper corner = 1, 0.6, 0.2
+    set Normal       = z
+    set Cover        = 0.03
+    set Spacing      = 0.2
+    set Diameter     = 0.012
+  end
+  subsection Cage
+    set Lower corner    = 0, 2, 0
+    set Upper corner    = 1, 2.15, 0.2
+    set Axis            = x
+    set Up              = z
+    set Cover           = 0.02
+    set Stirrup spacing = 0.1
+  end
+end
+)";
+    SceneRun run ("bar_layouts", text);
+    const auto &bars = bars_of (run);
+    // Grid, per face: 0.94 m in 5 spaces of 0.188 and 0.54 m in 3 of 0.18, 4 elements
+    // each; 4 bars of 20 elements along x, 6 of 12 along y, 24 shared crossings.
+    // Cage: 11 stirrups of 3 + 4 + 3 + 4 elements, 4 longitudinal bars of 10 spaces of
+    // 2 elements, each stirrup tied at its 4 corners.
+    const std::size_t grid_elements = 2 * (4 * 20 + 6 * 12), grid_nodes = 2 * (4 * 21 + 6 * 13 - 24);
+    const std::size_t cage_elements = 4 * 20 + 11 * 14, cage_nodes = 4 * 21 + 11 * (14 - 4);
+    EXPECT_EQ (bars.n_elements (), grid_elements + cage_elements);
+    EXPECT_EQ (bars.n_nodes (), grid_nodes + cage_nodes);
+    // Ties: nodes where more than two elements meet (interior crossings: 4, stirrup
+    // corners on a longitudinal bar: 3 or 4).
+    std::vector<unsigned int> count (bars.n_nodes (), 0);
+    for (const auto &e : bars.element_nodes ())
+      for (const auto n : e)
+        ++count[n];
+    const std::size_t tied = std::count_if (count.begin (), count.end (), [] (const unsigned int c) { return c > 2; });
+    // Grid: 24 crossings per face, less the 4 corners (2 elements) = 20, times 2; cage: 44.
+    EXPECT_EQ (tied, 2u * 20u + 44u);
+    run.run ();
+    EXPECT_TRUE (run.scene->integrator ().n_steps_done () > 0);
+  }
+} // namespace
+
+namespace
+{
+  /**
+   * Writes, with the gmsh API, an L-shaped bar (physical group 1: 0.5 m along x, then
+   * 0.3 m along y) and a short cross bar (group 2, along y through x = 0.25), meshed at
+   * 5 cm, as a .msh file of format @p version.
+   */
+  std::string
+  write_bar_mesh (const std::string &directory, const double version)
+  {
+    std::filesystem::create_directories (directory);
+    const std::string path = directory + "/bars_" + std::to_string (static_cast<int> (10 * version)) + ".msh";
+    gmsh::initialize (0, nullptr, false);
+    gmsh::option::setNumber ("General.Terminal", 0);
+    gmsh::model::add ("bars");
+    const int a = gmsh::model::geo::addPoint (0, 0, 0, 0.05), b = gmsh::model::geo::addPoint (0.5, 0, 0, 0.05);
+    const int c = gmsh::model::geo::addPoint (0.5, 0.3, 0, 0.05);
+    const int d = gmsh::model::geo::addPoint (0.25, -0.1, 0, 0.05), e = gmsh::model::geo::addPoint (0.25, 0.1, 0, 0.05);
+    const int ab = gmsh::model::geo::addLine (a, b), bc = gmsh::model::geo::addLine (b, c);
+    const int de = gmsh::model::geo::addLine (d, e);
+    gmsh::model::geo::synchronize ();
+    gmsh::model::addPhysicalGroup (1, {ab, bc}, 1);
+    gmsh::model::addPhysicalGroup (1, {de}, 2);
+    gmsh::model::mesh::generate (1);
+    gmsh::option::setNumber ("Mesh.MshFileVersion", version);
+    gmsh::write (path);
+    gmsh::finalize ();
+    return path;
+  }
+
+  TEST (BarLayouts, GmshLinesInBothFormats)
+  {
+    for (const double version : {4.1, 2.2})
+      {
+        const std::string directory = std::string (SPALL_TEST_OUTPUT) + "/bar_mesh_file";
+        const std::string path = write_bar_mesh (directory, version);
+        const std::string text = R"(
+subsection Simulation
+  set End time = 1e-6
+end
+subsection Bars
+  subsection Steel
+    set Yield stress = 500e6
+  end
+  subsection Mesh file
+    set File   = )" + path + R"(
+    set Groups = 1: 0.012 Steel, 2: 0.006 Steel
+  end
+end
+)";
+        SceneRun run ("bar_mesh_file_" + std::to_string (static_cast<int> (10 * version)), text);
+        const auto &bars = bars_of (run);
+        // 10 + 6 elements of the L, 4 of the cross bar, tied at (0.25, 0, 0).
+        EXPECT_EQ (bars.n_elements (), 20u) << "msh " << version;
+        EXPECT_EQ (bars.n_nodes (), 21u) << "msh " << version;
+        std::size_t thick = 0, linked_at_corner = 0;
+        for (std::size_t e = 0; e < bars.n_elements (); ++e)
+          {
+            thick += bars.element_diameter (e) == 0.012 ? 1 : 0;
+            // The L is one polyline: the elements on both sides of its corner are neighbours.
+            const auto next = bars.element_neighbours ()[e][1];
+            if (next != spall::bars::BarPart::no_element &&
+                norm (bars.positions ()[bars.element_nodes ()[e][1]] - spall::base::Vec3{0.5, 0., 0.}) < 1e-9)
+              ++linked_at_corner;
+          }
+        EXPECT_EQ (thick, 16u);
+        EXPECT_EQ (linked_at_corner, 1u);
+      }
   }
 } // namespace

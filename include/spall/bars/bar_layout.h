@@ -25,6 +25,25 @@ namespace spall::bars
   };
 
   /**
+   * One bar of a layout: a polyline through @p points, each segment cut into elements of
+   * equal length, of one diameter and steel; its two ends may be pinned or clamped. Its
+   * elements are consecutive in the network, so that a bond link slipping past a node
+   * finds the next element, around corners too.
+   */
+  struct BarPolyline
+  {
+    std::string name, steel;
+    std::vector<base::Vec3> points;
+    /** Elements of each segment (points.size () - 1 entries). */
+    std::vector<unsigned int> n_elements;
+    double diameter = 0.;
+    Support start = Support::free, end = Support::free;
+  };
+
+  /** Elements of at most @p element_length on a segment of @p length (at least one). */
+  unsigned int elements_for (double length, double element_length);
+
+  /**
    * Subsection `Bars/Bar [N]`: a straight bar from `From` to `To`, cut into elements of
    * equal length, of diameter `Diameter` and of the steel of subsection `Bars/<Steel>`;
    * its two ends may be pinned or clamped (a welded end plate, a support).
@@ -32,13 +51,9 @@ namespace spall::bars
   struct StraightBar
   {
     static void declare_parameters (dealii::ParameterHandler &prm);
-    void parse_parameters (const dealii::ParameterHandler &prm, const std::string &where);
-
-    std::string name, steel;
-    base::Vec3 from, to;
-    unsigned int n_elements = 1;
-    double diameter = 0.;
-    Support start = Support::free, end = Support::free;
+    /** The bar, named @p name. */
+    static BarPolyline parse_parameters (const dealii::ParameterHandler &prm, const std::string &name,
+                                         const std::string &where);
   };
 
   /**
@@ -53,7 +68,7 @@ namespace spall::bars
     explicit BarNetwork (double tolerance) : tolerance (tolerance) {}
 
     /** Appends @p bar as bar number @p bar_index (elements remember it). */
-    void add (const StraightBar &bar, unsigned int bar_index);
+    void add (const BarPolyline &bar, unsigned int bar_index);
 
     std::vector<base::Vec3> nodes;
     std::vector<Support> supports;
