@@ -342,6 +342,7 @@ namespace spall::bars
     std::fill (force.begin (), force.end (), base::Vec3{});
     std::fill (moment.begin (), moment.end (), base::Vec3{});
     std::fill (coupling.begin (), coupling.end (), base::Vec3{});
+    std::fill (slip.begin (), slip.end (), 0.);
   }
 
   void

@@ -6,6 +6,7 @@
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
 #include <spall/parallel/exchange.h>
+#include <spall/parallel/reductions.h>
 
 #include <algorithm>
 #include <ostream>
@@ -15,7 +16,11 @@ namespace spall::bars
   void
   BarPart::write_output (const std::string &directory, const unsigned int index, const double time)
   {
-    // Every rank holds the same network: rank 0 writes it, as one piece.
+    // Every rank holds the same network: rank 0 writes it, as one piece, with the bond
+    // slips of every rank's links.
+    std::vector<double> slips = slip;
+    if (!slips.empty ())
+      parallel::max_in_place (slips);
     if (parallel::this_rank () != 0)
       return;
     io::PointsAndLines grid;
@@ -50,6 +55,8 @@ namespace spall::bars
         cut.values.push_back (last_response[e].cut ? 1. : 0.);
       }
     grid.cell_data = {axial, stress, plastic, cut};
+    if (!slips.empty ())
+      grid.cell_data.push_back ({"bond slip", 1, slips});
     const std::string frame = "bars_" + dealii::Utilities::int_to_string (index, 5) + ".vtu";
     io::write_vtu (directory + "/" + frame, grid);
     if (!pvd)

@@ -220,6 +220,7 @@ namespace spall::bond
     const dem::ParticleStore &des = dem->store ();
     std::vector<base::Vec3> &de_force = dem->forces ();
     std::vector<base::Vec3> &bar_force = bars->interaction_forces ();
+    std::vector<double> &slip = bars->bond_slips ();
     const auto &x = bars->positions ();
     const auto &v = bars->velocities ();
     const auto &nodes = bars->element_nodes ();
@@ -244,7 +245,9 @@ namespace spall::bond
         const auto [an, bn] = nodes[e_n];
         const BondKinematics anchor = bond_kinematics (x[a], x[b], c), foot = bond_kinematics (x[an], x[bn], c);
         const double s = anchor_coordinate (anchor, link.s0, link.d0);
-        double f_s = tangential_law.update (anchor.projection - s, link.surface, link.tangential);
+        const double u_s = anchor.projection - s;
+        slip[link.element] = std::max (slip[link.element], std::abs (u_s));
+        double f_s = tangential_law.update (u_s, link.surface, link.tangential);
         double f_n = normal_law.update (foot.distance - link.h0, link.k_n, link.surface, link.normal);
         if (link.c_n > 0.)
           {
@@ -252,10 +255,18 @@ namespace spall::bond
             const double wn = foot.projection / foot.length, ws = s / anchor.length;
             const double h_rate = base::dot (des.velocity[i] - ((1. - wn) * v[an] + wn * v[bn]), foot.e_n);
             const double slip_rate = base::dot (des.velocity[i] - ((1. - ws) * v[a] + ws * v[b]), anchor.e_t);
+            if (advance)
+              {
+                // The last step's damping forces over the mean of their rates before and after.
+                damped -= 0.5 * dt_increment *
+                          (link.damping_n * (link.rate_n + h_rate) + link.damping_s * (link.rate_s + slip_rate));
+                link.damping_n = -link.c_n * h_rate;
+                link.damping_s = -link.c_s * slip_rate;
+                link.rate_n = h_rate;
+                link.rate_s = slip_rate;
+              }
             f_n -= link.c_n * h_rate;
             f_s -= link.c_s * slip_rate;
-            if (advance)
-              damped += dt_increment * (link.c_n * h_rate * h_rate + link.c_s * slip_rate * slip_rate);
           }
         const BondForces tangential = bond_forces (anchor, s, 0., f_s);
         const BondForces normal = bond_forces (foot, s, f_n, 0.);

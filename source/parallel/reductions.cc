@@ -45,6 +45,13 @@ namespace spall::parallel
     MPI_Allreduce (MPI_IN_PLACE, values, static_cast<int> (n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   }
 
+  void
+  max_in_place (std::vector<double> &values)
+  {
+    MPI_Allreduce (MPI_IN_PLACE, values.data (), static_cast<int> (values.size ()), MPI_DOUBLE, MPI_MAX,
+                   MPI_COMM_WORLD);
+  }
+
   std::size_t
   sum (const std::size_t local)
   {

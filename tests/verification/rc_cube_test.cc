@@ -134,3 +134,33 @@ namespace
     EXPECT_LT (bend, 1e-4 * length);
   }
 } // namespace
+
+namespace
+{
+  // Bond damping (xi = 5 %) on the RC cube with random DE velocities: the dampers take a
+  // quarter of the energy in 1 ms, and the ledger counts it. Their work is closed with
+  // the mean of the rates before and after each velocity update, as the kinetic energy
+  // is counted; what is left is a constant offset from the start, where the DEs' random
+  // velocities meet the dampers at once.
+  TEST (RcCube, BondDampingEntersTheEnergyBalance)
+  {
+    std::string text = with_entry (read_scene ("rc_cube.prm"), "End time", "1e-3");
+    text = spall::testing::with_block (text, "Initial velocity", "    set Random amplitude = 2\n");
+    text = spall::testing::with_block (text, "Bond", "  set Damping ratio = 0.05\n");
+    SceneRun run ("rc_cube_damping", text);
+    run.run ();
+    const auto t = run.column ("time"), balance = run.column ("energy balance error"),
+               lost = run.column ("dissipated"), kt = run.column ("kinetic translational"),
+               kr = run.column ("kinetic rotational");
+    const double e0 = kt.front () + kr.front ();
+    std::size_t early = 0;
+    while (t[early] < 1e-4)
+      ++early;
+    std::cout << "bond damping: dissipated " << lost.back () / e0 << " of the initial energy; balance error "
+              << balance.back () / e0 << " of it, changing by " << (balance.back () - balance[early]) / lost.back ()
+              << " of the dissipated after 0.1 ms\n";
+    EXPECT_GT (lost.back (), 0.1 * e0);
+    EXPECT_LT (std::abs (balance.back ()), 5e-4 * e0);
+    EXPECT_LT (std::abs (balance.back () - balance[early]), 1e-4 * lost.back ());
+  }
+} // namespace

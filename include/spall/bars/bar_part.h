@@ -109,7 +109,17 @@ namespace spall::bars
      * once, at set-up, so that a network alone pays no reduction.
      */
     std::vector<base::Vec3> &interaction_forces () { return coupling; }
-    void use_interaction_forces () { coupling.assign (position.size (), base::Vec3{}); }
+    void use_interaction_forces ()
+    {
+      coupling.assign (position.size (), base::Vec3{});
+      slip.assign (elements.size (), 0.);
+    }
+    /**
+     * The largest |slip| of the bond links anchored on each element at the last step,
+     * this rank's links (the output takes the maximum over the ranks); written by the
+     * bond, zeroed with the forces.
+     */
+    std::vector<double> &bond_slips () { return slip; }
 
   private:
     void read_layout (dealii::ParameterHandler &prm, const base::SceneContents &contents,
@@ -148,6 +158,7 @@ namespace spall::bars
     std::vector<BeamDeformation> last_deformation;
 
     std::vector<base::Vec3> initial_position, position, velocity, angular_velocity, force, moment, coupling;
+    std::vector<double> slip;
     std::vector<Quaternion> orientation;
     /** Lumped masses and isotropic inertias; their inverses are 0 where held. */
     std::vector<double> mass, inertia, inverse_mass, inverse_inertia;

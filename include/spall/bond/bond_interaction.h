@@ -35,6 +35,12 @@ namespace spall::bond
     double k_n = 0., k_s = 0.;
     /** Viscous damping coefficients 2 xi sqrt(k m) of the two springs. */
     double c_n = 0., c_s = 0.;
+    /**
+     * The damping forces of the last step and the rates of h and of the slip they acted
+     * on: their work is closed one step later, with the mean of the rates before and
+     * after the velocity update, as the ledger counts the kinetic energy.
+     */
+    double damping_n = 0., damping_s = 0., rate_n = 0., rate_s = 0.;
     NormalBondState normal;
     TangentialBondState tangential;
     /** The DE projects beyond the neighbours of its element: the link is gone. */

@@ -18,6 +18,8 @@ namespace spall::parallel
   /** Element-wise sum of @p values over the ranks, in place. */
   void sum_in_place (std::vector<double> &values);
   void sum_in_place (double *values, std::size_t n);
+  /** Element-wise maximum over the ranks, in place. */
+  void max_in_place (std::vector<double> &values);
   std::size_t sum (std::size_t local);
   double min (double local);
   double max (double local);
