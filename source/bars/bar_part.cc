@@ -105,6 +105,7 @@ namespace spall::bars
         if (made)
           kinds.push_back ({CircularSection (bar.diameter), steel->second});
         bar_kind.push_back (kind->second);
+        bar_names.push_back (bar.name);
         network.add (bar, static_cast<unsigned int> (bar_kind.size () - 1));
       }
     base::check_input (!network.elements.empty (), scene_file + ", subsection 'Bars': no bar; add a subsection "
@@ -115,8 +116,19 @@ namespace spall::bars
       element_kind.push_back (bar_kind[bar]);
     // A bar's elements are consecutive (BarNetwork::add), each starting where the last ended.
     neighbours.assign (elements.size (), {{no_element, no_element}});
-    for (std::size_t e = 1; e < elements.size (); ++e)
-      if (element_bar[e] == element_bar[e - 1] && elements[e][0] == elements[e - 1][1])
+    std::size_t first_of_bar = 0;
+    for (std::size_t e = 1; e <= elements.size (); ++e)
+      if (e == elements.size () || element_bar[e] != element_bar[e - 1])
+        {
+          // A closed bar (a stirrup) continues from its last element to its first.
+          if (e - first_of_bar > 2 && elements[e - 1][1] == elements[first_of_bar][0])
+            {
+              neighbours[e - 1][1] = static_cast<std::uint32_t> (first_of_bar);
+              neighbours[first_of_bar][0] = static_cast<std::uint32_t> (e - 1);
+            }
+          first_of_bar = e;
+        }
+      else if (elements[e][0] == elements[e - 1][1])
         {
           neighbours[e][0] = static_cast<std::uint32_t> (e - 1);
           neighbours[e - 1][1] = static_cast<std::uint32_t> (e);

@@ -200,6 +200,11 @@ namespace spall::bond
           k.projection < 0. ? next[e][0] : (k.projection > k.length ? next[e][1] : e);
         if (candidate == e)
           return e;
+        // Past a bar end by less than the DE's radius: still held by the end element
+        // (a DE created right at the end would otherwise let go at the first tremor).
+        const double overshoot = k.projection < 0. ? -k.projection : k.projection - k.length;
+        if (candidate == bars::BarPart::no_element && overshoot < std::sqrt (link.surface / M_PI))
+          return e;
         const bool neighbourhood = candidate == link.element || candidate == next[link.element][0] ||
                                    candidate == next[link.element][1];
         if (candidate == bars::BarPart::no_element || !neighbourhood)
@@ -207,6 +212,37 @@ namespace spall::bond
         e = candidate;
       }
     return e;
+  }
+
+  std::pair<double, double>
+  BondInteraction::rates (const BondLink &link, const base::Vec3 &v_c, const BondKinematics &anchor,
+                          const BondKinematics &foot, const double s) const
+  {
+    // Half-step velocities. The slip u_s = d - s also changes when the element turns:
+    // d(d)/dt has the term (h/D) e_n · (v_B - v_A).
+    const auto &v = bars->velocities ();
+    const auto &nodes = bars->element_nodes ();
+    const auto [a, b] = nodes[link.element];
+    const auto [an, bn] = nodes[link.normal_element];
+    const double wn = foot.projection / foot.length, ws = s / anchor.length;
+    const double h_rate = base::dot (v_c - ((1. - wn) * v[an] + wn * v[bn]), foot.e_n);
+    const double slip_rate = base::dot (v_c - ((1. - ws) * v[a] + ws * v[b]), anchor.e_t) +
+                             anchor.distance / anchor.length * base::dot (v[b] - v[a], anchor.e_n);
+    return {h_rate, slip_rate};
+  }
+
+  void
+  BondInteraction::let_go (BondLink &link, const double u_s, const base::Vec3 &c)
+  {
+    // The springs' forces fall to 0 over this step: close their work (trapezoid rule).
+    const auto &x = bars->positions ();
+    const auto [an, bn] = bars->element_nodes ()[link.normal_element];
+    const double opening = bond_kinematics (x[an], x[bn], c).distance - link.h0;
+    link.tangential.work -= 0.5 * link.tangential.force * (u_s - link.tangential.slip);
+    link.normal.work -= 0.5 * link.normal.force * (opening - link.normal.opening);
+    link.tangential.force = link.normal.force = 0.;
+    link.tangential.slip = u_s;
+    link.normal.opening = opening;
   }
 
   void
@@ -222,7 +258,6 @@ namespace spall::bond
     std::vector<base::Vec3> &bar_force = bars->interaction_forces ();
     std::vector<double> &slip = bars->bond_slips ();
     const auto &x = bars->positions ();
-    const auto &v = bars->velocities ();
     const auto &nodes = bars->element_nodes ();
     const bool advance = dt_increment > 0.;
     for (std::size_t l = 0; l < links.size (); ++l)
@@ -234,39 +269,42 @@ namespace spall::bond
         BondLink trial;
         BondLink &link = advance ? links[l] : (trial = links[l]);
         const base::Vec3 c = des.position[i];
+        const auto [a, b] = nodes[link.element];
+        const BondKinematics anchor = bond_kinematics (x[a], x[b], c);
+        const double s = anchor_coordinate (anchor, link.s0, link.d0);
+        const double u_s = anchor.projection - s;
         const std::uint32_t e_n = normal_element_of (link, c);
         if (e_n == not_here)
           {
+            if (advance)
+              let_go (link, u_s, c);
             link.detached = true;
             continue;
           }
         link.normal_element = e_n;
-        const auto [a, b] = nodes[link.element];
         const auto [an, bn] = nodes[e_n];
-        const BondKinematics anchor = bond_kinematics (x[a], x[b], c), foot = bond_kinematics (x[an], x[bn], c);
-        const double s = anchor_coordinate (anchor, link.s0, link.d0);
-        const double u_s = anchor.projection - s;
+        const BondKinematics foot = bond_kinematics (x[an], x[bn], c);
         slip[link.element] = std::max (slip[link.element], std::abs (u_s));
         double f_s = tangential_law.update (u_s, link.surface, link.tangential);
         double f_n = normal_law.update (foot.distance - link.h0, link.k_n, link.surface, link.normal);
         if (link.c_n > 0.)
           {
-            // Relative velocity of C against the foot and the anchor (half-step velocities).
-            const double wn = foot.projection / foot.length, ws = s / anchor.length;
-            const double h_rate = base::dot (des.velocity[i] - ((1. - wn) * v[an] + wn * v[bn]), foot.e_n);
-            const double slip_rate = base::dot (des.velocity[i] - ((1. - ws) * v[a] + ws * v[b]), anchor.e_t);
+            const auto [h_rate, slip_rate] = rates (link, des.velocity[i], anchor, foot, s);
+            // A broken normal spring that has opened leaves C free to go: no damper.
+            const double damping_n = link.normal.broken && foot.distance > link.h0 ? 0. : -link.c_n * h_rate;
+            const double damping_s = -link.c_s * slip_rate;
             if (advance)
-              {
-                // The last step's damping forces over the mean of their rates before and after.
-                damped -= 0.5 * dt_increment *
-                          (link.damping_n * (link.rate_n + h_rate) + link.damping_s * (link.rate_s + slip_rate));
-                link.damping_n = -link.c_n * h_rate;
-                link.damping_s = -link.c_s * slip_rate;
-                link.rate_n = h_rate;
-                link.rate_s = slip_rate;
-              }
-            f_n -= link.c_n * h_rate;
-            f_s -= link.c_s * slip_rate;
+              damped -= 0.5 * dt_increment *
+                        (link.damping_n * (link.rate_n + h_rate) + link.damping_s * (link.rate_s + slip_rate));
+            // The forces of this step, and their rates, for the work closed at the next one;
+            // the t = 0 forces act from the half-step start, where the rate before is 0.
+            BondLink &kept = links[l];
+            kept.damping_n = damping_n;
+            kept.damping_s = damping_s;
+            kept.rate_n = advance ? h_rate : 0.;
+            kept.rate_s = advance ? slip_rate : 0.;
+            f_n += damping_n;
+            f_s += damping_s;
           }
         const BondForces tangential = bond_forces (anchor, s, 0., f_s);
         const BondForces normal = bond_forces (foot, s, f_n, 0.);
@@ -332,8 +370,8 @@ namespace spall::bond
       ++per_bar[bars->element_bars ()[link.element]];
     for (std::size_t bar = 0; bar < per_bar.size (); ++bar)
       if (per_bar[bar] == 0)
-        out << "bond: warning: bar " << bar + 1 << " (in the order of the 'Bars/Bar' subsections) has no bond "
-            << "link: no DE lies within the creation distance of it; is it outside the DEM zone?\n";
+        out << "bond: warning: bar '" << bars->bar_name (bar) << "' has no bond link: no DE lies within the "
+            << "creation distance of it; is it outside the DEM zone?\n";
   }
 
   void

@@ -280,6 +280,12 @@ end
     const std::size_t tied = std::count_if (count.begin (), count.end (), [] (const unsigned int c) { return c > 2; });
     // Grid: 24 crossings per face, less the 4 corners (2 elements) = 20, times 2; cage: 44.
     EXPECT_EQ (tied, 2u * 20u + 44u);
+    // Open bars begin with an element without a previous neighbour: the grid's 20 and
+    // the cage's 4 longitudinal bars; the closed stirrups go round.
+    std::size_t starts = 0;
+    for (const auto &n : bars.element_neighbours ())
+      starts += n[0] == spall::bars::BarPart::no_element ? 1 : 0;
+    EXPECT_EQ (starts, 24u);
     run.run ();
     EXPECT_TRUE (run.scene->integrator ().n_steps_done () > 0);
   }

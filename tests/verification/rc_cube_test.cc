@@ -140,8 +140,7 @@ namespace
   // Bond damping (xi = 5 %) on the RC cube with random DE velocities: the dampers take a
   // quarter of the energy in 1 ms, and the ledger counts it. Their work is closed with
   // the mean of the rates before and after each velocity update, as the kinetic energy
-  // is counted; what is left is a constant offset from the start, where the DEs' random
-  // velocities meet the dampers at once.
+  // is counted (the t = 0 forces from the half-step start).
   TEST (RcCube, BondDampingEntersTheEnergyBalance)
   {
     std::string text = with_entry (read_scene ("rc_cube.prm"), "End time", "1e-3");
@@ -160,7 +159,7 @@ namespace
               << balance.back () / e0 << " of it, changing by " << (balance.back () - balance[early]) / lost.back ()
               << " of the dissipated after 0.1 ms\n";
     EXPECT_GT (lost.back (), 0.1 * e0);
-    EXPECT_LT (std::abs (balance.back ()), 5e-4 * e0);
-    EXPECT_LT (std::abs (balance.back () - balance[early]), 1e-4 * lost.back ());
+    EXPECT_LT (std::abs (balance.back ()), 1e-4 * e0);
+    EXPECT_LT (std::abs (balance.back () - balance[early]), 5e-5 * lost.back ());
   }
 } // namespace

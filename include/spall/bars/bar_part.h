@@ -90,7 +90,9 @@ namespace spall::bars
     const std::vector<base::Vec3> &velocities () const { return velocity; }
     const std::vector<double> &masses () const { return mass; }
     const std::vector<std::array<std::uint32_t, 2>> &element_nodes () const { return elements; }
-    /** The bar (subsection `Bar N`, in file order) of each element. */
+    /** The name of bar @p bar: its subsection, or the generator's name for it. */
+    const std::string &bar_name (std::size_t bar) const { return bar_names[bar]; }
+    /** The bar (polyline of the layout, in file order) of each element. */
     const std::vector<std::uint32_t> &element_bars () const { return element_bar; }
     /**
      * The previous and next elements of the same bar (no_element at its ends): where a
@@ -148,6 +150,7 @@ namespace spall::bars
     std::vector<BarKind> kinds;
     std::vector<std::array<std::uint32_t, 2>> elements;
     std::vector<std::uint32_t> element_kind, element_bar;
+    std::vector<std::string> bar_names;
     std::vector<std::array<std::uint32_t, 2>> neighbours;
     std::vector<BeamReference> references;
     /** n_section_points × fibres per section per element. */

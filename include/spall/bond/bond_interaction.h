@@ -1,11 +1,13 @@
 #pragma once
 
+#include <spall/bond/bond_geometry.h>
 #include <spall/bond/bond_laws.h>
 #include <spall/bond/bond_settings.h>
 #include <spall/time/part.h>
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace spall::dem
@@ -91,6 +93,11 @@ namespace spall::bond
     /** The element among @p link's element and its neighbours that the DE projects on now, or not_here. */
     std::uint32_t normal_element_of (const BondLink &link, const base::Vec3 &c) const;
     void compute_time_step ();
+    /** The rates of h and of the slip of @p link for C moving at @p v_c (exact for a turning element). */
+    std::pair<double, double> rates (const BondLink &link, const base::Vec3 &v_c, const BondKinematics &anchor,
+                                     const BondKinematics &foot, double s) const;
+    /** Closes the work of a link that detaches at slip @p u_s with C at @p c. */
+    void let_go (BondLink &link, double u_s, const base::Vec3 &c);
 
     static constexpr std::uint32_t not_here = 0xFFFFFFFFu;
 
