@@ -80,11 +80,14 @@ namespace spall::bars
     }
 
     /**
-     * Chains @p lines into polylines of node tags: from each end or branch point (a node
-     * with other than two lines) along nodes with two lines; closed loops last.
+     * Chains @p lines into polylines of node tags. A chain runs from a bar end (a node
+     * with one line) through nodes with two lines, and straight on through a crossing
+     * (the unused line most in line with it, within 25°: a welded mesh in one group is
+     * still made of whole bars); it stops at a bend of a branch point or an end. Lines
+     * left over start from branch points, closed loops last.
      */
     std::vector<std::vector<std::size_t>>
-    chains (const std::vector<std::pair<std::size_t, std::size_t>> &lines)
+    chains (const std::vector<std::pair<std::size_t, std::size_t>> &lines, const std::map<std::size_t, base::Vec3> &x)
     {
       std::map<std::size_t, std::vector<std::size_t>> at_node; // node -> line indices
       for (std::size_t l = 0; l < lines.size (); ++l)
@@ -92,27 +95,45 @@ namespace spall::bars
           at_node[lines[l].first].push_back (l);
           at_node[lines[l].second].push_back (l);
         }
+      auto other_end = [&] (const std::size_t line, const std::size_t node) {
+        return lines[line].first == node ? lines[line].second : lines[line].first;
+      };
+      auto direction = [&] (const std::size_t from, const std::size_t to) {
+        const base::Vec3 d = x.at (to) - x.at (from);
+        return (1. / base::norm (d)) * d;
+      };
       std::vector<bool> used (lines.size (), false);
       std::vector<std::vector<std::size_t>> result;
       auto walk = [&] (std::size_t node, std::size_t line) {
         std::vector<std::size_t> chain{node};
-        while (!used[line])
+        while (true)
           {
             used[line] = true;
-            node = lines[line].first == node ? lines[line].second : lines[line].first;
+            const std::size_t previous = node;
+            node = other_end (line, node);
             chain.push_back (node);
-            const auto &next = at_node[node];
-            if (next.size () != 2)
+            // The next line: the only other one at a plain node, the straightest at a branch.
+            const base::Vec3 in = direction (previous, node);
+            double straightest = at_node[node].size () == 2 ? -2. : std::cos (25. * M_PI / 180.);
+            std::size_t next = lines.size ();
+            for (const std::size_t candidate : at_node[node])
+              if (!used[candidate] && base::dot (in, direction (node, other_end (candidate, node))) > straightest)
+                {
+                  straightest = base::dot (in, direction (node, other_end (candidate, node)));
+                  next = candidate;
+                }
+            if (next == lines.size ())
               break;
-            line = next[0] == line ? next[1] : next[0];
+            line = next;
           }
         result.push_back (chain);
       };
-      for (const auto &[node, touching] : at_node)
-        if (touching.size () != 2)
-          for (const std::size_t line : touching)
-            if (!used[line])
-              walk (node, line);
+      for (const bool ends_only : {true, false})
+        for (const auto &[node, touching] : at_node)
+          if (ends_only ? touching.size () == 1 : touching.size () != 2)
+            for (const std::size_t line : touching)
+              if (!used[line])
+                walk (node, line);
       for (std::size_t l = 0; l < lines.size (); ++l)
         if (!used[l])
           walk (lines[l].first, l);
@@ -151,7 +172,7 @@ namespace spall::bars
             if (group == groups.end ())
               continue; // lines of another purpose
             found.insert (tag);
-            for (const auto &chain : chains (group_lines (tag)))
+            for (const auto &chain : chains (group_lines (tag), node))
               {
                 BarPolyline bar;
                 bar.name = name + " group " + std::to_string (tag) + " bar " + std::to_string (bars.size () + 1);

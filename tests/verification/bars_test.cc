@@ -295,8 +295,9 @@ namespace
 {
   /**
    * Writes, with the gmsh API, an L-shaped bar (physical group 1: 0.5 m along x, then
-   * 0.3 m along y) and a short cross bar (group 2, along y through x = 0.25), meshed at
-   * 5 cm, as a .msh file of format @p version.
+   * 0.3 m along y), a short cross bar (group 2, along y through x = 0.25) and a welded
+   * cross of two bars drawn as four lines from its centre (group 3), meshed at 5 cm, as
+   * a .msh file of format @p version.
    */
   std::string
   write_bar_mesh (const std::string &directory, const double version)
@@ -311,9 +312,15 @@ namespace
     const int d = gmsh::model::geo::addPoint (0.25, -0.1, 0, 0.05), e = gmsh::model::geo::addPoint (0.25, 0.1, 0, 0.05);
     const int ab = gmsh::model::geo::addLine (a, b), bc = gmsh::model::geo::addLine (b, c);
     const int de = gmsh::model::geo::addLine (d, e);
+    // Group 3, apart at z = 0.5: two bars welded at their middles, as four lines.
+    const int centre = gmsh::model::geo::addPoint (0.1, 0, 0.5, 0.05);
+    std::vector<int> arms;
+    for (const auto &[px, py] : {std::pair{0., 0.}, std::pair{0.2, 0.}, std::pair{0.1, -0.1}, std::pair{0.1, 0.1}})
+      arms.push_back (gmsh::model::geo::addLine (centre, gmsh::model::geo::addPoint (px, py, 0.5, 0.05)));
     gmsh::model::geo::synchronize ();
     gmsh::model::addPhysicalGroup (1, {ab, bc}, 1);
     gmsh::model::addPhysicalGroup (1, {de}, 2);
+    gmsh::model::addPhysicalGroup (1, arms, 3);
     gmsh::model::mesh::generate (1);
     gmsh::option::setNumber ("Mesh.MshFileVersion", version);
     gmsh::write (path);
@@ -337,19 +344,25 @@ subsection Bars
   end
   subsection Mesh file
     set File   = )" + path + R"(
-    set Groups = 1: 0.012 Steel, 2: 0.006 Steel
+    set Groups = 1: 0.012 Steel, 2: 0.006 Steel, 3: 0.01 Steel
   end
 end
 )";
         SceneRun run ("bar_mesh_file_" + std::to_string (static_cast<int> (10 * version)), text);
         const auto &bars = bars_of (run);
-        // 10 + 6 elements of the L, 4 of the cross bar, tied at (0.25, 0, 0).
-        EXPECT_EQ (bars.n_elements (), 20u) << "msh " << version;
-        EXPECT_EQ (bars.n_nodes (), 21u) << "msh " << version;
-        std::size_t thick = 0, linked_at_corner = 0;
+        // 10 + 6 elements of the L, 4 of the cross bar, tied at (0.25, 0, 0); the welded
+        // cross: 8 elements on 9 nodes, chained into two straight bars through its centre.
+        EXPECT_EQ (bars.n_elements (), 28u) << "msh " << version;
+        EXPECT_EQ (bars.n_nodes (), 30u) << "msh " << version;
+        std::size_t thick = 0, linked_at_corner = 0, welded = 0, welded_starts = 0;
         for (std::size_t e = 0; e < bars.n_elements (); ++e)
           {
             thick += bars.element_diameter (e) == 0.012 ? 1 : 0;
+            welded += bars.element_diameter (e) == 0.01 ? 1 : 0;
+            welded_starts += bars.element_diameter (e) == 0.01 &&
+                                 bars.element_neighbours ()[e][0] == spall::bars::BarPart::no_element
+                               ? 1
+                               : 0;
             // The L is one polyline: the elements on both sides of its corner are neighbours.
             const auto next = bars.element_neighbours ()[e][1];
             if (next != spall::bars::BarPart::no_element &&
@@ -358,6 +371,8 @@ end
           }
         EXPECT_EQ (thick, 16u);
         EXPECT_EQ (linked_at_corner, 1u);
+        EXPECT_EQ (welded, 8u);
+        EXPECT_EQ (welded_starts, 2u);
       }
   }
 } // namespace
