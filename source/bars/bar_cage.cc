@@ -27,28 +27,6 @@ namespace spall::bars
     base::declare_double (prm, "Element length", 0.05, 1e-5, 1e3, "m", "Largest element length.");
   }
 
-  namespace
-  {
-    /** @p n positions from @p low to @p high, both included (n >= 2). */
-    std::vector<double>
-    evenly (const double low, const double high, const unsigned int n)
-    {
-      std::vector<double> p;
-      for (unsigned int k = 0; k < n; ++k)
-        p.push_back (low + (high - low) * k / (n - 1));
-      return p;
-    }
-
-    /** Appends the segments' element counts of @p bar's points (each at most @p length long). */
-    void
-    cut (BarPolyline &bar, const double length)
-    {
-      bar.n_elements.clear ();
-      for (std::size_t k = 0; k + 1 < bar.points.size (); ++k)
-        bar.n_elements.push_back (elements_for (base::norm (bar.points[k + 1] - bar.points[k]), length));
-    }
-  } // namespace
-
   std::vector<BarPolyline>
   BarCage::parse_parameters (const dealii::ParameterHandler &prm, const std::string &name, const std::string &where)
   {
@@ -63,12 +41,12 @@ namespace spall::bars
                                                                "'Cover' along " + std::string (1, char ('x' + d)));
     const double s0 = lower[side] + cover, s1 = upper[side] - cover;
     const double w0 = lower[up] + cover, w1 = upper[up] - cover;
-    const std::vector<double> bottom = evenly (s0, s1, static_cast<unsigned int> (prm.get_integer ("Bottom bars")));
-    const std::vector<double> top = evenly (s0, s1, static_cast<unsigned int> (prm.get_integer ("Top bars")));
+    const std::vector<double> bottom = evenly_spaced (s0, s1, static_cast<unsigned int> (prm.get_integer ("Bottom bars")));
+    const std::vector<double> top = evenly_spaced (s0, s1, static_cast<unsigned int> (prm.get_integer ("Top bars")));
     const double a0 = lower[axis] + cover, a1 = upper[axis] - cover;
     const unsigned int n_spaces = std::max (
       1u, static_cast<unsigned int> (std::lround ((a1 - a0) / prm.get_double ("Stirrup spacing"))));
-    const std::vector<double> stations = evenly (a0, a1, n_spaces + 1);
+    const std::vector<double> stations = evenly_spaced (a0, a1, n_spaces + 1);
     auto point = [&] (const double a, const double s, const double w) {
       base::Vec3 x;
       x[axis] = a;
@@ -89,7 +67,7 @@ namespace spall::bars
           bar.diameter = diameter;
           for (const double a : stations)
             bar.points.push_back (point (a, s, height));
-          cut (bar, element_length);
+          cut_into_elements (bar, element_length);
           bars.push_back (bar);
         }
     // Closed stirrups: along the bottom through its bars, up, back along the top, down.
@@ -104,7 +82,7 @@ namespace spall::bars
         for (auto s = top.rbegin (); s != top.rend (); ++s)
           stirrup.points.push_back (point (a, *s, w1));
         stirrup.points.push_back (point (a, s0, w0));
-        cut (stirrup, element_length);
+        cut_into_elements (stirrup, element_length);
         bars.push_back (stirrup);
       }
     return bars;

@@ -28,11 +28,8 @@ namespace spall::bars
     std::vector<double>
     positions (const double low, const double high, const double spacing)
     {
-      const unsigned int n = std::max (1u, static_cast<unsigned int> (std::lround ((high - low) / spacing)));
-      std::vector<double> p;
-      for (unsigned int k = 0; k <= n; ++k)
-        p.push_back (low + (high - low) * k / n);
-      return p;
+      const auto n = std::max (1u, static_cast<unsigned int> (std::lround ((high - low) / spacing)));
+      return evenly_spaced (low, high, n + 1);
     }
   } // namespace
 
@@ -73,8 +70,7 @@ namespace spall::bars
           x[normal] = depth;
           bar.points.push_back (x);
         }
-      for (std::size_t k = 0; k + 1 < stations.size (); ++k)
-        bar.n_elements.push_back (elements_for (stations[k + 1] - stations[k], element_length));
+      cut_into_elements (bar, element_length);
       bars.push_back (bar);
     };
     for (const double depth : depths)

@@ -40,6 +40,23 @@ namespace spall::bars
     return std::max (1u, static_cast<unsigned int> (std::ceil (length / element_length - 1e-9)));
   }
 
+  std::vector<double>
+  evenly_spaced (const double low, const double high, const unsigned int n)
+  {
+    std::vector<double> p;
+    for (unsigned int k = 0; k < n; ++k)
+      p.push_back (low + (high - low) * k / (n - 1));
+    return p;
+  }
+
+  void
+  cut_into_elements (BarPolyline &bar, const double element_length)
+  {
+    bar.n_elements.clear ();
+    for (std::size_t k = 0; k + 1 < bar.points.size (); ++k)
+      bar.n_elements.push_back (elements_for (base::norm (bar.points[k + 1] - bar.points[k]), element_length));
+  }
+
   BarPolyline
   StraightBar::parse_parameters (const dealii::ParameterHandler &prm, const std::string &name,
                                  const std::string &where)

@@ -33,7 +33,8 @@ namespace spall::bond
     : dem (&dem_part), bars (&bar_part), normal_law (settings.normal), tangential_law (*settings.curve)
   {
     create_links (settings);
-    base::check_input (parallel::sum (links.empty () ? 0ul : 1ul) > 0,
+    // Every rank holds every link: the check is the same everywhere.
+    base::check_input (!links.empty (),
                        scene_file + ", subsection 'Bond': no DE lies within the creation distance of a bar; "
                                     "check that the bars run through the DEM zone");
     bars->use_interaction_forces ();

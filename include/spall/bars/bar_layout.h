@@ -43,6 +43,12 @@ namespace spall::bars
   /** Elements of at most @p element_length on a segment of @p length (at least one). */
   unsigned int elements_for (double length, double element_length);
 
+  /** @p n positions from @p low to @p high, both included (n >= 2). */
+  std::vector<double> evenly_spaced (double low, double high, unsigned int n);
+
+  /** Sets @p bar's element counts: each segment cut into elements of at most @p element_length. */
+  void cut_into_elements (BarPolyline &bar, double element_length);
+
   /**
    * Subsection `Bars/Bar [N]`: a straight bar from `From` to `To`, cut into elements of
    * equal length, of diameter `Diameter` and of the steel of subsection `Bars/<Steel>`;
