@@ -70,6 +70,12 @@ add_mpi_comparison(cantilever_pulse tests/mpi/cantilever_pulse.prm)
 add_mpi_comparison(wall_impact tests/verification/wall_impact.prm)
 add_mpi_comparison(bar_vibration tests/verification/bar_clamped_vibration.prm)
 add_mpi_comparison(rc_cube tests/mpi/rc_cube_spin.prm)
+# Its axial columns are second order (1e-3 of the load): a node coordinate rounded one
+# ulp apart (1e-16 m at x = 1 m) moves an element's axial force by E A ulp / l = 1e-7 N,
+# which the order of the ranks' sums decides (one rank summing in reverse order shows
+# the same step), and the axial waves it starts reach 1e-6 of the load; the deflection,
+# energies and bending reactions agree to 1e-13.
+add_mpi_comparison(bar_weld tests/verification/bar_welded_cantilever.prm --tolerance 1e-5)
 
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite
@@ -94,6 +100,8 @@ add_restart_test(cantilever_pulse tests/mpi/cantilever_pulse.prm 2 mpi)
 # Bars and bond links: fibres, orientations, bond states (and on 2 ranks their owners).
 add_restart_test(pull_out examples/rebar/pull_out.prm 1 verification)
 add_restart_test(pull_out examples/rebar/pull_out.prm 2 mpi)
+# A weld: the bar nodes that follow the FE block.
+add_restart_test(bar_weld tests/verification/bar_welded_cantilever.prm 2 mpi)
 # spall study stability on the one-link oscillator: its limit is c_stab = 1 (label unit).
 add_test(NAME cli/study_stability
          COMMAND spall study stability ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.prm

@@ -150,6 +150,7 @@ namespace spall::bars
     last_deformation.assign (elements.size (), {});
     inverse_mass.assign (n, 1.);
     inverse_inertia.assign (n, 1.);
+    tied.assign (n, 0);
     for (std::size_t i = 0; i < n; ++i)
       {
         if (network.supports[i] != Support::free)
@@ -157,6 +158,22 @@ namespace spall::bars
         if (network.supports[i] == Support::clamped)
           inverse_inertia[i] = 0.;
       }
+  }
+
+  void
+  BarPart::tie_node (const std::uint32_t node, const bool rotations, const std::string &where)
+  {
+    base::check_input (inverse_mass[node] > 0. && (!rotations || inverse_inertia[node] > 0.),
+                       where + ": the bar node at " + base::to_string (initial_position[node]) +
+                         " is already held by a support, an imposed velocity or another tie");
+    for (const auto &load : point_loads)
+      base::check_input (std::find (load.nodes.begin (), load.nodes.end (), node) == load.nodes.end (),
+                         where + ": the bar node at " + base::to_string (initial_position[node]) +
+                           " carries the point load '" + load.name + "'; load the part it is tied to instead");
+    inverse_mass[node] = 0.;
+    if (rotations)
+      inverse_inertia[node] = 0.;
+    tied[node] = 1;
   }
 
   void
@@ -426,7 +443,8 @@ namespace spall::bars
           damping_power += mass[i] * base::dot (velocity[i], velocity[i] + v_new);
         if (inverse_inertia[i] > 0.)
           damping_power += inertia[i] * base::dot (angular_velocity[i], angular_velocity[i] + w_new);
-        twice_translational += mass[i] * base::dot (velocity[i], v_new);
+        if (!tied[i])
+          twice_translational += mass[i] * base::dot (velocity[i], v_new);
         twice_rotational += inertia[i] * base::dot (angular_velocity[i], w_new);
         velocity[i] = v_new;
         angular_velocity[i] = w_new;

@@ -93,6 +93,15 @@ namespace spall::fem
   SolidPart::~SolidPart () = default;
 
   void
+  SolidPart::add_tied_mass (const dealii::types::global_dof_index dof, const double m)
+  {
+    mass[dof] += m;
+    // Imposed dofs keep their inverse of 0.
+    if (inverse_mass[dof] != 0.)
+      inverse_mass[dof] = 1. / mass[dof];
+  }
+
+  void
   SolidPart::set_initial_velocity (const base::Vec3 &initial_velocity)
   {
     // Imposed nodes take theirs in start_half_step.
@@ -646,10 +655,13 @@ namespace spall::fem
   void
   SolidPart::describe (std::ostream &out) const
   {
+    // Collective; rank 0 writes.
+    const double dt = parallel::min (element_time_step);
+    if (parallel::this_rank () != 0)
+      return;
     out << "solid: " << host->triangulation ().n_global_active_cells () << " cells of FE_Q(" << degree << "), "
         << (elasticity.kind () == ElasticityOperator::Kind::assembled ? "assembled" : "matrix-free") << " K, "
         << dof_handler.n_dofs () << " dofs, E = " << material.youngs_modulus << " Pa, nu = " << material.poisson_ratio
-        << ", rho = " << material.density << " kg/m^3; element critical step "
-        << parallel::min (element_time_step) << " s\n";
+        << ", rho = " << material.density << " kg/m^3; element critical step " << dt << " s\n";
   }
 } // namespace spall::fem

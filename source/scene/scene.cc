@@ -14,6 +14,7 @@
 #include <spall/scene/physical_ranges.h>
 #include <spall/scene/problem_size.h>
 #include <spall/scene/scene.h>
+#include <spall/tie/bar_solid_tie.h>
 
 #include <chrono>
 #include <filesystem>
@@ -35,6 +36,7 @@ namespace spall::scene
     fem::SolidPart::declare_parameters (prm, contents);
     bars::BarPart::declare_parameters (prm, contents);
     bond::BondSettings::declare_parameters (prm);
+    tie::BarSolidTie::declare_parameters (prm, contents);
   }
 
   Scene::Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log,
@@ -77,9 +79,12 @@ namespace spall::scene
         dem = part.get ();
         all_parts.push_back (std::move (part));
       }
+    fem::SolidPart *solid = nullptr;
     if (file.contents ().has ("Solid"))
       {
-        all_parts.push_back (std::make_unique<fem::SolidPart> (prm, file.contents (), *host, scene_file));
+        auto part = std::make_unique<fem::SolidPart> (prm, file.contents (), *host, scene_file);
+        solid = part.get ();
+        all_parts.push_back (std::move (part));
         // The FE dofs follow the partition made when the DEs were placed.
         if (dem)
           dem->freeze_partition ();
@@ -99,6 +104,14 @@ namespace spall::scene
         bond_settings.parse_parameters (prm, scene_file + ", subsection 'Bond'");
         all_interactions.push_back (
           std::make_unique<bond::BondInteraction> (bond_settings, *dem, *bar_network, scene_file));
+      }
+    // After the bond: a tie passes on the bond's forces on the nodes it holds.
+    if (!file.contents ().instances ("", "Tie").empty ())
+      {
+        base::check_input (solid && bar_network, scene_file + ": subsection 'Tie' welds bar nodes to the solid; the "
+                                                              "scene needs the subsections 'Solid' and 'Bars' too");
+        all_interactions.push_back (
+          std::make_unique<tie::BarSolidTie> (prm, file.contents (), *host, *solid, *bar_network, scene_file));
       }
     base::check_input (!all_parts.empty (),
                        scene_file + ": the scene has no part; add a subsection 'DEM', 'Solid' or 'Bars'");

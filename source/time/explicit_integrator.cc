@@ -97,6 +97,8 @@ namespace spall::time
         part->start_half_step (dt);
         part->update_velocities (0.5 * dt, dt);
       }
+    for (auto &interaction : interactions)
+      interaction->constrain_velocities ();
     guard.set_initial (ledger ());
     notify_observers ({0, 0., dt, n_steps == 0});
   }
@@ -183,6 +185,8 @@ namespace spall::time
           base::ScopedPhase phase (phases, "update velocities");
           for (auto &part : parts)
             part->update_velocities (t + 0.5 * dt, dt);
+          for (auto &interaction : interactions)
+            interaction->constrain_velocities ();
         }
         notify_observers ({step, t, dt, step == n_steps});
         progress.update (t, settings.end_time, step, dt, step == n_steps);

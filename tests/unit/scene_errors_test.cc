@@ -210,3 +210,30 @@ namespace
     EXPECT_NE (m.find ("500000 DEs"), std::string::npos) << m;
   }
 } // namespace
+
+namespace
+{
+  // A bar 1 m long, 2 elements, with a block of FE around its start.
+  const std::string welded = "subsection Mesh\n set Lower corner = -0.1, -0.1, -0.1\n set Upper corner = 0, 0.1, 0.1\nend\n"
+                             "subsection Solid\nend\n"
+                             "subsection Bars\n subsection Steel\n end\n subsection Bar\n  set From = -0.05, 0, 0\n"
+                             "  set To = 1, 0, 0\n"
+                             "  set Elements = 2\n  set Diameter = 0.02\n  set End = clamped\n end\nend\n";
+
+  TEST (SceneErrors, TieNeedsASolidANodeInsideItAndAFreeNode)
+  {
+    std::string m = error_of ("subsection Bars\n subsection Steel\n end\n subsection Bar\n  set To = 1, 0, 0\n end\nend\n"
+                              "subsection Tie\n set Bar nodes = all\nend\n");
+    EXPECT_NE (m.find ("subsection 'Tie'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("'Solid' and 'Bars'"), std::string::npos) << m;
+    m = error_of (welded + "subsection Tie\n set Bar nodes = box 0.9 -1 -1 2 1 1\nend\n");
+    EXPECT_NE (m.find ("bad.prm, subsection 'Tie'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("already held"), std::string::npos) << m;
+    m = error_of (welded + "subsection Tie\n set Bar nodes = box 0.4 -1 -1 0.6 1 1\nend\n");
+    EXPECT_NE (m.find ("outside the solid"), std::string::npos) << m;
+    EXPECT_NE (m.find ("Bar nodes"), std::string::npos) << m;
+    m = error_of (welded + "subsection Tie 2\n set Bar nodes = box 3 3 3 4 4 4\nend\n");
+    EXPECT_NE (m.find ("subsection 'Tie 2'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("holds no bar node"), std::string::npos) << m;
+  }
+} // namespace

@@ -123,6 +123,26 @@ namespace spall::bars
      */
     std::vector<double> &bond_slips () { return slip; }
 
+    /**
+     * Ties node @p node to another part (a weld): from now on the node follows the
+     * velocity that set_tied_velocity() gives it, its translational mass belongs to
+     * that part (the bar no longer counts its kinetic energy), and the forces on it,
+     * tied_force(), are the tie's to pass on. With @p rotations the same holds for its
+     * rotation (its rotational inertia is dropped). Refuses a node already held,
+     * driven, tied or loaded, naming @p where.
+     */
+    void tie_node (std::uint32_t node, bool rotations, const std::string &where);
+    /**
+     * The force and moment of the elements on node @p node (identical on every rank)
+     * and this rank's share of the interactions' forces on it; valid between the
+     * interactions' forces and the velocity update.
+     */
+    const base::Vec3 &element_force (std::uint32_t node) const { return force[node]; }
+    const base::Vec3 &element_moment (std::uint32_t node) const { return moment[node]; }
+    base::Vec3 interaction_force (std::uint32_t node) const { return coupling.empty () ? base::Vec3{} : coupling[node]; }
+    void set_tied_velocity (std::uint32_t node, const base::Vec3 &v) { velocity[node] = v; }
+    void set_tied_angular_velocity (std::uint32_t node, const base::Vec3 &w) { angular_velocity[node] = w; }
+
   private:
     void read_layout (dealii::ParameterHandler &prm, const base::SceneContents &contents,
                       const std::string &scene_file);
@@ -165,6 +185,8 @@ namespace spall::bars
     std::vector<Quaternion> orientation;
     /** Lumped masses and isotropic inertias; their inverses are 0 where held. */
     std::vector<double> mass, inertia, inverse_mass, inverse_inertia;
+    /** 1 where a tie carries the node's translational mass (its kinetic energy is the other part's). */
+    std::vector<std::uint8_t> tied;
 
     std::vector<BarImposedVelocity> imposed;
     std::vector<BarPointLoad> point_loads;

@@ -81,6 +81,15 @@ namespace spall::fem
     const Vector &displacement () const { return u; }
     const Vector &velocity () const { return v; }
     const ElasticityOperator &stiffness () const { return elasticity; }
+    const dealii::FESystem<3> &finite_element () const { return *fe; }
+
+    /**
+     * A tie's share of another part's mass and forces, at a dof this rank owns: @p m
+     * joins the lumped mass (set-up), @p f the force (between the interactions' forces
+     * and the velocity update, so that reactions of imposed dofs include it).
+     */
+    void add_tied_mass (dealii::types::global_dof_index dof, double m);
+    void add_tied_force (dealii::types::global_dof_index dof, double f) { force[dof] += f; }
 
   private:
     /** Reads the imposed velocities, point and surface loads and probes under `Solid`. */

@@ -51,6 +51,7 @@ namespace spall::time
    *   [interactions add their forces]
    *   add_external_forces(t, dt)             loads, gravity, reactions of imposed motion
    *   update_velocities(t + dt/2, dt)        v^{n+3/2} = v^{n+1/2} + dt M^{-1} f
+   *   [interactions constrain velocities]    ties set the dofs they slave
    *
    * Under MPI every rank holds its share of each part. critical_time_step,
    * add_energies, state_is_finite, n_dofs and apply_scaled_stiffness are local (the
@@ -150,6 +151,11 @@ namespace spall::time
     virtual double critical_time_step () const = 0;
     /** @p dt_increment = 0 evaluates forces without advancing history (t = 0). */
     virtual void add_forces (double time, double dt_increment) = 0;
+    /**
+     * After every part has updated its velocities: an interaction that slaves degrees
+     * of freedom of one part to another's motion (a tie) sets them here. Collective.
+     */
+    virtual void constrain_velocities () {}
     /** Local: this rank's share. */
     virtual void add_energies (EnergyLedger &ledger) const = 0;
     /** Collective, as the parts'. */
