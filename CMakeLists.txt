@@ -29,6 +29,8 @@ add_library(spall_lib STATIC ${SPALL_SOURCES})
 target_include_directories(spall_lib PUBLIC include ${CMAKE_BINARY_DIR}/include)
 target_compile_definitions(spall_lib PRIVATE SPALL_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 deal_ii_setup_target(spall_lib)
+# The element-by-element FE kernel is compute bound: let the compiler unroll and vectorise it.
+set_source_files_properties(source/fem/shared_cell_matrices.cc PROPERTIES COMPILE_OPTIONS "-O3")
 
 add_executable(spall source/app/main.cc)
 target_link_libraries(spall spall_lib)

@@ -1,6 +1,6 @@
 // DOF-updates per core-second of the FE solid's stiffness action ([fem]): small-strain
-// elasticity y = K x on a block of vector FE_Q(degree) cells, matrix-free
-// against an assembled Trilinos sparse matrix: the two kinds of
+// elasticity y = K x on a block of vector FE_Q(degree) cells, matrix-free, an
+// assembled Trilinos sparse matrix and shared cell matrices: the three kinds of
 // spall::fem::ElasticityOperator, in one run on the same mesh and vectors.
 //
 // usage: fem_operator_bench [CELLS_PER_SIDE [DEGREE [REPEATS]]]   (default 68 1 20: 1.0 M dofs)
@@ -13,6 +13,7 @@
 
 #include <spall/fem/elasticity_operator.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -69,22 +70,32 @@ main (int argc, char **argv)
   dealii::DoFHandler<3> dofs (tria);
   dofs.distribute_dofs (fe);
   using Kind = spall::fem::ElasticityOperator::Kind;
-  spall::fem::ElasticityOperator matrix_free, assembled;
-  spall::fem::Vector y_free, y_assembled;
-  const Timing free = time_operator (matrix_free, dofs, degree, Kind::matrix_free, y_free, repeats);
-  const Timing stored = time_operator (assembled, dofs, degree, Kind::assembled, y_assembled, repeats);
-  y_assembled -= y_free;
-  const double difference = y_assembled.linfty_norm () / y_free.linfty_norm ();
-
-  if (root)
+  const std::pair<Kind, const char *> kinds[] = {
+    {Kind::matrix_free, "matrix-free"}, {Kind::assembled, "assembled"}, {Kind::cell_matrices, "cell matrices"}};
+  spall::fem::Vector reference;
+  double reference_time = 0.;
+  for (const auto &[kind, label] : kinds)
     {
-      const double n = static_cast<double> (dofs.n_dofs ());
-      std::cout << "FE_Q(" << degree << ") elasticity, " << tria.n_global_active_cells () << " cells, " << dofs.n_dofs ()
-                << " dofs, " << n_ranks << " rank(s); max |K x| difference " << difference << " relative\n"
-                << "matrix-free: setup " << free.setup << " s, " << free.per_product * 1e3 << " ms per K x, "
-                << n / (free.per_product * n_ranks) << " dof-updates per core-second\n"
-                << "assembled:   setup " << stored.setup << " s, " << stored.per_product * 1e3 << " ms per K x, "
-                << n / (stored.per_product * n_ranks) << " dof-updates per core-second\n"
-                << "speed of matrix-free / assembled: " << stored.per_product / free.per_product << "\n";
+      spall::fem::ElasticityOperator op;
+      spall::fem::Vector y;
+      const Timing timing = time_operator (op, dofs, degree, kind, y, repeats);
+      double difference = 0.;
+      if (reference.size () == 0)
+        {
+          reference = y;
+          reference_time = timing.per_product;
+        }
+      else
+        {
+          y -= reference;
+          difference = y.linfty_norm () / reference.linfty_norm ();
+        }
+      if (root)
+        std::cout << "FE_Q(" << degree << ") elasticity, " << tria.n_global_active_cells () << " cells, "
+                  << dofs.n_dofs () << " dofs, " << n_ranks << " rank(s), " << label << ": setup " << timing.setup
+                  << " s, " << timing.per_product * 1e3 << " ms per K x, "
+                  << static_cast<double> (dofs.n_dofs ()) / (timing.per_product * n_ranks)
+                  << " dof-updates per core-second, " << reference_time / timing.per_product
+                  << " times matrix-free's speed; max |K x - matrix-free K x| " << difference << " relative\n";
     }
 }

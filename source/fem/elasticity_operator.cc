@@ -4,6 +4,7 @@
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/matrix_free/fe_evaluation.h>
 
 #include <spall/fem/elasticity_operator.h>
@@ -18,7 +19,7 @@ namespace spall::fem
                               const ElasticMaterial &material, const Kind kind)
   {
     degree = fe_degree;
-    chosen = kind != Kind::automatic ? kind : degree == 1 ? Kind::assembled : Kind::matrix_free;
+    chosen = kind != Kind::automatic ? kind : Kind::cell_matrices;
     lambda = material.lame_lambda ();
     mu = material.shear_modulus ();
     no_constraints.clear ();
@@ -28,6 +29,20 @@ namespace spall::fem
     settings.mapping_update_flags = dealii::update_gradients | dealii::update_JxW_values;
     // The MatrixFree object also sets the vectors' parallel layout for both kinds.
     data.reinit (mapping, dofs, no_constraints, dealii::QGauss<1> (degree + 1), settings);
+    if (chosen == Kind::cell_matrices)
+      {
+        Vector layout;
+        initialize_vector (layout);
+        cell_matrices.reinit (dofs, degree, material, layout);
+        // Every rank takes the same kind (assembling is collective).
+        const bool everywhere =
+          dealii::Utilities::MPI::min (cell_matrices.worthwhile () ? 1 : 0, dofs.get_communicator ()) == 1;
+        if (kind == Kind::automatic && !everywhere)
+          {
+            cell_matrices = SharedCellMatrices ();
+            chosen = degree == 1 ? Kind::assembled : Kind::matrix_free;
+          }
+      }
     if (chosen == Kind::assembled)
       assemble (dofs, material);
   }
@@ -86,6 +101,11 @@ namespace spall::fem
     if (chosen == Kind::assembled)
       {
         matrix.vmult (y, x);
+        return;
+      }
+    if (chosen == Kind::cell_matrices)
+      {
+        cell_matrices.vmult (y, x);
         return;
       }
     switch (degree)

@@ -34,10 +34,12 @@ namespace spall::fem
   {
     prm.enter_subsection ("Solid");
     base::declare_integer (prm, "Degree", 1, 1, 2, "Polynomial degree of the FE_Q elements.");
-    base::declare_choice (prm, "Operator", "auto", "auto|matrix-free|assembled",
-                          "How K u is computed: matrix-free (deal.II MatrixFree) or an assembled "
-                          "Trilinos matrix; auto takes the faster on this build, measured by "
-                          "bench/fem: assembled for degree 1, matrix-free for degree 2.");
+    base::declare_choice (prm, "Operator", "auto", "auto|matrix-free|assembled|cell matrices",
+                          "How K u is computed: matrix-free (deal.II MatrixFree), an assembled "
+                          "Trilinos matrix, or element by element with one stored matrix per distinct "
+                          "cell shape; auto takes the fastest on this build, measured by bench/fem: "
+                          "cell matrices on a mesh of few cell shapes (a box, an extrusion), else "
+                          "assembled for degree 1 and matrix-free for degree 2.");
     base::declare_double (prm, "Density", 2400., 1., 1e5, "kg/m^3", "Density rho.");
     base::declare_double (prm, "Young's modulus", 30e9, 1e3, 1e13, "Pa", "E.");
     base::declare_double (prm, "Poisson's ratio", 0.2, 0., 0.499, "-", "nu.");
@@ -67,9 +69,10 @@ namespace spall::fem
     dof_handler.distribute_dofs (*fe);
     const std::string kind = prm.get ("Operator");
     elasticity.reinit (dof_handler, degree, material,
-                       kind == "auto"          ? ElasticityOperator::Kind::automatic
-                       : kind == "matrix-free" ? ElasticityOperator::Kind::matrix_free
-                                               : ElasticityOperator::Kind::assembled);
+                       kind == "auto"            ? ElasticityOperator::Kind::automatic
+                       : kind == "matrix-free"   ? ElasticityOperator::Kind::matrix_free
+                       : kind == "cell matrices" ? ElasticityOperator::Kind::cell_matrices
+                                                 : ElasticityOperator::Kind::assembled);
     for (Vector *w : {&u, &v, &force, &internal, &mass, &inverse_mass})
       elasticity.initialize_vector (*w);
     compute_lumped_mass ();
@@ -660,7 +663,10 @@ namespace spall::fem
     if (parallel::this_rank () != 0)
       return;
     out << "solid: " << host->triangulation ().n_global_active_cells () << " cells of FE_Q(" << degree << "), "
-        << (elasticity.kind () == ElasticityOperator::Kind::assembled ? "assembled" : "matrix-free") << " K, "
+        << (elasticity.kind () == ElasticityOperator::Kind::assembled       ? "assembled"
+            : elasticity.kind () == ElasticityOperator::Kind::cell_matrices ? "cell-matrix"
+                                                                             : "matrix-free")
+        << " K, "
         << dof_handler.n_dofs () << " dofs, E = " << material.youngs_modulus << " Pa, nu = " << material.poisson_ratio
         << ", rho = " << material.density << " kg/m^3; element critical step " << dt << " s\n";
   }

@@ -9,6 +9,7 @@
 #include <deal.II/matrix_free/matrix_free.h>
 
 #include <spall/fem/elastic_material.h>
+#include <spall/fem/shared_cell_matrices.h>
 
 namespace spall::fem
 {
@@ -20,10 +21,13 @@ namespace spall::fem
    * - matrix-free (deal.II MatrixFree / FEEvaluation, sum factorisation): stress
    *   sigma = lambda tr(eps) I + 2 mu eps from eps = sym(grad x) at each quadrature
    *   point, tested with sym(grad v); nothing stored but the geometry;
-   * - assembled: a Trilinos sparse matrix (element_stiffness_matrix), built once.
-   * Both give the same K x to round-off. Which is faster depends on the degree and on
-   * the SIMD width deal.II was built with (bench/fem, doc/performance.md): `auto` takes
-   * the assembled matrix for FE_Q(1) and matrix-free for FE_Q(2).
+   * - assembled: a Trilinos sparse matrix (element_stiffness_matrix), built once;
+   * - cell matrices: element by element, one stored matrix per distinct cell shape
+   *   (SharedCellMatrices), for meshes of few shapes (boxes, extrusions).
+   * All give the same K x to round-off. Which is fastest depends on the degree, the
+   * mesh and the SIMD width deal.II was built with (bench/fem, doc/performance.md):
+   * `auto` takes cell matrices where the mesh has few shapes (on every rank), and
+   * otherwise the assembled matrix for FE_Q(1) and matrix-free for FE_Q(2).
    */
   class ElasticityOperator
   {
@@ -32,7 +36,8 @@ namespace spall::fem
     {
       automatic,
       matrix_free,
-      assembled
+      assembled,
+      cell_matrices
     };
 
     void reinit (const dealii::DoFHandler<3> &dofs, unsigned int degree, const ElasticMaterial &material,
@@ -58,6 +63,7 @@ namespace spall::fem
     dealii::MappingQ1<3> mapping;
     dealii::MatrixFree<3, double> data;
     dealii::TrilinosWrappers::SparseMatrix matrix;
+    SharedCellMatrices cell_matrices;
     Kind chosen = Kind::matrix_free;
     dealii::AffineConstraints<double> no_constraints;
     unsigned int degree = 1;
