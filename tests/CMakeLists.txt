@@ -38,6 +38,16 @@ foreach(scene ${SPALL_SCENES})
   set_tests_properties("study/${name}" PROPERTIES LABELS verification)
 endforeach()
 
+# Long validation runs (label validation, opt-in: not in the CI command).
+file(GLOB SPALL_VALIDATION_TESTS CONFIGURE_DEPENDS validation/*.cc)
+add_executable(validation_tests ${SPALL_VALIDATION_TESTS} test_main.cc)
+target_link_libraries(validation_tests spall_lib GTest::gtest)
+target_compile_definitions(validation_tests PRIVATE
+  SPALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/validation"
+  SPALL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/validation_output")
+deal_ii_setup_target(validation_tests)
+gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 3600 DISCOVERY_TIMEOUT 60)
+
 # The distribution layer on two ranks (label mpi).
 file(GLOB SPALL_MPI_TESTS CONFIGURE_DEPENDS mpi/*.cc)
 add_executable(mpi_tests ${SPALL_MPI_TESTS} test_main.cc)

@@ -51,6 +51,26 @@ namespace spall::tie
             return {g[1], -g[0], 0.};
         }
     }
+
+    /** For each dof of @p cell: global index, component, shape value and gradient at @p reference. */
+    void
+    append_shape_functions (const dealii::MappingQ1<3> &mapping, const dealii::FESystem<3> &fe,
+                            const dealii::DoFHandler<3>::active_cell_iterator &cell,
+                            const dealii::Point<3> &reference, std::vector<double> &packed)
+    {
+      dealii::FEValues<3> values (mapping, fe, dealii::Quadrature<3> (reference),
+                                  dealii::update_values | dealii::update_gradients);
+      values.reinit (cell);
+      std::vector<dealii::types::global_dof_index> cell_dofs (fe.n_dofs_per_cell ());
+      cell->get_dof_indices (cell_dofs);
+      for (unsigned int k = 0; k < cell_dofs.size (); ++k)
+        {
+          const unsigned int c = fe.system_to_component_index (k).first;
+          const dealii::Tensor<1, 3> g = values.shape_grad_component (k, 0, c);
+          packed.insert (packed.end (), {static_cast<double> (cell_dofs[k]), static_cast<double> (c),
+                                         values.shape_value_component (k, 0, c), g[0], g[1], g[2]});
+        }
+    }
   } // namespace
 
   void
@@ -98,8 +118,7 @@ namespace spall::tie
     const dealii::FESystem<3> &fe = solid.finite_element ();
     // A node on a face, an edge or a vertex lies in several cells: it takes the mean of
     // their shape functions' gradients (their mean rotation), whichever ranks own them,
-    // so that the result does not depend on the partition. Per dof of this rank's
-    // cells: global index, component, value, gradient.
+    // so that the result does not depend on the partition.
     std::vector<double> packed;
     unsigned int n_cells = 0;
     try
@@ -108,18 +127,7 @@ namespace spall::tie
                mapping, solid.dofs (), p, 1e-10))
           if (cell->is_locally_owned ())
             {
-              dealii::FEValues<3> values (mapping, fe, dealii::Quadrature<3> (reference),
-                                          dealii::update_values | dealii::update_gradients);
-              values.reinit (cell);
-              std::vector<dealii::types::global_dof_index> cell_dofs (fe.n_dofs_per_cell ());
-              cell->get_dof_indices (cell_dofs);
-              for (unsigned int k = 0; k < cell_dofs.size (); ++k)
-                {
-                  const unsigned int c = fe.system_to_component_index (k).first;
-                  const dealii::Tensor<1, 3> g = values.shape_grad_component (k, 0, c);
-                  packed.insert (packed.end (), {static_cast<double> (cell_dofs[k]), static_cast<double> (c),
-                                                 values.shape_value_component (k, 0, c), g[0], g[1], g[2]});
-                }
+              append_shape_functions (mapping, fe, cell, reference, packed);
               ++n_cells;
             }
       }

@@ -63,26 +63,13 @@ namespace
     run.run ();
     const double rho = 7850., area = M_PI * diameter * diameter / 4.;
     const double expected = 2. * M_PI / (1.8751041 * 1.8751041 * std::sqrt (youngs * second_moment / (rho * area)));
-    const auto t = run.column ("time"), y = run.column ("bars: tip");
-    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
-               el = run.column ("elastic");
-    std::vector<double> crossings;
-    double e_min = 1e300, e_max = 0.;
-    for (std::size_t k = 1; k < t.size (); ++k)
-      if (t[k] > 0.035) // after the pulse
-        {
-          if (y[k - 1] < 0. && y[k] >= 0.)
-            crossings.push_back (t[k - 1] - y[k - 1] * (t[k] - t[k - 1]) / (y[k] - y[k - 1]));
-          e_min = std::min (e_min, kt[k] + kr[k] + el[k]);
-          e_max = std::max (e_max, kt[k] + kr[k] + el[k]);
-        }
-    ASSERT_GE (crossings.size (), 8u);
-    const double period = (crossings.back () - crossings.front ()) / static_cast<double> (crossings.size () - 1);
-    std::cout << "welded cantilever: first period " << period * 1e3 << " ms (clamped Euler-Bernoulli "
-              << expected * 1e3 << " ms, " << (period / expected - 1.) * 100. << " %) over "
-              << crossings.size () - 1 << " periods; energy drift " << (e_max - e_min) / e_max << "\n";
-    EXPECT_NEAR (period, expected, 5e-3 * expected);
-    EXPECT_LT (e_max - e_min, 1e-5 * e_max);
+    const auto vibration = spall::testing::free_vibration (run, "bars: tip", 0.035); // after the pulse
+    ASSERT_GE (vibration.periods, 7u);
+    std::cout << "welded cantilever: first period " << vibration.period * 1e3 << " ms (clamped Euler-Bernoulli "
+              << expected * 1e3 << " ms, " << (vibration.period / expected - 1.) * 100. << " %) over "
+              << vibration.periods << " periods; energy drift " << vibration.energy_drift << "\n";
+    EXPECT_NEAR (vibration.period, expected, 5e-3 * expected);
+    EXPECT_LT (vibration.energy_drift, 1e-5);
   }
 
   TEST (BarWeldedToSolid, BlockAndBarTranslateTogether)

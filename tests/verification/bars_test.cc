@@ -86,26 +86,13 @@ namespace
     run.run ();
     const double rho = 7850., area = M_PI * diameter * diameter / 4.;
     const double expected = 2. * M_PI / (4.7300407 * 4.7300407 * std::sqrt (youngs * second_moment / (rho * area)));
-    const auto t = run.column ("time"), z = run.column ("bars: middle");
-    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
-               el = run.column ("elastic");
-    std::vector<double> crossings;
-    double e_min = 1e300, e_max = 0.;
-    for (std::size_t k = 1; k < t.size (); ++k)
-      if (t[k] > 0.006) // after the pulse
-        {
-          if (z[k - 1] < 0. && z[k] >= 0.)
-            crossings.push_back (t[k - 1] - z[k - 1] * (t[k] - t[k - 1]) / (z[k] - z[k - 1]));
-          e_min = std::min (e_min, kt[k] + kr[k] + el[k]);
-          e_max = std::max (e_max, kt[k] + kr[k] + el[k]);
-        }
-    ASSERT_GE (crossings.size (), 11u);
-    const double period = (crossings.back () - crossings.front ()) / static_cast<double> (crossings.size () - 1);
-    std::cout << "clamped beam: first period " << period * 1e3 << " ms (Euler-Bernoulli " << expected * 1e3
-              << " ms, " << (period / expected - 1.) * 100. << " %) over " << crossings.size () - 1
-              << " periods; energy drift " << (e_max - e_min) / e_max << "\n";
-    EXPECT_NEAR (period, expected, 5e-3 * expected);
-    EXPECT_LT (e_max - e_min, 1e-6 * e_max);
+    const auto vibration = spall::testing::free_vibration (run, "bars: middle", 0.006); // after the pulse
+    ASSERT_GE (vibration.periods, 10u);
+    std::cout << "clamped beam: first period " << vibration.period * 1e3 << " ms (Euler-Bernoulli " << expected * 1e3
+              << " ms, " << (vibration.period / expected - 1.) * 100. << " %) over " << vibration.periods
+              << " periods; energy drift " << vibration.energy_drift << "\n";
+    EXPECT_NEAR (vibration.period, expected, 5e-3 * expected);
+    EXPECT_LT (vibration.energy_drift, 1e-6);
   }
 
   TEST (BarClampedBeam, ElementStepIsBelowThePowerIterationStep)

@@ -26,25 +26,13 @@ namespace
     const double e = 30e9, rho = 2400., h = 0.05, length = 1.;
     const double euler_bernoulli =
       2. * M_PI / (1.87510407 * 1.87510407 * std::sqrt (e * h * h / (12. * rho * std::pow (length, 4))));
-    const auto t = run.column ("time"), tip = run.column ("solid: tip");
-    const auto kinetic = run.column ("kinetic translational"), elastic = run.column ("elastic");
-    std::vector<double> crossings;
-    double e_min = 1e300, e_max = 0.;
-    for (std::size_t k = 1; k < t.size (); ++k)
-      if (t[k] > 0.02) // after the pulse
-        {
-          if (tip[k - 1] < 0. && tip[k] >= 0.)
-            crossings.push_back (t[k - 1] - tip[k - 1] * (t[k] - t[k - 1]) / (tip[k] - tip[k - 1]));
-          e_min = std::min (e_min, kinetic[k] + elastic[k]);
-          e_max = std::max (e_max, kinetic[k] + elastic[k]);
-        }
-    ASSERT_GE (crossings.size (), 20u);
-    const double period = (crossings.back () - crossings.front ()) / static_cast<double> (crossings.size () - 1);
-    std::cout << "first period " << period * 1e3 << " ms (Euler-Bernoulli " << euler_bernoulli * 1e3 << " ms, "
-              << (period / euler_bernoulli - 1.) * 100. << " %) over " << crossings.size () - 1
-              << " periods; energy drift " << (e_max - e_min) / e_max << "\n";
-    EXPECT_NEAR (period, euler_bernoulli, 0.02 * euler_bernoulli);
-    EXPECT_LT (e_max - e_min, 1e-3 * e_max);
+    const auto vibration = spall::testing::free_vibration (run, "solid: tip", 0.02); // after the pulse
+    ASSERT_GE (vibration.periods, 19u);
+    std::cout << "first period " << vibration.period * 1e3 << " ms (Euler-Bernoulli " << euler_bernoulli * 1e3
+              << " ms, " << (vibration.period / euler_bernoulli - 1.) * 100. << " %) over " << vibration.periods
+              << " periods; energy drift " << vibration.energy_drift << "\n";
+    EXPECT_NEAR (vibration.period, euler_bernoulli, 0.02 * euler_bernoulli);
+    EXPECT_LT (vibration.energy_drift, 1e-3);
   }
 
   TEST (Cantilever, ElementStepIsBelowThePowerIterationStep)

@@ -3,6 +3,7 @@
 #include <spall/io/history_writer.h>
 #include <spall/scene/scene.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -70,4 +71,40 @@ namespace spall::testing
 
     std::vector<double> column (const std::string &name) const { return history.column (name); }
   };
+
+  /** A free vibration read from a history: its mean period and how much its energy varied. */
+  struct FreeVibration
+  {
+    /** Whole periods between the first and last upward zero crossing. */
+    std::size_t periods = 0;
+    double period = 0.;
+    /** (max − min) / max of kinetic + elastic energy. */
+    double energy_drift = 0.;
+  };
+
+  /** The vibration of history column @p probe after time @p from (the end of the pulse). */
+  inline FreeVibration
+  free_vibration (const SceneRun &run, const std::string &probe, const double from)
+  {
+    const auto t = run.column ("time"), z = run.column (probe);
+    const auto kt = run.column ("kinetic translational"), kr = run.column ("kinetic rotational"),
+               el = run.column ("elastic");
+    std::vector<double> crossings;
+    double e_min = 1e300, e_max = 0.;
+    for (std::size_t k = 1; k < t.size (); ++k)
+      if (t[k] > from)
+        {
+          if (z[k - 1] < 0. && z[k] >= 0.)
+            crossings.push_back (t[k - 1] - z[k - 1] * (t[k] - t[k - 1]) / (z[k] - z[k - 1]));
+          e_min = std::min (e_min, kt[k] + kr[k] + el[k]);
+          e_max = std::max (e_max, kt[k] + kr[k] + el[k]);
+        }
+    FreeVibration vibration;
+    if (crossings.size () < 2)
+      return vibration;
+    vibration.periods = crossings.size () - 1;
+    vibration.period = (crossings.back () - crossings.front ()) / static_cast<double> (vibration.periods);
+    vibration.energy_drift = (e_max - e_min) / e_max;
+    return vibration;
+  }
 } // namespace spall::testing

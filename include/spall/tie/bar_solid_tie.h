@@ -40,6 +40,7 @@ namespace spall::tie
    * forces on the node (its elements', the bond's) go to the solid by the transposed
    * map, f_k = N_k F + ½ (M × grad N_k) (the same virtual power, so the tie does no
    * work), and its mass joins the solid's lumped mass, N_k m at each node of its cell.
+   * A node on a face, an edge or a vertex takes the mean over the cells around it.
    * The constraint is exact: no penalty stiffness, nothing added to the critical step
    * (the node gains mass). A tied rotation drops the node's small rotational inertia.
    *
