@@ -97,12 +97,18 @@ namespace spall::bars
   void
   BarPart::add_history_values (std::vector<double> &values) const
   {
-    // As the DEs': at the half step, about the origin, orbital plus spin.
+    // As the DEs': at the half step, about the origin, orbital plus spin; a tied node's
+    // mass is the solid's, and so is its spin when its rotation is tied.
     base::Vec3 momentum, angular;
     for (std::size_t i = 0; i < position.size (); ++i)
       {
-        momentum += mass[i] * velocity[i];
-        angular += mass[i] * base::cross (position[i], velocity[i]) + inertia[i] * angular_velocity[i];
+        if (!tied[i])
+          {
+            momentum += mass[i] * velocity[i];
+            angular += mass[i] * base::cross (position[i], velocity[i]);
+          }
+        if (!tied[i] || inverse_inertia[i] > 0.)
+          angular += inertia[i] * angular_velocity[i];
       }
     for (const base::Vec3 *sum : {&momentum, &angular})
       values.insert (values.end (), {sum->x, sum->y, sum->z});

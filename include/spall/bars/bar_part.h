@@ -126,10 +126,11 @@ namespace spall::bars
     /**
      * Ties node @p node to another part (a weld): from now on the node follows the
      * velocity that set_tied_velocity() gives it, its translational mass belongs to
-     * that part (the bar no longer counts its kinetic energy), and the forces on it,
-     * tied_force(), are the tie's to pass on. With @p rotations the same holds for its
-     * rotation (its rotational inertia is dropped). Refuses a node already held,
-     * driven, tied or loaded, naming @p where.
+     * that part (the bar no longer counts its kinetic energy and momentum), and the
+     * forces on it (element_force(), element_moment(), interaction_force()) are the
+     * tie's to pass on. With @p rotations the same holds for its rotation (its
+     * rotational inertia is dropped). Refuses a node already held, driven, tied or
+     * loaded, naming @p where.
      */
     void tie_node (std::uint32_t node, bool rotations, const std::string &where);
     /**
