@@ -11,15 +11,22 @@ target_compile_definitions(unit_tests PRIVATE
   SPALL_UNIT_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/unit_output")
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-# Verification tests: small scenes run through the library, asserting numbers.
-file(GLOB SPALL_VERIFICATION_TESTS CONFIGURE_DEPENDS verification/*.cc)
-add_executable(verification_tests ${SPALL_VERIFICATION_TESTS} test_main.cc)
-target_link_libraries(verification_tests spall_lib GTest::gtest)
-target_compile_definitions(verification_tests PRIVATE
-  SPALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/verification"
-  SPALL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/verification_output")
-deal_ii_setup_target(verification_tests)
-gtest_discover_tests(verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
+# Scene tests: the GoogleTest files of FOLDER, which run scenes of FOLDER through the
+# library and assert numbers, as FOLDER_tests with label LABEL (further test properties
+# after it).
+function(add_scene_tests folder label)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cc)
+  add_executable(${folder}_tests ${sources} test_main.cc)
+  target_link_libraries(${folder}_tests spall_lib GTest::gtest)
+  target_compile_definitions(${folder}_tests PRIVATE
+    SPALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${folder}"
+    SPALL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/${folder}_output")
+  deal_ii_setup_target(${folder}_tests)
+  gtest_discover_tests(${folder}_tests PROPERTIES LABELS ${label} ${ARGN} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Verification tests: small scenes, seconds each.
+add_scene_tests(verification verification)
 
 # Every shipped scene must parse and build.
 file(GLOB_RECURSE SPALL_SCENES CONFIGURE_DEPENDS
@@ -39,14 +46,7 @@ foreach(scene ${SPALL_SCENES})
 endforeach()
 
 # Long validation runs (label validation, opt-in: not in the CI command).
-file(GLOB SPALL_VALIDATION_TESTS CONFIGURE_DEPENDS validation/*.cc)
-add_executable(validation_tests ${SPALL_VALIDATION_TESTS} test_main.cc)
-target_link_libraries(validation_tests spall_lib GTest::gtest)
-target_compile_definitions(validation_tests PRIVATE
-  SPALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/validation"
-  SPALL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/validation_output")
-deal_ii_setup_target(validation_tests)
-gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 3600 DISCOVERY_TIMEOUT 60)
+add_scene_tests(validation validation TIMEOUT 3600)
 
 # The distribution layer on two ranks (label mpi).
 file(GLOB SPALL_MPI_TESTS CONFIGURE_DEPENDS mpi/*.cc)

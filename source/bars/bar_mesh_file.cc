@@ -117,11 +117,16 @@ namespace spall::bars
             double straightest = at_node[node].size () == 2 ? -2. : std::cos (25. * M_PI / 180.);
             std::size_t next = lines.size ();
             for (const std::size_t candidate : at_node[node])
-              if (!used[candidate] && base::dot (in, direction (node, other_end (candidate, node))) > straightest)
-                {
-                  straightest = base::dot (in, direction (node, other_end (candidate, node)));
-                  next = candidate;
-                }
+              {
+                if (used[candidate])
+                  continue;
+                const double alignment = base::dot (in, direction (node, other_end (candidate, node)));
+                if (alignment > straightest)
+                  {
+                    straightest = alignment;
+                    next = candidate;
+                  }
+              }
             if (next == lines.size ())
               break;
             line = next;
