@@ -31,6 +31,11 @@ target_compile_definitions(spall_lib PRIVATE SPALL_SCRIPTS_DIR="${PROJECT_SOURCE
 deal_ii_setup_target(spall_lib)
 # The element-by-element FE kernel is compute bound: let the compiler unroll and vectorise it.
 set_source_files_properties(source/fem/shared_cell_matrices.cc PROPERTIES COMPILE_OPTIONS "-O3")
+# The DEM link batches likewise; without FMA contraction, so that they give the per-link
+# code's forces bit for bit; without errno and traps, which change no result but let square
+# roots and the branches of the law (as selects) vectorise.
+set_source_files_properties(source/dem/cohesive_link_batches.cc PROPERTIES
+                            COMPILE_OPTIONS "-O3;-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 
 add_executable(spall source/app/main.cc)
 target_link_libraries(spall spall_lib)

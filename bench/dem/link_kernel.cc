@@ -2,7 +2,9 @@
 // cohesive links that dominates a DEM step, on a perturbed fcc assembly of N DEs
 // (12 neighbours, lambda 1.05: 6 links per DE as in a dense packing's interior), with
 // small random velocities and spins so that every link takes a shear increment.
-// Counter: link updates per second ("links/s").
+// Counter: link updates per second ("links/s"). Each law runs twice: in the SIMD
+// batches that add_forces() uses, and one link at a time (add_forces_link_by_link, the
+// code the batches replaced, with the same forces bit for bit).
 //
 // Also the carry of the shear force into the new contact plane, as spall does it
 // (rotate_shear_force: Rodrigues' form, series for the twist's cos and sin) against
@@ -55,22 +57,25 @@ namespace
     }
 
     void
-    step (const double dt)
+    step (const double dt, const bool batched)
     {
       for (std::size_t i = 0; i < particles.size (); ++i)
         particles.force[i] = particles.moment[i] = Vec3{};
-      links.add_forces (particles, dt);
+      if (batched)
+        links.add_forces (particles, dt);
+      else
+        links.add_forces_link_by_link (particles, dt);
     }
   };
 
   void
-  link_kernel (benchmark::State &state, const bool nonlinear)
+  link_kernel (benchmark::State &state, const bool nonlinear, const bool batched)
   {
     Assembly a (static_cast<std::size_t> (state.range (0)), nonlinear);
     const double dt = 1e-7;
     for (auto _ : state)
       {
-        a.step (dt);
+        a.step (dt, batched);
         benchmark::DoNotOptimize (a.particles.force.data ());
         benchmark::ClobberMemory ();
       }
@@ -81,17 +86,32 @@ namespace
                                                     benchmark::Counter::kIsRate);
   }
 
+  // What add_forces() runs: the links in SIMD batches (cohesive_link_batches.cc).
   void
   linear_links (benchmark::State &state)
   {
-    link_kernel (state, false);
+    link_kernel (state, false, true);
   }
 
   void
   nonlinear_links (benchmark::State &state)
   {
-    link_kernel (state, true);
+    link_kernel (state, true, true);
   }
+
+  // The per-link code the batches replaced, which gives the same forces bit for bit.
+  void
+  linear_links_one_by_one (benchmark::State &state)
+  {
+    link_kernel (state, false, false);
+  }
+
+  void
+  nonlinear_links_one_by_one (benchmark::State &state)
+  {
+    link_kernel (state, true, false);
+  }
+
   /** The carry of the shear force before [perf]: through n_p, std::cos and std::sin. */
   Vec3
   rotate_through_unit_axis (const Vec3 &f, const Vec3 &n_old, const Vec3 &n_new, const double twist)
@@ -153,4 +173,6 @@ BENCHMARK_TEMPLATE (shear_carry, rotate_shear_force);
 BENCHMARK_TEMPLATE (shear_carry, rotate_through_unit_axis);
 BENCHMARK (linear_links)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
 BENCHMARK (nonlinear_links)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK (linear_links_one_by_one)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK (nonlinear_links_one_by_one)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
 BENCHMARK_MAIN ();

@@ -170,22 +170,33 @@ namespace spall::dem
   void
   CohesiveLinks::add_forces (ParticleStore &p, const double dt)
   {
+    if (dt != 0. && !rolling && !rate_effect)
+      add_forces_in_batches (p, dt);
+    else
+      add_forces_link_by_link (p, dt);
+  }
+
+  void
+  CohesiveLinks::add_forces_link_by_link (ParticleStore &p, const double dt)
+  {
     if (strength)
       {
         add_nonlinear_forces (p, dt);
         return;
       }
-    const std::size_t n = size ();
-    for (std::size_t l = 0; l < n; ++l)
-      {
-        const std::size_t i = first[l], j = second[l];
-        const LinkGeometry g = link_geometry (p, i, j);
-        const double f_n = -normal_stiffness[l] * (g.distance - initial_distance[l]);
-        Vec3 f_s = shear_force[l], carried;
-        if (dt != 0.)
-          f_s = trial_shear (p, l, g, dt, carried);
-        finish_link (p, l, g, f_n, f_s, dt);
-      }
+    for (std::size_t l = 0; l < size (); ++l)
+      update_linear_link (p, l, dt);
+  }
+
+  void
+  CohesiveLinks::update_linear_link (ParticleStore &p, const std::size_t l, const double dt)
+  {
+    const LinkGeometry g = link_geometry (p, first[l], second[l]);
+    const double f_n = -normal_stiffness[l] * (g.distance - initial_distance[l]);
+    Vec3 f_s = shear_force[l], carried;
+    if (dt != 0.)
+      f_s = trial_shear (p, l, g, dt, carried);
+    finish_link (p, l, g, f_n, f_s, dt);
   }
 
   void
@@ -278,40 +289,43 @@ namespace spall::dem
   {
     broken_now.clear (); // links are in key order, and so is this list
     const double filter_weight = rate_effect && dt != 0. ? rate_effect->filter_weight (dt) : 0.;
-    const std::size_t n = size ();
-    for (std::size_t l = 0; l < n; ++l)
+    for (std::size_t l = 0; l < size (); ++l)
+      if (state[l] != LinkState::broken)
+        update_nonlinear_link (p, l, dt, filter_weight);
+  }
+
+  void
+  CohesiveLinks::update_nonlinear_link (ParticleStore &p, const std::size_t l, const double dt,
+                                        const double filter_weight)
+  {
+    const std::size_t i = first[l], j = second[l];
+    const LinkGeometry g = link_geometry (p, i, j);
+    if (filter_weight > 0.)
+      update_strength_factor (p, l, g, dt, filter_weight);
+    const CohesiveStrength law = rate_effect ? link_strength (l) : *strength;
+    const double surface = MicroMacro::interaction_surface (p.radius[i], p.radius[j]);
+    CohesiveState s{max_opening[l], false};
+    const double f_n = cohesive_normal_force (g.distance - initial_distance[l], normal_stiffness[l], surface, law, s);
+    if (s.broken)
       {
-        if (state[l] == LinkState::broken)
-          continue;
-        const std::size_t i = first[l], j = second[l];
-        const LinkGeometry g = link_geometry (p, i, j);
-        if (filter_weight > 0.)
-          update_strength_factor (p, l, g, dt, filter_weight);
-        const CohesiveStrength law = rate_effect ? link_strength (l) : *strength;
-        const double surface = MicroMacro::interaction_surface (p.radius[i], p.radius[j]);
-        CohesiveState s{max_opening[l], false};
-        const double f_n = cohesive_normal_force (g.distance - initial_distance[l], normal_stiffness[l], surface, law, s);
-        if (s.broken)
-          {
-            break_link (p, l);
-            continue;
-          }
-        max_opening[l] = s.max_opening;
-        if (s.max_opening > 0.)
-          state[l] = LinkState::damaged;
-        Vec3 f_s = shear_force[l];
-        if (dt != 0.)
-          {
-            Vec3 carried;
-            f_s = trial_shear (p, l, g, dt, carried);
-            const double damage = law.cohesion_follows_damage ? cohesive_damage (normal_stiffness[l], surface, law, s) : 0.;
-            const double slip = radial_return (f_s, carried, cohesive_shear_capacity (f_n, surface, law, damage),
-                                               shear_stiffness[l]);
-            if (first[l] < p.n_owned)
-              slip_work += slip;
-          }
-        finish_link (p, l, g, f_n, f_s, dt);
+        break_link (p, l);
+        return;
       }
+    max_opening[l] = s.max_opening;
+    if (s.max_opening > 0.)
+      state[l] = LinkState::damaged;
+    Vec3 f_s = shear_force[l];
+    if (dt != 0.)
+      {
+        Vec3 carried;
+        f_s = trial_shear (p, l, g, dt, carried);
+        const double damage = law.cohesion_follows_damage ? cohesive_damage (normal_stiffness[l], surface, law, s) : 0.;
+        const double slip = radial_return (f_s, carried, cohesive_shear_capacity (f_n, surface, law, damage),
+                                           shear_stiffness[l]);
+        if (first[l] < p.n_owned)
+          slip_work += slip;
+      }
+    finish_link (p, l, g, f_n, f_s, dt);
   }
 
   double

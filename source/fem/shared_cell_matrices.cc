@@ -2,6 +2,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 
+#include <spall/base/cpu_clones.h>
 #include <spall/fem/element_stiffness.h>
 #include <spall/fem/shared_cell_matrices.h>
 
@@ -9,14 +10,6 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
-
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#  define SPALL_ALWAYS_INLINE inline __attribute__ ((always_inline))
-#  define SPALL_CPU_CLONES __attribute__ ((target_clones ("arch=x86-64-v3", "default")))
-#else
-#  define SPALL_ALWAYS_INLINE inline
-#  define SPALL_CPU_CLONES
-#endif
 
 namespace spall::fem
 {

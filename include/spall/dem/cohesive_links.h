@@ -105,6 +105,12 @@ namespace spall::dem
      * without advancing it, as at t = 0).
      */
     void add_forces (ParticleStore &particles, double dt_increment);
+    /**
+     * The same, one link at a time: what add_forces() does with rolling resistance, a
+     * rate effect or dt_increment = 0, and otherwise the reference that its batches
+     * (add_forces_in_batches) match bit for bit, for tests and benchmarks.
+     */
+    void add_forces_link_by_link (ParticleStore &particles, double dt_increment);
 
     /**
      * Elastic energy ½ F_N²/K + ½ |F_S|²/K_S (+ ½ |M_r|²/k_r with rolling resistance)
@@ -171,6 +177,16 @@ namespace spall::dem
     Vec3 trial_shear (const ParticleStore &particles, std::size_t l, const LinkGeometry &g, double dt,
                       Vec3 &carried) const;
     void add_nonlinear_forces (ParticleStore &particles, double dt);
+    /** One link of add_forces(), linear elastic. */
+    void update_linear_link (ParticleStore &particles, std::size_t l, double dt);
+    /** One link of add_forces() under the nonlinear law (not a broken one). */
+    void update_nonlinear_link (ParticleStore &particles, std::size_t l, double dt, double filter_weight);
+    /**
+     * add_forces() over a step without rolling resistance or rate effect, in batches
+     * whose arithmetic runs in SIMD lanes (cohesive_link_batches.cc); the same forces,
+     * bit for bit, as add_forces_link_by_link().
+     */
+    void add_forces_in_batches (ParticleStore &particles, double dt);
     /** The law of link l: the scene's, with T and C0 scaled by its strength factor. */
     CohesiveStrength link_strength (std::size_t l) const;
     /** Updates the filtered strain rate and, while intact, the strength factor of link l. */

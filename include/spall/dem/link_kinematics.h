@@ -20,17 +20,23 @@ namespace spall::dem
     Vec3 arm_i, arm_j;
   };
 
+  /** The geometry from the centre-to-centre vector @p d (x_J - x_I) and the radii. */
   inline LinkGeometry
-  link_geometry (const ParticleStore &p, const std::size_t i, const std::size_t j)
+  link_geometry (const Vec3 &d, const double r_i, const double r_j)
   {
     LinkGeometry g;
-    const Vec3 d = p.position[j] - p.position[i];
     g.distance = norm (d);
     g.normal = (1. / g.distance) * d;
-    const double to_contact = p.radius[i] + 0.5 * (g.distance - p.radius[i] - p.radius[j]);
+    const double to_contact = r_i + 0.5 * (g.distance - r_i - r_j);
     g.arm_i = to_contact * g.normal;
     g.arm_j = (to_contact - g.distance) * g.normal;
     return g;
+  }
+
+  inline LinkGeometry
+  link_geometry (const ParticleStore &p, const std::size_t i, const std::size_t j)
+  {
+    return link_geometry (p.position[j] - p.position[i], p.radius[i], p.radius[j]);
   }
 
   /**
@@ -44,18 +50,26 @@ namespace spall::dem
    * d_mid = ½ (d^n + d^{n-1}) the spurious part is O((w dt)^2) smaller.
    */
   inline Vec3
-  tangential_velocity (const ParticleStore &p, const std::size_t i, const std::size_t j,
+  tangential_velocity (const Vec3 &dv, const Vec3 &w_i, const Vec3 &w_j, const double r_i, const double r_j,
                        const LinkGeometry &g, const double dt)
   {
-    const Vec3 dv = p.velocity[j] - p.velocity[i];
     const Vec3 d_mid = g.distance * g.normal - (0.5 * dt) * dv;
     const double distance_mid = norm (d_mid);
     const Vec3 n_mid = (1. / distance_mid) * d_mid;
-    const Vec3 arm_i = (p.radius[i] + 0.5 * (distance_mid - p.radius[i] - p.radius[j])) * n_mid;
+    const Vec3 arm_i = (r_i + 0.5 * (distance_mid - r_i - r_j)) * n_mid;
     const Vec3 arm_j = arm_i - d_mid;
-    const Vec3 v_c = dv + cross (p.angular_velocity[j], arm_j) - cross (p.angular_velocity[i], arm_i);
+    const Vec3 v_c = dv + cross (w_j, arm_j) - cross (w_i, arm_i);
     const Vec3 v_t = v_c - dot (v_c, n_mid) * n_mid;
     return v_t - dot (v_t, g.normal) * g.normal;
+  }
+
+  /** The same for DEs I = @p i and J = @p j of @p p (dv = v_J - v_I). */
+  inline Vec3
+  tangential_velocity (const ParticleStore &p, const std::size_t i, const std::size_t j,
+                       const LinkGeometry &g, const double dt)
+  {
+    return tangential_velocity (p.velocity[j] - p.velocity[i], p.angular_velocity[i], p.angular_velocity[j],
+                                p.radius[i], p.radius[j], g, dt);
   }
 
   /** Adds the link force @p f (acting on J at C, -f on I) and its moments. */

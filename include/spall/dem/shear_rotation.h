@@ -8,23 +8,58 @@ namespace spall::dem
 {
   using base::Vec3;
 
+  /** Below this twist angle [rad] cos_sin() takes the series (twist_series). */
+  constexpr double twist_series_limit = 1e-2;
+
   /**
-   * cos and sin of @p angle; below 1e-2 rad (every twist of a stable step) by their
-   * series to the 8th and 9th order, exact to round-off and several times cheaper than
-   * std::cos and std::sin, which the link loop would otherwise call for every link.
+   * cos and sin of @p angle by their series to the 8th and 9th order: exact to round-off
+   * below twist_series_limit, and several times cheaper than std::cos and std::sin. The
+   * coefficients are products by constant reciprocals, since a division costs as much
+   * as the rest.
+   */
+  inline void
+  twist_series (const double angle, double &c, double &s)
+  {
+    const double a2 = angle * angle;
+    c = 1. - 0.5 * a2 * (1. - a2 * (1. / 12.) * (1. - a2 * (1. / 30.)));
+    s = angle * (1. - a2 * (1. / 6.) * (1. - a2 * (1. / 20.) * (1. - a2 * (1. / 42.))));
+  }
+
+  /**
+   * cos and sin of @p angle; by the series below twist_series_limit (every twist of a
+   * stable step), else by std::cos and std::sin.
    */
   inline void
   cos_sin (const double angle, double &c, double &s)
   {
-    if (std::abs (angle) < 1e-2)
+    if (std::abs (angle) < twist_series_limit)
       {
-        const double a2 = angle * angle;
-        c = 1. - 0.5 * a2 * (1. - a2 / 12. * (1. - a2 / 30.));
-        s = angle * (1. - a2 / 6. * (1. - a2 / 20. * (1. - a2 / 42.)));
+        twist_series (angle, c, s);
         return;
       }
     c = std::cos (angle);
     s = std::sin (angle);
+  }
+
+  /** Normals whose cosine is above this are carried in Rodrigues' form. */
+  constexpr double rodrigues_cosine_limit = -0.5;
+
+  /**
+   * Step 1 of rotate_shear_force() in Rodrigues' form, for normals with
+   * n_old.n_new = @p c > rodrigues_cosine_limit and @p axis = n_old x n_new.
+   */
+  inline Vec3
+  carry_in_rodrigues_form (const Vec3 &f, const Vec3 &n_old, const Vec3 &axis, const double c)
+  {
+    const Vec3 in_plane = f - dot (f, n_old) * n_old;
+    return c * in_plane + cross (axis, in_plane) + (dot (axis, in_plane) / (1. + c)) * axis;
+  }
+
+  /** Step 2 of rotate_shear_force(): @p f turned about @p n by the angle of cos @p c, sin @p s. */
+  inline Vec3
+  twist_about (const Vec3 &f, const Vec3 &n, const double c, const double s)
+  {
+    return c * f + s * cross (n, f);
   }
 
   /**
@@ -50,11 +85,8 @@ namespace spall::dem
     const Vec3 axis = cross (n_old, n_new);
     const double c = dot (n_old, n_new);
     Vec3 f1;
-    if (c > -0.5)
-      {
-        const Vec3 in_plane = f - dot (f, n_old) * n_old;
-        f1 = c * in_plane + cross (axis, in_plane) + (dot (axis, in_plane) / (1. + c)) * axis;
-      }
+    if (c > rodrigues_cosine_limit)
+      f1 = carry_in_rodrigues_form (f, n_old, axis, c);
     else if (norm (axis) > 1e-15)
       {
         const Vec3 n_p = (1. / norm (axis)) * axis;
@@ -66,6 +98,6 @@ namespace spall::dem
       return f1;
     double cos_twist, sin_twist;
     cos_sin (twist_angle, cos_twist, sin_twist);
-    return cos_twist * f1 + sin_twist * cross (n_new, f1);
+    return twist_about (f1, n_new, cos_twist, sin_twist);
   }
 } // namespace spall::dem
