@@ -20,7 +20,9 @@ results=(--result "DEs = summary(dem/DEs)" --result "links = summary(dem/cohesiv
          --result "internal = summary(wall time per phase/forces: internal)"
          --result "predict = summary(wall time per phase/predict)"
          --result "velocities = summary(wall time per phase/update velocities)"
-         --result "observers = summary(wall time per phase/observers)")
+         --result "observers = summary(wall time per phase/observers)"
+         --result "cohesive = summary(dem/wall time per kernel/cohesive links)"
+         --result "contacts = summary(dem/wall time per kernel/contacts)")
 for ranks in 1 2; do
   "$spall" study sweep "$scene" --output "$work/np$ranks" --vary "Mesh/Upper corner=$corners" \
     "${results[@]}" --jobs 1 --ranks "$ranks" --mpirun "mpirun --oversubscribe" > "$work.np$ranks.log" 2>&1 ||
@@ -32,7 +34,8 @@ mpirun -np 2 --oversubscribe "$spall" run "$scene" --output "$work/meppen" --for
 python3 - "$work" << 'PY'
 import json, sys
 work = sys.argv[1]
-print("ranks  DEs       links      steps  loop [s]  link updates/core-s  DE-steps/core-s  internal  predict+velocities  observers")
+print("ranks  DEs       links      steps  loop [s]  link updates/core-s  DE-steps/core-s  internal "
+      "(cohesive links, contacts)  predict+velocities  observers")
 for ranks in (1, 2):
     study = json.load(open(f"{work}/np{ranks}/study.json"))
     for name, run in study["runs"].items():
@@ -41,7 +44,8 @@ for ranks in (1, 2):
         loop = run["loop"]
         print(f"{ranks:<6} {run['DEs']:<9.0f} {run['links']:<10.0f} {run['steps']:<6.0f} {loop:<9.2f} "
               f"{run['link updates/s'] / ranks:<20.3g} {run['DEs'] * run['steps'] / loop / ranks:<16.3g} "
-              f"{100 * run['internal'] / loop:5.1f} %   {100 * (run['predict'] + run['velocities']) / loop:5.1f} %"
+              f"{100 * run['internal'] / loop:5.1f} % ({100 * run['cohesive'] / loop:4.1f} %, "
+              f"{100 * run['contacts'] / loop:4.1f} %)   {100 * (run['predict'] + run['velocities']) / loop:5.1f} %"
               f"             {100 * run['observers'] / loop:5.1f} %")
 m = json.load(open(f"{work}/meppen/summary.json"))
 print(f"Meppen scale: {m['dem']['DEs']:.0f} DEs, {m['dem']['cohesive links']:.0f} links, {m['steps']:.0f} steps in "

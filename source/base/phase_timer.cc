@@ -3,10 +3,21 @@
 namespace spall::base
 {
   void
-  PhaseTimer::add (const std::string &phase, const std::chrono::steady_clock::time_point start)
+  PhaseTimer::add (const char *phase, const std::chrono::steady_clock::time_point start)
   {
-    totals[phase] +=
-      std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+    const double seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+    const auto entry = totals.find (phase);
+    if (entry != totals.end ())
+      entry->second += seconds;
+    else
+      totals.emplace (phase, seconds);
+  }
+
+  double
+  PhaseTimer::seconds (const char *phase) const
+  {
+    const auto entry = totals.find (phase);
+    return entry != totals.end () ? entry->second : 0.;
   }
 
   double

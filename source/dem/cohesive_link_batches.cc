@@ -28,6 +28,8 @@ namespace spall::dem
   {
     /** Links per batch: the batch's arrays (18 kB) stay in the L1 cache. */
     constexpr std::size_t batch_size = 64;
+    /** How many links ahead the gather asks for the second DE's data. */
+    constexpr std::size_t prefetch_distance = 16;
 
     /** A 3-vector per link of the batch, one array per component. */
     struct VectorLanes
@@ -210,6 +212,22 @@ namespace spall::dem
       else
         compute_nonlinear_batch (b, law);
     }
+
+    /**
+     * Asks the cache for the data of DE @p j, which the gather will read a few links
+     * on. The first DEs of the links come in order, and the hardware fetches them
+     * ahead; the second ones jump, and each would wait on memory without this.
+     */
+    inline void
+    prefetch_de (const ParticleStore &p, const std::size_t j)
+    {
+      __builtin_prefetch (&p.position[j]);
+      __builtin_prefetch (&p.velocity[j]);
+      __builtin_prefetch (&p.angular_velocity[j]);
+      __builtin_prefetch (&p.radius[j]);
+      __builtin_prefetch (&p.force[j], 1);
+      __builtin_prefetch (&p.moment[j], 1);
+    }
   } // namespace
 
   void
@@ -225,6 +243,8 @@ namespace spall::dem
         b.size = 0;
         for (; l < size () && b.size < batch_size; ++l)
           {
+            if (l + prefetch_distance < size ())
+              prefetch_de (p, second[l + prefetch_distance]);
             if (state[l] == LinkState::broken)
               continue;
             const std::size_t k = b.size++, i = first[l], j = second[l];

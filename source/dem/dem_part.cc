@@ -307,9 +307,13 @@ namespace spall::dem
   {
     force_time = time;
     update_distribution ();
-    cohesive.add_forces (particles, dt_increment);
+    {
+      base::ScopedPhase phase (kernel_time, "cohesive links");
+      cohesive.add_forces (particles, dt_increment);
+    }
     if (contacts)
       {
+        base::ScopedPhase phase (kernel_time, "contacts");
         // A pair whose link broke may touch again before the next rebuild of the list.
         contacts->add_candidates (particles, cohesive.newly_broken ());
         contacts->add_forces (particles, dt_increment);
@@ -630,6 +634,11 @@ namespace spall::dem
         // Those a serial run makes too: the list is also rebuilt after repartitions.
         s.set ("contact list rebuilds", static_cast<double> (1 + skin_rebuilds));
       }
+    // Parts of the step's "forces: internal" (the rest: ghost refresh, walls), in
+    // seconds on the slowest rank.
+    io::JsonObject &kernels = s.child ("wall time per kernel");
+    for (const char *phase : {"cohesive links", "contacts"})
+      kernels.set (phase, parallel::max (kernel_time.seconds (phase)));
     s.set ("interaction coefficient", lambda);
     s.set ("compactness for the mass correction", compactness);
     if (packing_report)
@@ -665,8 +674,7 @@ namespace spall::dem
     par.set ("DE id checksum", static_cast<double> (parallel::sum (ids_sum)));
     for (const char *phase : {"ghost refresh", "redistribution"})
       {
-        const auto entry = distribution_time.seconds ().find (phase);
-        const double seconds = entry != distribution_time.seconds ().end () ? entry->second : 0.;
+        const double seconds = distribution_time.seconds (phase);
         par.set (std::string ("seconds: ") + phase + " (slowest rank)", parallel::max (seconds));
         par.set (std::string ("seconds: ") + phase + " (fastest rank)", parallel::min (seconds));
       }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -14,16 +15,22 @@ namespace spall::base
   class PhaseTimer
   {
   public:
-    /** Adds the time since @p start to @p phase. */
-    void add (const std::string &phase, std::chrono::steady_clock::time_point start);
+    /**
+     * Adds the time since @p start to @p phase. Looked up by the C string, so that a
+     * step allocates nothing once its phases exist.
+     */
+    void add (const char *phase, std::chrono::steady_clock::time_point start);
 
-    /** Seconds per phase, in first-use order is not kept: sorted by name. */
-    const std::map<std::string, double> &seconds () const { return totals; }
+    /** Seconds per phase, sorted by name. */
+    const std::map<std::string, double, std::less<>> &seconds () const { return totals; }
+
+    /** Seconds of @p phase, 0 if it never ran. */
+    double seconds (const char *phase) const;
 
     double total () const;
 
   private:
-    std::map<std::string, double> totals;
+    std::map<std::string, double, std::less<>> totals;
   };
 
   /** Times a scope into one phase of a PhaseTimer. */

@@ -147,6 +147,8 @@ namespace spall::dem
     double built_reach = 0.;
     bool partition_frozen = false;
     base::PhaseTimer distribution_time;
+    /** Wall time of the link and contact forces. */
+    base::PhaseTimer kernel_time;
     CohesiveLinks cohesive;
     std::unique_ptr<ContactLinks> contacts;
     std::vector<std::uint64_t> bonded_keys;
