@@ -24,46 +24,46 @@
 
 namespace spall::dem
 {
+  /** Links per batch: the batch's arrays (18 kB) stay in the L1 cache. */
+  constexpr std::size_t batch_size = 64;
+  /** How many links ahead the gather asks for the second DE's data. */
+  constexpr std::size_t prefetch_distance = 16;
+
+  /** A 3-vector per link of the batch, one array per component. */
+  struct VectorLanes
+  {
+    double x[batch_size], y[batch_size], z[batch_size];
+
+    Vec3 operator[] (const std::size_t k) const { return {x[k], y[k], z[k]}; }
+    void
+    set (const std::size_t k, const Vec3 &v)
+    {
+      x[k] = v.x;
+      y[k] = v.y;
+      z[k] = v.z;
+    }
+  };
+
+  /** A batch of links (declared in cohesive_links.h). */
+  struct LinkBatch
+  {
+    std::size_t size = 0;
+    std::size_t link[batch_size];
+    // Gathered: x_J - x_I, v_J - v_I, the spins, the radii, the link's state.
+    VectorLanes offset, velocity_difference, spin_i, spin_j;
+    double r_i[batch_size], r_j[batch_size];
+    double d0[batch_size], k_n[batch_size], k_s[batch_size], max_opening[batch_size];
+    /** Stored shear force and previous normal in; the new ones out. */
+    VectorLanes shear_force, normal;
+    // Computed: force on J, moments on I and J, normal force, largest opening, slip
+    // work, and lane flags as doubles (1 or 0), so that the loop has one element width.
+    VectorLanes force, moment_i, moment_j;
+    double f_n[batch_size], new_max_opening[batch_size], slip[batch_size], breaks[batch_size],
+      per_link[batch_size];
+  };
+
   namespace
   {
-    /** Links per batch: the batch's arrays (18 kB) stay in the L1 cache. */
-    constexpr std::size_t batch_size = 64;
-    /** How many links ahead the gather asks for the second DE's data. */
-    constexpr std::size_t prefetch_distance = 16;
-
-    /** A 3-vector per link of the batch, one array per component. */
-    struct VectorLanes
-    {
-      double x[batch_size], y[batch_size], z[batch_size];
-
-      Vec3 operator[] (const std::size_t k) const { return {x[k], y[k], z[k]}; }
-      void
-      set (const std::size_t k, const Vec3 &v)
-      {
-        x[k] = v.x;
-        y[k] = v.y;
-        z[k] = v.z;
-      }
-    };
-
-    /** A batch of links. */
-    struct LinkBatch
-    {
-      std::size_t size = 0;
-      std::size_t link[batch_size];
-      // Gathered: x_J - x_I, v_J - v_I, the spins, the radii, the link's state.
-      VectorLanes offset, velocity_difference, spin_i, spin_j;
-      double r_i[batch_size], r_j[batch_size];
-      double d0[batch_size], k_n[batch_size], k_s[batch_size], max_opening[batch_size];
-      /** Stored shear force and previous normal in; the new ones out. */
-      VectorLanes shear_force, normal;
-      // Computed: force on J, moments on I and J, normal force, largest opening, slip
-      // work, and lane flags as doubles (1 or 0), so that the loop has one element width.
-      VectorLanes force, moment_i, moment_j;
-      double f_n[batch_size], new_max_opening[batch_size], slip[batch_size], breaks[batch_size],
-        per_link[batch_size];
-    };
-
     /** The law's constants, loop invariants of pass 2. */
     struct BatchLaw
     {
@@ -230,73 +230,91 @@ namespace spall::dem
     }
   } // namespace
 
+  namespace
+  {
+    /**
+     * Pass 1: gathers into @p b the links that still bond from link @p l on, until the
+     * batch is full; returns the link after the last one looked at.
+     */
+    std::size_t
+    gather_batch (const CohesiveLinks &links, const ParticleStore &p, std::size_t l, LinkBatch &b)
+    {
+      b.size = 0;
+      for (; l < links.size () && b.size < batch_size; ++l)
+        {
+          if (l + prefetch_distance < links.size ())
+            prefetch_de (p, links.second[l + prefetch_distance]);
+          if (links.state[l] == LinkState::broken)
+            continue;
+          const std::size_t k = b.size++, i = links.first[l], j = links.second[l];
+          b.link[k] = l;
+          b.offset.set (k, p.position[j] - p.position[i]);
+          b.velocity_difference.set (k, p.velocity[j] - p.velocity[i]);
+          b.spin_i.set (k, p.angular_velocity[i]);
+          b.spin_j.set (k, p.angular_velocity[j]);
+          b.r_i[k] = p.radius[i];
+          b.r_j[k] = p.radius[j];
+          b.d0[k] = links.initial_distance[l];
+          b.k_n[k] = links.normal_stiffness[l];
+          b.k_s[k] = links.shear_stiffness[l];
+          b.max_opening[k] = links.max_opening[l];
+          b.shear_force.set (k, links.shear_force[l]);
+          b.normal.set (k, links.previous_normal[l]);
+        }
+      return l;
+    }
+  } // namespace
+
   void
   CohesiveLinks::add_forces_in_batches (ParticleStore &p, const double dt)
   {
     broken_now.clear ();
     const BatchLaw law{strength.has_value (), strength.value_or (CohesiveStrength{}), dt};
     LinkBatch b;
-    std::size_t l = 0;
-    while (l < size ())
+    for (std::size_t l = 0; l < size ();)
       {
-        // Pass 1: gather.
-        b.size = 0;
-        for (; l < size () && b.size < batch_size; ++l)
-          {
-            if (l + prefetch_distance < size ())
-              prefetch_de (p, second[l + prefetch_distance]);
-            if (state[l] == LinkState::broken)
-              continue;
-            const std::size_t k = b.size++, i = first[l], j = second[l];
-            b.link[k] = l;
-            b.offset.set (k, p.position[j] - p.position[i]);
-            b.velocity_difference.set (k, p.velocity[j] - p.velocity[i]);
-            b.spin_i.set (k, p.angular_velocity[i]);
-            b.spin_j.set (k, p.angular_velocity[j]);
-            b.r_i[k] = p.radius[i];
-            b.r_j[k] = p.radius[j];
-            b.d0[k] = initial_distance[l];
-            b.k_n[k] = normal_stiffness[l];
-            b.k_s[k] = shear_stiffness[l];
-            b.max_opening[k] = max_opening[l];
-            b.shear_force.set (k, shear_force[l]);
-            b.normal.set (k, previous_normal[l]);
-          }
+        l = gather_batch (*this, p, l, b);
         compute_batch (b, law);
-        // Pass 3: apply, in link order.
-        for (std::size_t k = 0; k < b.size; ++k)
+        apply_batch (p, b, dt);
+      }
+  }
+
+  void
+  CohesiveLinks::apply_batch (ParticleStore &p, const LinkBatch &b, const double dt)
+  {
+    const bool nonlinear = strength.has_value ();
+    for (std::size_t k = 0; k < b.size; ++k)
+      {
+        const std::size_t link = b.link[k], i = first[link], j = second[link];
+        if (nonlinear && b.breaks[k] != 0.)
           {
-            const std::size_t link = b.link[k], i = first[link], j = second[link];
-            if (law.nonlinear && b.breaks[k] != 0.)
-              {
-                break_link (p, link);
-                continue;
-              }
-            if (b.per_link[k] != 0.)
-              {
-                if (law.nonlinear)
-                  update_nonlinear_link (p, link, dt, 0.);
-                else
-                  update_linear_link (p, link, dt);
-                continue;
-              }
-            if (law.nonlinear)
-              {
-                max_opening[link] = b.new_max_opening[k];
-                if (b.new_max_opening[k] > 0.)
-                  state[link] = LinkState::damaged;
-                if (i < p.n_owned)
-                  slip_work += b.slip[k];
-              }
-            normal_force[link] = b.f_n[k];
-            shear_force[link] = b.shear_force[k];
-            previous_normal[link] = b.normal[k];
-            const Vec3 f = b.force[k];
-            p.force[j] += f;
-            p.force[i] -= f;
-            p.moment[i] -= b.moment_i[k];
-            p.moment[j] += b.moment_j[k];
+            break_link (p, link);
+            continue;
           }
+        if (b.per_link[k] != 0.)
+          {
+            if (nonlinear)
+              update_nonlinear_link (p, link, dt, 0.);
+            else
+              update_linear_link (p, link, dt);
+            continue;
+          }
+        if (nonlinear)
+          {
+            max_opening[link] = b.new_max_opening[k];
+            if (b.new_max_opening[k] > 0.)
+              state[link] = LinkState::damaged;
+            if (i < p.n_owned)
+              slip_work += b.slip[k];
+          }
+        normal_force[link] = b.f_n[k];
+        shear_force[link] = b.shear_force[k];
+        previous_normal[link] = b.normal[k];
+        const Vec3 f = b.force[k];
+        p.force[j] += f;
+        p.force[i] -= f;
+        p.moment[i] -= b.moment_i[k];
+        p.moment[j] += b.moment_j[k];
       }
   }
 } // namespace spall::dem

@@ -33,6 +33,9 @@ namespace spall::dem
     return s != LinkState::broken;
   }
 
+  /** Links gathered for the SIMD kernel (cohesive_link_batches.cc). */
+  struct LinkBatch;
+
   /**
    * The cohesive links of an assembly, structure of arrays sorted by the global ids of
    * their DEs (first = the smaller id), so that each DE receives its link forces in an
@@ -187,6 +190,8 @@ namespace spall::dem
      * bit for bit, as add_forces_link_by_link().
      */
     void add_forces_in_batches (ParticleStore &particles, double dt);
+    /** Pass 3 of a batch: stores the new states, adds the forces, breaks links, in link order. */
+    void apply_batch (ParticleStore &particles, const LinkBatch &batch, double dt);
     /** The law of link l: the scene's, with T and C0 scaled by its strength factor. */
     CohesiveStrength link_strength (std::size_t l) const;
     /** Updates the filtered strain rate and, while intact, the strength factor of link l. */
