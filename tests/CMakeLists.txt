@@ -45,8 +45,10 @@ foreach(scene ${SPALL_SCENES})
   set_tests_properties("study/${name}" PROPERTIES LABELS verification)
 endforeach()
 
-# Long validation runs (label validation, opt-in: not in the CI command).
-add_scene_tests(validation validation TIMEOUT 3600)
+# Long validation runs (label validation, in the CI command: 8 minutes on one core).
+# The high COST makes ctest start them first, so that they run beside the short tests
+# rather than after them.
+add_scene_tests(validation validation TIMEOUT 3600 COST 10000)
 
 # The distribution layer on two ranks (label mpi).
 file(GLOB SPALL_MPI_TESTS CONFIGURE_DEPENDS mpi/*.cc)

@@ -1,5 +1,5 @@
 // Clamped RC beam in free vibration at validation resolution ([rebar], thesis
-// §3.3.3.2; opt-in: `ctest -L validation`, about 16 minutes on one core). The first
+// §3.3.3.2; label validation, about 8 minutes on one core). The first
 // period within 6 % of the homogenised Euler–Bernoulli value (thesis +5.9 %), and the
 // energy kept without damping.
 #include <gtest/gtest.h>
