@@ -86,32 +86,6 @@ namespace
                                                     benchmark::Counter::kIsRate);
   }
 
-  // What add_forces() runs: the links in SIMD batches (cohesive_link_batches.cc).
-  void
-  linear_links (benchmark::State &state)
-  {
-    link_kernel (state, false, true);
-  }
-
-  void
-  nonlinear_links (benchmark::State &state)
-  {
-    link_kernel (state, true, true);
-  }
-
-  // The per-link code the batches replaced, which gives the same forces bit for bit.
-  void
-  linear_links_one_by_one (benchmark::State &state)
-  {
-    link_kernel (state, false, false);
-  }
-
-  void
-  nonlinear_links_one_by_one (benchmark::State &state)
-  {
-    link_kernel (state, true, false);
-  }
-
   /** The carry of the shear force before [perf]: through n_p, std::cos and std::sin. */
   Vec3
   rotate_through_unit_axis (const Vec3 &f, const Vec3 &n_old, const Vec3 &n_new, const double twist)
@@ -171,8 +145,14 @@ namespace
 
 BENCHMARK_TEMPLATE (shear_carry, rotate_shear_force);
 BENCHMARK_TEMPLATE (shear_carry, rotate_through_unit_axis);
-BENCHMARK (linear_links)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
-BENCHMARK (nonlinear_links)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
-BENCHMARK (linear_links_one_by_one)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
-BENCHMARK (nonlinear_links_one_by_one)->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+// What add_forces() runs, the links in SIMD batches (cohesive_link_batches.cc), and the
+// per-link code they replaced, which gives the same forces bit for bit.
+BENCHMARK_CAPTURE (link_kernel, linear_links, false, true)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (link_kernel, nonlinear_links, true, true)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (link_kernel, linear_links_one_by_one, false, false)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (link_kernel, nonlinear_links_one_by_one, true, false)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
 BENCHMARK_MAIN ();

@@ -17,9 +17,9 @@
 #include <spall/base/cpu_clones.h>
 #include <spall/dem/cohesive_links.h>
 #include <spall/dem/link_kinematics.h>
+#include <spall/dem/micro_macro.h>
 #include <spall/dem/shear_rotation.h>
 
-#include <algorithm>
 #include <cmath>
 
 namespace spall::dem
@@ -103,6 +103,7 @@ namespace spall::dem
       b.new_max_opening[k] = new_opening;
       cohesion_factor = 1.;
       if (cohesion_follows_damage)
+        // 1 - damage, as the per-link code forms it (1 - (1 - x) is not x in floating point).
         cohesion_factor = 1. - (1. - secant_stiffness (new_opening, k_n, surface, law) / k_n);
       const double tension = loading ? softening : unloading;
       return delta <= 0. ? compressed : tension;
@@ -134,9 +135,7 @@ namespace spall::dem
     {
       const double r_i = b.r_i[k], r_j = b.r_j[k];
       const LinkGeometry g = link_geometry (b.offset[k], r_i, r_j);
-      // MicroMacro::interaction_surface; on values, as std::min would select an address.
-      const double r = r_i < r_j ? r_i : r_j;
-      const double surface = M_PI * r * r;
+      const double surface = MicroMacro::interaction_surface (r_i, r_j);
       double f_n, cohesion_factor = 1.;
       if (nonlinear)
         f_n = nonlinear_normal_force<cohesion_follows_damage> (b, k, g.distance, law.strength, surface,

@@ -268,10 +268,7 @@ namespace spall::scene
     double link_updates = 0.;
     for (const auto &part : all_parts)
       link_updates += part->link_updates_per_step ();
-    const auto &phase_seconds = stepper->timer ().seconds ();
-    const auto init = phase_seconds.find ("initialize");
-    const double loop_seconds =
-      std::max (1e-12, stepper->timer ().total () - (init != phase_seconds.end () ? init->second : 0.));
+    const double loop_seconds = std::max (1e-12, stepper->timer ().total () - stepper->timer ().seconds ("initialize"));
     if (is_root)
       {
         log << "done: " << status << ", " << steps << " steps in " << wall_seconds << " s wall; "
