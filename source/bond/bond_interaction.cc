@@ -1,5 +1,6 @@
 #include <spall/bars/bar_part.h>
 #include <spall/base/exceptions.h>
+#include <spall/bond/bar_surface.h>
 #include <spall/bond/bond_geometry.h>
 #include <spall/bond/bond_interaction.h>
 #include <spall/dem/dem_part.h>
@@ -118,6 +119,7 @@ namespace spall::bond
             link.s0 = k.projection;
             link.d0 = k.length;
             link.h0 = k.distance;
+            link.radius = des.radius[i];
             link.surface = interaction_surface (des.radius[i]);
             // A DE centred nearer the axis than its radius gets the stiffness at h = R:
             // K_N = E S / h0 would grow without bound, and the step would vanish.
@@ -128,6 +130,32 @@ namespace spall::bond
       }
     links = parallel::all_gather (mine);
     std::sort (links.begin (), links.end (), link_order);
+    share_bar_surface (settings.share_bar_surface);
+  }
+
+  void
+  BondInteraction::share_bar_surface (const bool apply)
+  {
+    std::vector<double> diameters (bars->element_nodes ().size ());
+    for (std::size_t e = 0; e < diameters.size (); ++e)
+      diameters[e] = bars->element_diameter (e);
+    const std::vector<double> factor = bar_surface_factors (
+      links, {bars->positions (), bars->element_nodes (), bars->element_neighbours (), diameters});
+    double sampled = 0., shared = 0.;
+    for (auto &link : links)
+      {
+        const double f = factor[link.element];
+        sampled += link.surface;
+        shared += f * link.surface;
+        if (!apply)
+          continue;
+        // Both stiffnesses and strengths are proportional to S_int.
+        link.surface *= f;
+        link.k_n *= f;
+        link.k_s *= f;
+      }
+    surface_ratio = shared > 0. ? sampled / shared : 0.;
+    surface_shared = apply;
   }
 
   void
@@ -204,7 +232,7 @@ namespace spall::bond
         // Past a bar end by less than the DE's radius: still held by the end element
         // (a DE created right at the end would otherwise let go at the first tremor).
         const double overshoot = k.projection < 0. ? -k.projection : k.projection - k.length;
-        if (candidate == bars::BarPart::no_element && overshoot < std::sqrt (link.surface / M_PI))
+        if (candidate == bars::BarPart::no_element && overshoot < link.radius)
           return e;
         const bool neighbourhood = candidate == link.element || candidate == next[link.element][0] ||
                                    candidate == next[link.element][1];
@@ -351,6 +379,7 @@ namespace spall::bond
     s.set ("detached", parallel::sum (detached));
     s.set ("largest slip", parallel::max (largest_slip));
     s.set ("creation factor lambda_a", lambda_used);
+    s.set ("bonded surface over bar surface", surface_ratio);
     s.set ("critical time step", parallel::min (link_time_step));
   }
 
@@ -361,7 +390,9 @@ namespace spall::bond
     if (parallel::this_rank () != 0)
       return;
     out << "bond: " << links.size () << " steel-concrete links (lambda_a = " << lambda_used
-        << "), K_S from the first point of the bond-slip curve (" << tangential_law.curve ().elastic_slip ()
+        << "), bonded pi R^2 " << surface_ratio << " times the bar surface they cover"
+        << (surface_shared ? " (shared out to it: 'Bond surface = bar surface')" : "")
+        << ", K_S from the first point of the bond-slip curve (" << tangential_law.curve ().elastic_slip ()
         << " m, " << tangential_law.curve ().elastic_stress () << " Pa); critical step " << dt << " s\n";
     // A bar that no DE holds is likely misplaced (outside the DEM zone, or a typo in its ends).
     std::vector<std::size_t> per_bar;

@@ -64,6 +64,10 @@ namespace spall::bond
     base::declare_double (prm, "Creation factor", 0., 0., 100., "-",
                           "lambda_a: a DE is bonded to a bar it projects on within lambda_a R_a of its axis (0: "
                           "thesis eq. 3.11, lambda_a = 3.2 sqrt(R_min / R_a)).");
+    base::declare_choice (prm, "Bond surface", "DE section", "DE section|bar surface",
+                          "The interaction surface S_int of a link, which both springs and strengths scale "
+                          "with: pi R^2 of its DE (MODEL 4), or its share of the bar's surface pi d l, in "
+                          "proportion to pi R^2 (the bond force per length is then pi d tau at any DE size).");
     base::declare_double (prm, "Damping ratio", 0., 0., 1., "-",
                           "Viscous damping ratio xi of both springs (thesis §3.4.5.4: 1 % typical; 0: none).");
     prm.leave_subsection ();
@@ -94,6 +98,7 @@ namespace spall::bond
     const double factor = prm.get_double ("Creation factor");
     if (factor > 0.)
       creation_factor = factor;
+    share_bar_surface = prm.get ("Bond surface") == "bar surface";
     damping_ratio = prm.get_double ("Damping ratio");
     prm.leave_subsection ();
   }

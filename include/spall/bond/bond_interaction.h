@@ -32,8 +32,11 @@ namespace spall::bond
     std::uint64_t de_id = 0;
     /** The element of the anchor P_S, and the one the normal spring acts on now. */
     std::uint32_t element = 0, normal_element = 0;
-    /** d and D at creation (the anchor's s0, D0), h0 and S_int = pi R^2. */
-    double s0 = 0., d0 = 0., h0 = 0., surface = 0.;
+    /**
+     * d and D at creation (the anchor's s0, D0), h0, the DE's radius and S_int: pi R^2,
+     * or its share of the bar's surface (`Bond surface`).
+     */
+    double s0 = 0., d0 = 0., h0 = 0., radius = 0., surface = 0.;
     double k_n = 0., k_s = 0.;
     /** Viscous damping coefficients 2 xi sqrt(k m) of the two springs. */
     double c_n = 0., c_s = 0.;
@@ -82,10 +85,14 @@ namespace spall::bond
     double tangential_slope () const { return tangential_law.curve ().elastic_slope (); }
     /** The creation distance factor lambda_a of each bar kind's links, as used. */
     double creation_factor_used () const { return lambda_used; }
+    /** Sum of pi R^2 of the bonded DEs over the bar surface they cover (bar_surface.h), before any sharing. */
+    double sampled_surface_ratio () const { return surface_ratio; }
 
   private:
     /** The links of this rank's DEs at t = 0, then every rank's, sorted by DE and element. */
     void create_links (const BondSettings &settings);
+    /** Measures the bonded surface against the bar's and, for `Bond surface = bar surface`, scales it to it. */
+    void share_bar_surface (bool apply);
     /** Local index of each link's DE if this rank owns it, else `not_here`. */
     void index_owned_des ();
     /** Sends the states of this rank's links to every rank (after a redistribution). */
@@ -108,7 +115,8 @@ namespace spall::bond
     std::vector<BondLink> links;
     std::vector<std::uint32_t> local_de;
     std::size_t indexed_at_redistribution = 0;
-    double lambda_used = 0., link_time_step = 0.;
+    double lambda_used = 0., link_time_step = 0., surface_ratio = 0.;
+    bool surface_shared = false;
     /** Energy taken by the damping of this rank's links since t = 0. */
     double damped = 0.;
   };

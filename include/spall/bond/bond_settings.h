@@ -29,6 +29,8 @@ namespace spall::bond
     std::optional<BondSlipCurve> curve;
     /** lambda_a of the creation distance D_int = lambda_a R_a; empty: thesis eq. 3.11. */
     std::optional<double> creation_factor;
+    /** `Bond surface = bar surface`: the links share the bar's surface (bar_surface.h); else pi R^2 each. */
+    bool share_bar_surface = false;
     /** Viscous damping ratio xi of both springs (0: none). */
     double damping_ratio = 0.;
   };
