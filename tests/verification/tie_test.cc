@@ -1,9 +1,10 @@
 // Tie test ([rebar], thesis §3.4.6, examples/rebar/tie_test.prm): a 50 x 50 x 300 mm
 // concrete prism pulled by its Ø10 bar. Before cracking it is as stiff as the
 // homogenised section with the bond's compliance (shear lag); the concrete then cracks
-// across at a finite number of regularly
-// spaced places, within the Eurocode 2 / fib range of spacings; at the end the force
-// is the bar's yield force 400 MPa A = 31.4 kN.
+// across at a finite number of regularly spaced places, within the Eurocode 2 / fib
+// range of spacings; at the end the force is the bar's yield force 400 MPa A = 31.4 kN.
+// A tie 1 m long (tie_long_elastic.prm) has a middle where the bond has handed over
+// the force: there it is the homogenised section, F = (E_c A_c + E_s A_s) eps.
 #include <spall/bond/bond_interaction.h>
 #include <spall/dem/dem_part.h>
 
@@ -136,5 +137,60 @@ namespace
     EXPECT_GE (mean_spacing, 0.5 * std::min (ec2, fib));
     EXPECT_LE (mean_spacing, std::max (ec2, fib));
     EXPECT_NEAR (plateau, yield_force, 0.03 * yield_force);
+  }
+
+  /** Least-squares slope through the origin of @p y against @p x, over samples from @p first on. */
+  double
+  slope (const std::vector<double> &y, const std::vector<double> &x, const std::size_t first)
+  {
+    double xy = 0., xx = 0.;
+    for (std::size_t k = first; k < x.size (); ++k)
+      {
+        xy += x[k] * y[k];
+        xx += x[k] * x[k];
+      }
+    return xy / xx;
+  }
+
+  TEST (TieTest, HomogenisedStiffnessWhereTheBondHasTransferredTheForce)
+  {
+    // The end-to-end stiffness above cannot be the homogenised E A / L for any bond: near
+    // the ends the bar carries the force alone, over the transfer length (68 mm for the
+    // fib law's first slope) and over the spread of the force into the section. In the
+    // middle of a tie long enough (the bar's excess force falls as 1/cosh(beta L/2):
+    // 0.1 % at 1 m) bar and concrete strain together, and the gauge length L_g there has
+    // the homogenised stiffness (E_c A_c + E_s A_s) / L_g. Gauges: two 10 mm bands of
+    // DEs 100 mm apart for the concrete (an extensometer), two bar nodes for the steel.
+    SceneRun run ("tie_long_elastic", read_scene ("tie_long_elastic.prm"));
+    run.run ();
+    const auto time = run.column ("time");
+    const auto pull_right = run.column ("bars: Imposed velocity 2 reaction x");
+    const auto pull_left = run.column ("bars: Imposed velocity reaction x");
+    const auto band_left = run.column ("dem: gauge left"), band_right = run.column ("dem: gauge right");
+    const auto node_left = run.column ("bars: node left"), node_right = run.column ("bars: node right");
+    const double gauge = run.column ("dem: gauge right at")[0] - run.column ("dem: gauge left at")[0];
+    std::vector<double> force (time.size ()), concrete (time.size ()), steel (time.size ());
+    for (std::size_t k = 0; k < time.size (); ++k)
+      {
+        force[k] = 0.5 * (pull_right[k] - pull_left[k]);
+        concrete[k] = (band_right[k] - band_left[k]) / gauge;
+        steel[k] = (node_right[k] - node_left[k]) / 0.1;
+      }
+    // After the 0.5 ms ramp of the end velocities (1.7 wave transits of the tie).
+    const std::size_t first = static_cast<std::size_t> (std::lower_bound (time.begin (), time.end (), 0.5e-3) -
+                                                        time.begin ());
+    const double bar_area = M_PI * bar_diameter * bar_diameter / 4.;
+    const double homogenised = 210e9 * bar_area + 30e9 * (side * side - bar_area);
+    const double by_concrete = slope (force, concrete, first), by_steel = slope (force, steel, first);
+    const double strain_ratio = slope (steel, concrete, first);
+    std::cout << "long tie: F / eps over the middle 100 mm: concrete gauge " << by_concrete << " N ("
+              << (by_concrete / homogenised - 1.) * 100. << " %), bar " << by_steel << " N ("
+              << (by_steel / homogenised - 1.) * 100. << " %) against E_c A_c + E_s A_s = " << homogenised
+              << " N; bar over concrete strain " << strain_ratio << "; the DE concrete's modulus there "
+              << (by_concrete - 210e9 * bar_area * strain_ratio) / (30e9 * (side * side - bar_area)) * 30.
+              << " GPa\n";
+    EXPECT_NEAR (by_concrete, homogenised, 0.05 * homogenised);
+    EXPECT_NEAR (by_steel, homogenised, 0.05 * homogenised);
+    EXPECT_NEAR (strain_ratio, 1., 0.03);
   }
 } // namespace
