@@ -163,7 +163,10 @@ namespace spall::calibration
       const double e = c.verification.youngs_modulus / p.law.youngs_modulus - 1.;
       const double n = c.verification.poisson_ratio / p.law.poisson_ratio - 1.;
       std::ostringstream t;
-      t << "# Micro-macro constants of spall's dense packings, by `spall calibrate elastic`\n"
+      t << "# Micro-macro constants of spall's dense packings";
+      if (p.surface_correction > 0.)
+        t << " with the surface stiffness correction\n# p = " << p.surface_correction << " (doc/packing.md),";
+      t << " by `spall calibrate elastic`\n"
         << "# (MODEL 2.2). Identified on a " << s.layers << "-layer prism " << p.size.x << " x "
         << p.size.y << " x " << p.size.z << " m, " << c.n_des << " DEs\n"
         << "# (mean radius " << exact_text (p.radius) << " m, R_max/R_min " << p.radius_ratio << ", seed "
@@ -176,6 +179,10 @@ namespace spall::calibration
         << "  set Micro-macro beta  = " << exact_text (c.constants.beta) << "\n"
         << "  set Micro-macro gamma = " << exact_text (c.constants.gamma) << "\n"
         << "end\n";
+      if (p.surface_correction > 0.)
+        t << "subsection DEM\n"
+          << "  set Surface stiffness correction = " << p.surface_correction << "\n"
+          << "end\n";
       return t.str ();
     }
 

@@ -39,6 +39,8 @@ namespace spall::calibration
     base::declare_double (prm, "Target compactness", 0.62, 0.3, 0.7, "-", "Of the dense packing.");
     base::declare_integer (prm, "Seed", 1, 0, 2147483647, "Seed of the packing.");
     base::declare_double (prm, "Time step factor", 0.3, 1e-3, 1., "-", "c_stab of the runs.");
+    base::declare_double (prm, "Surface stiffness correction", 0., 0., 5., "-",
+                          "Exponent p of DEM/Surface stiffness correction in the runs (0: none).");
   }
 
   unsigned int
@@ -54,6 +56,7 @@ namespace spall::calibration
     target_compactness = prm.get_double ("Target compactness");
     seed = static_cast<unsigned int> (prm.get_integer ("Seed"));
     time_step_factor = prm.get_double ("Time step factor");
+    surface_correction = prm.get_double ("Surface stiffness correction");
     return layers;
   }
 
@@ -79,7 +82,8 @@ namespace spall::calibration
       << "end\n"
       << "subsection DEM\n"
       << "  set Interaction coefficient = auto\n"
-      << "  set Compactness             = auto\n";
+      << "  set Compactness             = auto\n"
+      << "  set Surface stiffness correction = " << exact_text (surface_correction) << "\n";
     if (contact_friction_angle < 0.)
       s << "  set Contacts                = false\n";
     else

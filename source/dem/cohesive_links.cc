@@ -43,6 +43,17 @@ namespace spall::dem
     p.n_intact_links = p.n_initial_links;
   }
 
+  void
+  CohesiveLinks::scale_stiffnesses (const ParticleStore &p, const std::vector<double> &factor_by_id)
+  {
+    for (std::size_t l = 0; l < size (); ++l)
+      {
+        const double f = 0.5 * (factor_by_id[p.global_id[first[l]]] + factor_by_id[p.global_id[second[l]]]);
+        normal_stiffness[l] *= f;
+        shear_stiffness[l] *= f;
+      }
+  }
+
   CohesiveLinks::Record
   CohesiveLinks::record (const std::size_t l) const
   {

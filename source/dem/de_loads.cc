@@ -114,7 +114,7 @@ namespace spall::dem
   {
     base::declare_string (prm, "Region", "all", region_doc);
     base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s",
-                        "Imposed velocity V (0 fixes the DEs); rotations are blocked.");
+                        "Imposed velocity V (0 fixes the DEs).");
     for (const char *component : {"x", "y", "z"})
       base::declare_vec3 (prm, std::string ("Velocity gradient ") + component, {}, -1e9, 1e9,
                           "1/s",
@@ -128,6 +128,9 @@ namespace spall::dem
                           "'none', or some of x, y, z (comma-separated): along them the group "
                           "is a rigid platen moved by the assembly's force and 'Applied force' "
                           "(force control); V f(0) is its initial velocity there.");
+    base::declare_choice (prm, "Rotations", "blocked", "blocked|free",
+                          "blocked: the DEs do not turn; free: only their translations are imposed, they "
+                          "turn under their moments (a pin or a roller support).");
     base::declare_vec3 (prm, "Applied force", {}, -1e12, 1e12, "N",
                         "Force P on the platen along its free components.");
     base::declare_string (prm, "Force function", "constant",
@@ -158,6 +161,7 @@ namespace spall::dem
                                "' is not x, y or z (allowed: 'none' or a list of x, y, z)");
           free[item[0] - 'x'] = true;
         }
+    rotations_free = prm.get ("Rotations") == "free";
     applied_force = base::get_vec3 (prm, "Applied force");
     force_function = base::TimeFunction::parse (prm.get ("Force function"), where + ", entry 'Force function'");
     const Vec3 initial = function.value (0.) * velocity;
@@ -216,8 +220,9 @@ namespace spall::dem
         // acceleration: m dv/dt - f (and I dw/dt - M with w = 0).
         const Vec3 r = dt > 0. ? (p.mass[i] / dt) * (v_new - p.velocity[i]) - p.force[i]
                                : -p.force[i];
-        const Vec3 m = dt > 0. ? (-p.inertia[i] / dt) * p.angular_velocity[i] - p.moment[i]
-                               : -p.moment[i];
+        const Vec3 m = rotations_free ? Vec3{}
+                       : dt > 0.      ? (-p.inertia[i] / dt) * p.angular_velocity[i] - p.moment[i]
+                                      : -p.moment[i];
         power += dot (p.reaction[i] + r, p.velocity[i]) + dot (p.reaction_moment[i] + m, p.angular_velocity[i]);
         p.reaction[i] = r;
         p.reaction_moment[i] = m;

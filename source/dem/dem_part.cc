@@ -7,6 +7,7 @@
 #include <spall/dem/cohesive_law_settings.h>
 #include <spall/dem/dem_part.h>
 #include <spall/dem/fragments.h>
+#include <spall/dem/surface_correction.h>
 #include <spall/dem/test_packings.h>
 #include <spall/io/json_writer.h>
 #include <spall/mesh/host_mesh.h>
@@ -93,6 +94,12 @@ namespace spall::dem
                           "Skin of the contact candidate list; the list is rebuilt when a "
                           "DE has moved by half of it.");
     base::declare_bool (prm, "Write links", false, "Write the links as line cells (links_*.vtu).");
+    base::declare_double (prm, "Surface stiffness correction", 0., 0., 5., "-",
+                          "Exponent p of the correction of the links near free surfaces (0: none; "
+                          "surface_correction.h): their stiffnesses are multiplied so that the layer "
+                          "next to a surface is as stiff as the bulk. Needs micro-macro constants "
+                          "identified with it: include prm/calibration/dense_packing_surface.prm, "
+                          "which sets p = 0.7 and its constants.");
     declare_packing_parameters (prm);
     prm.enter_subsection ("Cohesive law");
     declare_cohesive_law_parameters (prm);
@@ -140,6 +147,15 @@ namespace spall::dem
     const auto lambda_given = number_or_auto (prm, "Interaction coefficient", 1., 3., where);
     const auto compactness_given = number_or_auto (prm, "Compactness", 0.05, 1., where);
     write_links = prm.get_bool ("Write links");
+    surface_correction.exponent = prm.get_double ("Surface stiffness correction");
+    const MicroMacro uncorrected;
+    base::check_input (surface_correction.exponent == 0. || law.alpha != uncorrected.alpha ||
+                         law.beta != uncorrected.beta || law.gamma != uncorrected.gamma,
+                       where + ", entry 'Surface stiffness correction': the micro-macro constants of "
+                               "subsection 'Concrete' are the defaults, identified without the "
+                               "correction (E would come out about 8 % high); include "
+                               "prm/calibration/dense_packing_surface.prm, or constants of your own "
+                               "'spall calibrate elastic' with the correction");
     const std::vector<Sphere> spheres = pack (prm, mesh, scene_file, lambda_given, compactness_given);
     take_owned (spheres);
 
@@ -153,6 +169,10 @@ namespace spall::dem
         prm.leave_subsection ();
       }
     particles.set_material (density, compactness);
+    for (const ImposedMotion &motion : imposed)
+      if (!motion.blocks_rotations ())
+        for (const std::uint32_t i : motion.group.members)
+          particles.inv_inertia[i] = 1. / particles.inertia[i];
     rotations_blocked = prm.get ("Rotations") == "blocked";
     if (rotations_blocked)
       std::fill (particles.inv_inertia.begin (), particles.inv_inertia.end (), 0.);
@@ -160,6 +180,11 @@ namespace spall::dem
     built_reach = ghost_reach ();
     ghosts.build (particles, built_reach);
     cohesive.create (particles, lambda, law);
+    if (!surface_factors.empty ())
+      {
+        cohesive.scale_stiffnesses (particles, surface_factors);
+        surface_factors = {};
+      }
     if (contents.has ("DEM/Cohesive law"))
       {
         prm.enter_subsection ("Cohesive law");
@@ -269,10 +294,27 @@ namespace spall::dem
       trial.add (s, spheres[s].centre, spheres[s].radius);
     CohesiveLinks trial_links;
     trial_links.create (trial, lambda, law);
+    std::vector<double> factors;
+    if (surface_correction.exponent > 0.)
+      {
+        base::check_input (static_cast<bool> (packing.signed_distance),
+                           where + ", entry 'Surface stiffness correction': it needs the surface of the "
+                                   "DEM zone, which a gmsh mesh has only for a 'Zone' of boxes, spheres "
+                                   "and cylinders");
+        std::vector<double> depth (spheres.size ());
+        for (std::size_t s = 0; s < spheres.size (); ++s)
+          depth[s] = -packing.signed_distance (spheres[s].centre);
+        factors = surface_stiffness_factors (trial, trial_links, compactness, depth, 3. * trial.max_radius (),
+                                             surface_correction);
+      }
     std::vector<Sphere> kept;
     for (std::size_t s = 0; s < spheres.size (); ++s)
       if (trial.n_initial_links[s] > 0 || spheres.size () == 1)
-        kept.push_back (spheres[s]);
+        {
+          kept.push_back (spheres[s]);
+          if (!factors.empty ())
+            surface_factors.push_back (factors[s]);
+        }
     n_dropped = spheres.size () - kept.size ();
     return kept;
   }
@@ -344,8 +386,10 @@ namespace spall::dem
         // its first point), so their kinetic energy is part of the initial state.
         if (particles.motion_group[i] >= 0)
           {
-            particles.velocity[i] = imposed[particles.motion_group[i]].velocity_at (-0.5 * dt, particles.initial_position[i]);
-            particles.angular_velocity[i] = Vec3{};
+            const ImposedMotion &motion = imposed[particles.motion_group[i]];
+            particles.velocity[i] = motion.velocity_at (-0.5 * dt, particles.initial_position[i]);
+            if (motion.blocks_rotations ())
+              particles.angular_velocity[i] = Vec3{};
           }
       }
   }
@@ -361,8 +405,10 @@ namespace spall::dem
         Vec3 w = p.angular_velocity[i] + (dt * p.inv_inertia[i]) * p.moment[i];
         if (p.motion_group[i] >= 0)
           {
-            v = imposed[p.motion_group[i]].velocity_at (time_mid, p.initial_position[i]);
-            w = Vec3{};
+            const ImposedMotion &motion = imposed[p.motion_group[i]];
+            v = motion.velocity_at (time_mid, p.initial_position[i]);
+            if (motion.blocks_rotations ())
+              w = Vec3{};
           }
         // ½ m v^{n-1/2}·v^{n+1/2}: the kinetic energy that central differences conserve.
         ke_t += p.mass[i] * dot (p.velocity[i], v);

@@ -174,6 +174,14 @@ namespace spall::dem
     base::check_input (!packing.spheres.empty (),
                        where + ": the DEM zone '" + zone.description () + "' holds no DE of radius " +
                          std::to_string (radius) + " m; check 'Zone', the mesh and 'Packing/Radius'");
+    try
+      {
+        packing.signed_distance = zone_domain (mesh, zone).signed_distance;
+      }
+    catch (const base::InputError &)
+      {
+        // A gmsh mesh with a zone of no closed-form surface: not known.
+      }
     return packing;
   }
 

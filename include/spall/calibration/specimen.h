@@ -35,6 +35,8 @@ namespace spall::calibration
     double loading_transits = 30.;
     /** Friction angle [deg] of the contacts between DEs; negative: no contacts. */
     double contact_friction_angle = -1.;
+    /** Exponent of DEM/Surface stiffness correction (0: none). */
+    double surface_correction = 0.;
 
     /**
      * Declares, in the current subsection, the entries that describe a specimen: the

@@ -58,6 +58,11 @@ namespace spall::dem
      * n_initial_links and n_intact_links of the owned DEs.
      */
     void create (ParticleStore &particles, double lambda, const MicroMacro &law);
+    /**
+     * Multiplies K_N and K_S of every link by (g_I + g_J) / 2, @p factor_by_id indexed by
+     * the DEs' global ids (the surface correction, surface_correction.h).
+     */
+    void scale_stiffnesses (const ParticleStore &particles, const std::vector<double> &factor_by_id);
 
     /** The state of one link as it travels with a migrating DE. */
     struct Record

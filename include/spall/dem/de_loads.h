@@ -64,6 +64,10 @@ namespace spall::dem
    * an applied force P g(t) (force control, as in a mixed test that holds a shear force
    * while it pulls), with the group's mass; V f(0) gives its initial value. The other
    * components stay imposed, so the platen does not rotate.
+   *
+   * `Rotations = free` imposes the translations only: each DE of the group turns under
+   * its moment, as a pin or a roller (a support that blocked the spins would clamp a
+   * beam's end in part).
    */
   struct ImposedMotion
   {
@@ -86,6 +90,8 @@ namespace spall::dem
       return v;
     }
     bool has_free_component () const { return free[0] || free[1] || free[2]; }
+    /** The DEs' spins are imposed (to zero) unless `Rotations = free`. */
+    bool blocks_rotations () const { return !rotations_free; }
 
     std::string name, region_spec, where;
     Vec3 velocity, gradient_origin;
@@ -96,6 +102,7 @@ namespace spall::dem
     bool free[3] = {false, false, false};
     Vec3 applied_force, free_velocity;
     base::TimeFunction force_function;
+    bool rotations_free = false;
     DeGroup group;
     Vec3 total_reaction;
     double work = 0.;

@@ -3,6 +3,7 @@
 #include <spall/base/phase_timer.h>
 #include <spall/base/scene_contents.h>
 #include <spall/dem/cohesive_links.h>
+#include <spall/dem/surface_correction.h>
 #include <spall/dem/contact_links.h>
 #include <spall/dem/de_loads.h>
 #include <spall/dem/rigid_wall.h>
@@ -155,6 +156,9 @@ namespace spall::dem
     MicroMacro law;
     double density = 2400., compactness = 1., lambda = 1.;
     std::size_t n_dropped = 0;
+    SurfaceCorrection surface_correction;
+    /** g_I of the surface correction by global id, from pack() to the links' creation. */
+    std::vector<double> surface_factors;
     std::optional<PackingReport> packing_report;
     std::optional<Gravity> gravity;
     std::vector<ImposedMotion> imposed;

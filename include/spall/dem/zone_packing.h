@@ -3,6 +3,7 @@
 #include <spall/dem/packing_report.h>
 #include <spall/dem/test_packings.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,8 @@ namespace spall::dem
     std::vector<Sphere> spheres;
     std::optional<PackingReport> report;
     std::optional<double> lambda, compactness;
+    /** Signed distance to the zone's surface (negative inside); empty where it is not known. */
+    std::function<double (const Vec3 &)> signed_distance;
   };
 
   /** Declares subsection `Packing` (inside `DEM`). */

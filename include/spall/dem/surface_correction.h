@@ -1,0 +1,40 @@
+#pragma once
+
+#include <spall/dem/cohesive_links.h>
+#include <spall/dem/particle_store.h>
+
+#include <vector>
+
+namespace spall::dem
+{
+  /**
+   * Surface correction of the link stiffnesses (`DEM/Surface stiffness correction`,
+   * doc/packing.md). A DE near a free surface has links only on its inner side, so the
+   * layer next to a surface is softer than the bulk: a bonded beam is too soft in
+   * bending, and the E of a prism grows with the resolution as that layer thins.
+   *
+   * The measure is affine: s_I = sum over I's links of K_N D0^2, per tributary volume
+   * V_I = 4 pi R_I^3 / (3 c), summed over I and the DEs it is linked to (which smooths
+   * the scatter of the packing), against its mean over the interior DEs. The factor of
+   * a DE is g_I = (bulk / local)^p, between 1 and largest_factor; a link's stiffnesses
+   * K_N, K_S are multiplied by (g_I + g_J) / 2, its strengths are not. p is identified
+   * so that the E of a prism does not depend on the resolution (0.7 for spall's dense
+   * packings, with its own micro-macro constants).
+   */
+  struct SurfaceCorrection
+  {
+    /** p; 0: no correction. */
+    double exponent = 0.;
+    double largest_factor = 3.;
+  };
+
+  /**
+   * The factor g_I of every DE of @p all, whose links @p links are, the whole packing
+   * (every rank computes the same). @p depth: each DE's distance inside the zone's
+   * surface; the DEs deeper than @p interior_depth make the bulk (if fewer than 10, the
+   * deeper half of the deepest). Indexed like @p all.
+   */
+  std::vector<double> surface_stiffness_factors (const ParticleStore &all, const CohesiveLinks &links,
+                                                 double compactness, const std::vector<double> &depth,
+                                                 double interior_depth, const SurfaceCorrection &correction);
+} // namespace spall::dem
