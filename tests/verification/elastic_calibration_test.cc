@@ -136,4 +136,53 @@ namespace
     EXPECT_NEAR (s.shear_modulus, expected, 0.1 * expected);
     EXPECT_NEAR (s.shear_modulus_half, s.shear_modulus, 0.01 * s.shear_modulus);
   }
+
+  /** The value of the line `set ENTRY = value` in the shipped file prm/calibration/@p name. */
+  double
+  shipped_value (const std::string &name, const std::string &entry)
+  {
+    std::ifstream in (std::string (SPALL_TEST_DIR) + "/../../prm/calibration/" + name);
+    std::string line;
+    while (std::getline (in, line))
+      if (line.find ("set " + entry) != std::string::npos)
+        return std::stod (line.substr (line.find ('=') + 1));
+    throw std::logic_error (name + " has no entry " + entry);
+  }
+
+  TEST (SurfaceCorrection, IdentifiesItsShippedConstantsAndEDoesNotGrowWithTheResolution)
+  {
+    // The calibration with the correction, as `spall calibrate elastic
+    // prm/calibration/elastic_surface.prm` runs it.
+    const std::string input = std::string (SPALL_TEST_DIR) + "/../../prm/calibration/elastic_surface.prm";
+    dealii::ParameterHandler prm;
+    ElasticCalibrationSettings::declare_parameters (prm);
+    scene::SceneFile (input).parse_into (prm);
+    ElasticCalibrationSettings settings;
+    settings.parse_parameters (prm, input);
+    ASSERT_GT (settings.specimen.surface_correction, 0.);
+    std::ostringstream log;
+    const ElasticCalibration c = calibrate_elastic (settings, output ("surface_calibration"), log);
+    EXPECT_NEAR (c.verification.youngs_modulus, target_e, 0.005 * target_e);
+    EXPECT_NEAR (c.verification.poisson_ratio, target_nu, 0.05 * target_nu);
+    // prm/calibration/dense_packing_surface.prm holds these constants: re-run the
+    // calibration and replace it if this fails.
+    const std::string shipped = "dense_packing_surface.prm";
+    EXPECT_EQ (shipped_value (shipped, "Surface stiffness correction"), settings.specimen.surface_correction);
+    EXPECT_NEAR (c.constants.alpha, shipped_value (shipped, "Micro-macro alpha"), 1e-3 * c.constants.alpha);
+    EXPECT_NEAR (c.constants.beta, shipped_value (shipped, "Micro-macro beta"), 1e-3 * c.constants.beta);
+    EXPECT_NEAR (c.constants.gamma, shipped_value (shipped, "Micro-macro gamma"), 1e-3 * c.constants.gamma);
+    // Without the correction E grows by 3.2 % at 6 layers and 4.4 % at 9 (the surface
+    // layer thins); with it, the prisms of 6 and 9 layers keep the 4-layer E.
+    for (const unsigned int layers : {6u, 9u})
+      {
+        Specimen refined = prism (layers);
+        refined.law.alpha = c.constants.alpha;
+        refined.law.beta = c.constants.beta;
+        refined.law.gamma = c.constants.gamma;
+        refined.surface_correction = settings.specimen.surface_correction;
+        const CompressionResult r = compress (refined, "surface_refined_" + std::to_string (layers));
+        EXPECT_NEAR (r.youngs_modulus, target_e, 0.015 * target_e) << layers << " layers";
+        EXPECT_NEAR (r.poisson_ratio, target_nu, 0.05 * target_nu) << layers << " layers";
+      }
+  }
 } // namespace
