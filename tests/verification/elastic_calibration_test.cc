@@ -57,15 +57,22 @@ namespace
     return c;
   }
 
-  TEST (ElasticCalibration, FourLayerPrismIdentifiesTheShippedConstants)
+  /** The shipped calibration input prm/calibration/@p name, as `spall calibrate elastic` reads it. */
+  ElasticCalibrationSettings
+  shipped_input (const std::string &name)
   {
-    // The shipped calibration input, as `spall calibrate elastic` reads it.
-    const std::string input = std::string (SPALL_TEST_DIR) + "/../../prm/calibration/elastic.prm";
+    const std::string input = std::string (SPALL_TEST_DIR) + "/../../prm/calibration/" + name;
     dealii::ParameterHandler prm;
     ElasticCalibrationSettings::declare_parameters (prm);
     scene::SceneFile (input).parse_into (prm);
     ElasticCalibrationSettings settings;
     settings.parse_parameters (prm, input);
+    return settings;
+  }
+
+  TEST (ElasticCalibration, FourLayerPrismIdentifiesTheShippedConstants)
+  {
+    const ElasticCalibrationSettings settings = shipped_input ("elastic.prm");
     ASSERT_EQ (settings.layers, 4u);
     ASSERT_EQ (settings.specimen.radius, prism (4).radius);
     std::ostringstream log;
@@ -151,14 +158,8 @@ namespace
 
   TEST (SurfaceCorrection, IdentifiesItsShippedConstantsAndEDoesNotGrowWithTheResolution)
   {
-    // The calibration with the correction, as `spall calibrate elastic
-    // prm/calibration/elastic_surface.prm` runs it.
-    const std::string input = std::string (SPALL_TEST_DIR) + "/../../prm/calibration/elastic_surface.prm";
-    dealii::ParameterHandler prm;
-    ElasticCalibrationSettings::declare_parameters (prm);
-    scene::SceneFile (input).parse_into (prm);
-    ElasticCalibrationSettings settings;
-    settings.parse_parameters (prm, input);
+    // The calibration with the correction.
+    const ElasticCalibrationSettings settings = shipped_input ("elastic_surface.prm");
     ASSERT_GT (settings.specimen.surface_correction, 0.);
     std::ostringstream log;
     const ElasticCalibration c = calibrate_elastic (settings, output ("surface_calibration"), log);
