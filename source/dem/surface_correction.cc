@@ -8,27 +8,26 @@ namespace spall::dem
 {
   namespace
   {
-    /** The mean of @p density over the DEs deeper than @p interior_depth (or the deepest). */
+    /**
+     * The mean of @p density over the DEs deeper than @p interior_depth; over the deeper
+     * half of the deepest if fewer than 10 are (a part too thin to have an interior).
+     */
     double
     bulk_value (const std::vector<double> &density, const std::vector<double> &depth, const double interior_depth)
     {
-      double deepest = 0.;
-      for (const double d : depth)
-        deepest = std::max (deepest, d);
-      for (const double threshold : {interior_depth, 0.5 * deepest})
-        {
-          double sum = 0.;
-          std::size_t count = 0;
-          for (std::size_t i = 0; i < density.size (); ++i)
-            if (depth[i] > threshold)
-              {
-                sum += density[i];
-                ++count;
-              }
-          if (count >= 10 || threshold < interior_depth)
-            return count > 0 ? sum / static_cast<double> (count) : 0.;
-        }
-      return 0.;
+      const std::size_t interior =
+        static_cast<std::size_t> (std::count_if (depth.begin (), depth.end (), [&] (double d) { return d > interior_depth; }));
+      const double threshold =
+        interior >= 10 ? interior_depth : 0.5 * *std::max_element (depth.begin (), depth.end ());
+      double sum = 0.;
+      std::size_t count = 0;
+      for (std::size_t i = 0; i < density.size (); ++i)
+        if (depth[i] > threshold)
+          {
+            sum += density[i];
+            ++count;
+          }
+      return count > 0 ? sum / static_cast<double> (count) : 0.;
     }
   } // namespace
 

@@ -5,6 +5,9 @@
 // - simply supported, under a static midspan load (thesis §3.3.3.1, examples/rebar/
 //   rc_beam_static.prm, 2.5 minutes): the deflection within 3 % of F L^3 / (48 E I) with
 //   the homogenised section (thesis +1.5 %).
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,37 +60,23 @@ namespace
       {
         const double w = 2. * M_PI / period;
         // Normal equations of the three unknowns.
-        double m[3][3] = {}, r[3] = {};
+        dealii::FullMatrix<double> normal (3, 3);
+        dealii::Vector<double> rhs (3), x (3);
         std::size_t n = 0;
         for (std::size_t k = 0; k < t.size (); ++k)
           if (t[k] >= from)
             {
               const double f[3] = {1., std::cos (w * t[k]), std::sin (w * t[k])};
-              for (int i = 0; i < 3; ++i)
+              for (unsigned int i = 0; i < 3; ++i)
                 {
-                  r[i] += f[i] * z[k];
-                  for (int j = 0; j < 3; ++j)
-                    m[i][j] += f[i] * f[j];
+                  rhs[i] += f[i] * z[k];
+                  for (unsigned int j = 0; j < 3; ++j)
+                    normal (i, j) += f[i] * f[j];
                 }
               ++n;
             }
-        // Gauss elimination (the matrix is symmetric positive definite).
-        for (int i = 0; i < 3; ++i)
-          for (int j = i + 1; j < 3; ++j)
-            {
-              const double q = m[j][i] / m[i][i];
-              for (int k = i; k < 3; ++k)
-                m[j][k] -= q * m[i][k];
-              r[j] -= q * r[i];
-            }
-        double x[3];
-        for (int i = 2; i >= 0; --i)
-          {
-            x[i] = r[i];
-            for (int k = i + 1; k < 3; ++k)
-              x[i] -= m[i][k] * x[k];
-            x[i] /= m[i][i];
-          }
+        normal.gauss_jordan ();
+        normal.vmult (x, rhs);
         double misfit = 0.;
         for (std::size_t k = 0; k < t.size (); ++k)
           if (t[k] >= from)
