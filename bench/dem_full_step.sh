@@ -17,6 +17,7 @@ corners=$(python3 -c "import sys; print(';'.join(f'{s},{s},{s}' for s in sys.arg
 results=(--result "DEs = summary(dem/DEs)" --result "links = summary(dem/cohesive links)"
          --result "steps = summary(steps)" --result "loop = summary(loop wall time)"
          --result "link updates/s = summary(link updates per second)"
+         --result "prepare = summary(wall time per phase/prepare)"
          --result "internal = summary(wall time per phase/forces: internal)"
          --result "predict = summary(wall time per phase/predict)"
          --result "velocities = summary(wall time per phase/update velocities)"
@@ -34,6 +35,7 @@ mpirun -np 2 --oversubscribe "$spall" run "$scene" --output "$work/meppen" --for
 python3 - "$work" << 'PY'
 import json, sys
 work = sys.argv[1]
+# "internal": the phases "prepare" (ghost refresh, redistributions) and "forces: internal".
 print("ranks  DEs       links      steps  loop [s]  link updates/core-s  DE-steps/core-s  internal "
       "(cohesive links, contacts)  predict+velocities  observers")
 for ranks in (1, 2):
@@ -44,7 +46,7 @@ for ranks in (1, 2):
         loop = run["loop"]
         print(f"{ranks:<6} {run['DEs']:<9.0f} {run['links']:<10.0f} {run['steps']:<6.0f} {loop:<9.2f} "
               f"{run['link updates/s'] / ranks:<20.3g} {run['DEs'] * run['steps'] / loop / ranks:<16.3g} "
-              f"{100 * run['internal'] / loop:5.1f} % ({100 * run['cohesive'] / loop:4.1f} %, "
+              f"{100 * (run['prepare'] + run['internal']) / loop:5.1f} % ({100 * run['cohesive'] / loop:4.1f} %, "
               f"{100 * run['contacts'] / loop:4.1f} %)   {100 * (run['predict'] + run['velocities']) / loop:5.1f} %"
               f"             {100 * run['observers'] / loop:5.1f} %")
 m = json.load(open(f"{work}/meppen/summary.json"))

@@ -60,7 +60,8 @@ add_test(NAME mpi/distribution
 set_tests_properties(mpi/distribution PROPERTIES LABELS mpi TIMEOUT 120
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
-# np = 2 against np = 1 (label mpi): same history to 1e-10, same counts (compare_runs.py).
+# np = 2 (or the --ranks given first, e.g. 2,3) against np = 1 (label mpi): same history
+# to 1e-10, same counts (compare_runs.py).
 function(add_mpi_comparison name scene)
   add_test(NAME "mpi/same_result/${name}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_history.sh $<TARGET_FILE:spall>
@@ -88,6 +89,9 @@ add_mpi_comparison(rc_cube tests/mpi/rc_cube_spin.prm)
 # the same step), and the axial waves it starts reach 1e-6 of the load; the deflection,
 # energies and bending reactions agree to 1e-13.
 add_mpi_comparison(bar_weld tests/verification/bar_welded_cantilever.prm --tolerance 1e-5)
+# DEs and an FE solid on one partition, repartitioned by their summed weights mid-run
+# ([design]): np = 2 and np = 3 against np = 1, and the load of both parts balanced.
+add_mpi_comparison(dem_and_solid tests/mpi/dem_and_solid.prm --ranks 2,3 --min-repartitions 3 --max-imbalance 1.1)
 
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite
@@ -109,6 +113,8 @@ add_restart_test(held_shear tests/mpi/held_shear.prm 2 mpi)
 add_restart_test(wall_impact tests/verification/wall_impact.prm 1 verification)
 add_restart_test(repartition tests/mpi/repartition.prm 2 mpi)
 add_restart_test(cantilever_pulse tests/mpi/cantilever_pulse.prm 2 mpi)
+# The partition the DEs and the solid share, and the solid's state moved with it.
+add_restart_test(dem_and_solid tests/mpi/dem_and_solid.prm 3 mpi)
 # Bars and bond links: fibres, orientations, bond states (and on 2 ranks their owners).
 add_restart_test(pull_out examples/rebar/pull_out.prm 1 verification)
 add_restart_test(pull_out examples/rebar/pull_out.prm 2 mpi)

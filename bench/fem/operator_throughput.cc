@@ -39,7 +39,7 @@ namespace
                  const spall::fem::ElasticityOperator::Kind kind, spall::fem::Vector &y, const unsigned int repeats)
   {
     auto start = Clock::now ();
-    op.reinit (dofs, degree, spall::fem::ElasticMaterial (), kind);
+    op.reinit (dofs, degree, spall::base::ElasticMaterial (), kind);
     Timing timing{seconds_since (start), 0.};
     spall::fem::Vector x;
     op.initialize_vector (x);

@@ -17,7 +17,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <random>
 
 namespace spall::bars
 {
@@ -66,22 +65,18 @@ namespace spall::bars
                         const std::string &scene_file)
   {
     std::map<std::string, Steel> steels;
-    for (const auto &name : contents.instances ("Bars", "Steel"))
-      {
-        prm.enter_subsection (name);
-        steels[name].name = name;
-        steels[name].parse_parameters (prm, scene_file + ", subsection 'Bars/" + name + "'");
-        prm.leave_subsection ();
-      }
+    base::for_each_instance (prm, contents, "Bars", "Steel", scene_file,
+                             [&] (const std::string &name, const std::string &where) {
+                               steels[name].name = name;
+                               steels[name].parse_parameters (prm, where);
+                             });
     std::vector<BarPolyline> layout;
     auto read = [&] (const std::string &prefix, auto parse) {
-      for (const auto &name : contents.instances ("Bars", prefix))
-        {
-          prm.enter_subsection (name);
-          for (auto &bar : parse (prm, name, scene_file + ", subsection 'Bars/" + name + "'"))
-            layout.push_back (bar);
-          prm.leave_subsection ();
-        }
+      base::for_each_instance (prm, contents, "Bars", prefix, scene_file,
+                               [&] (const std::string &name, const std::string &where) {
+                                 for (auto &bar : parse (prm, name, where))
+                                   layout.push_back (bar);
+                               });
     };
     read ("Bar", [] (const auto &p, const std::string &name, const std::string &where) {
       return std::vector<BarPolyline>{StraightBar::parse_parameters (p, name, where)};
@@ -135,10 +130,9 @@ namespace spall::bars
         }
     initial_position = position = network.nodes;
     const std::size_t n = position.size ();
-    velocity.assign (n, {});
-    angular_velocity.assign (n, {});
-    force.assign (n, {});
-    moment.assign (n, {});
+    for (auto *w : {&velocity, &angular_velocity, &previous_velocity, &previous_angular_velocity, &own_force,
+                    &own_moment, &force, &moment})
+      w->assign (n, {});
     orientation.assign (n, Quaternion{});
     for (std::size_t e = 0; e < elements.size (); ++e)
       {
@@ -150,7 +144,7 @@ namespace spall::bars
     last_deformation.assign (elements.size (), {});
     inverse_mass.assign (n, 1.);
     inverse_inertia.assign (n, 1.);
-    tied.assign (n, 0);
+    slaved.assign (n, 0);
     for (std::size_t i = 0; i < n; ++i)
       {
         if (network.supports[i] != Support::free)
@@ -158,22 +152,6 @@ namespace spall::bars
         if (network.supports[i] == Support::clamped)
           inverse_inertia[i] = 0.;
       }
-  }
-
-  void
-  BarPart::tie_node (const std::uint32_t node, const bool rotations, const std::string &where)
-  {
-    base::check_input (inverse_mass[node] > 0. && (!rotations || inverse_inertia[node] > 0.),
-                       where + ": the bar node at " + base::to_string (initial_position[node]) +
-                         " is already held by a support, an imposed velocity or another tie");
-    for (const auto &load : point_loads)
-      base::check_input (std::find (load.nodes.begin (), load.nodes.end (), node) == load.nodes.end (),
-                         where + ": the bar node at " + base::to_string (initial_position[node]) +
-                           " carries the point load '" + load.name + "'; load the part it is tied to instead");
-    inverse_mass[node] = 0.;
-    if (rotations)
-      inverse_inertia[node] = 0.;
-    tied[node] = 1;
   }
 
   void
@@ -225,58 +203,48 @@ namespace spall::bars
       base::check_input (!nodes.empty (), where + ": region '" + region_text + "' holds no bar node");
       return nodes;
     };
-    for (const auto &name : contents.instances ("Bars", "Imposed velocity"))
-      {
-        const std::string where = scene_file + ", subsection 'Bars/" + name + "'";
-        prm.enter_subsection (name);
-        BarImposedVelocity motion;
-        motion.name = name;
-        motion.parse_parameters (prm, where);
-        prm.leave_subsection ();
-        motion.nodes = select_nodes (motion.region, where);
-        motion.last_reaction.assign (motion.nodes.size (), {});
-        for (const auto node : motion.nodes)
-          {
-            base::check_input (inverse_mass[node] > 0., where + ": a node is already held by a support or another "
-                                                               "imposed velocity; their regions must not overlap");
-            inverse_mass[node] = 0.;
-            if (motion.hold_rotations)
-              inverse_inertia[node] = 0.;
-          }
-        imposed.push_back (motion);
-      }
-    for (const auto &name : contents.instances ("Bars", "Point load"))
-      {
-        const std::string where = scene_file + ", subsection 'Bars/" + name + "'";
-        prm.enter_subsection (name);
-        BarPointLoad load;
-        load.name = name;
-        load.parse_parameters (prm, where);
-        prm.leave_subsection ();
-        load.nodes = select_nodes (load.region, where);
-        point_loads.push_back (load);
-      }
-    for (const auto &name : contents.instances ("Bars", "Probe"))
-      {
-        prm.enter_subsection (name);
-        BarProbe probe;
-        probe.parse_parameters (prm, name);
-        prm.leave_subsection ();
-        double closest = std::numeric_limits<double>::max ();
-        const std::size_t n = probe.at_node () ? position.size () : elements.size ();
-        for (std::size_t i = 0; i < n; ++i)
-          {
-            const base::Vec3 x = probe.at_node () ? initial_position[i]
-                                                  : 0.5 * (initial_position[elements[i][0]] +
-                                                           initial_position[elements[i][1]]);
-            if (base::norm (x - probe.point) < closest)
-              {
-                closest = base::norm (x - probe.point);
-                probe.index = static_cast<std::uint32_t> (i);
-              }
-          }
-        probes.push_back (probe);
-      }
+    base::for_each_instance (prm, contents, "Bars", "Imposed velocity", scene_file,
+                             [&] (const std::string &name, const std::string &where) {
+                               BarImposedVelocity &motion = imposed.emplace_back ();
+                               motion.name = name;
+                               motion.parse_parameters (prm, where);
+                               motion.nodes = select_nodes (motion.region, where);
+                               motion.last_reaction.assign (motion.nodes.size (), {});
+                               for (const auto node : motion.nodes)
+                                 {
+                                   base::check_input (inverse_mass[node] > 0.,
+                                                      where + ": a node is already held by a support or another "
+                                                              "imposed velocity; their regions must not overlap");
+                                   inverse_mass[node] = 0.;
+                                   if (motion.hold_rotations)
+                                     inverse_inertia[node] = 0.;
+                                 }
+                             });
+    base::for_each_instance (prm, contents, "Bars", "Point load", scene_file,
+                             [&] (const std::string &name, const std::string &where) {
+                               BarPointLoad &load = point_loads.emplace_back ();
+                               load.name = name;
+                               load.parse_parameters (prm, where);
+                               load.nodes = select_nodes (load.region, where);
+                             });
+    base::for_each_instance (prm, contents, "Bars", "Probe", scene_file,
+                             [&] (const std::string &name, const std::string &) {
+                               BarProbe &probe = probes.emplace_back ();
+                               probe.parse_parameters (prm, name);
+                               double closest = std::numeric_limits<double>::max ();
+                               const std::size_t n = probe.at_node () ? position.size () : elements.size ();
+                               for (std::size_t i = 0; i < n; ++i)
+                                 {
+                                   const base::Vec3 x = probe.at_node () ? initial_position[i]
+                                                                         : 0.5 * (initial_position[elements[i][0]] +
+                                                                                  initial_position[elements[i][1]]);
+                                   if (base::norm (x - probe.point) < closest)
+                                     {
+                                       closest = base::norm (x - probe.point);
+                                       probe.index = static_cast<std::uint32_t> (i);
+                                     }
+                                 }
+                             });
   }
 
   double
@@ -334,10 +302,10 @@ namespace spall::bars
         BeamResponse response;
         const BeamNodalForces nodal = element_forces (e, position, orientation, deformation, response,
                                                       commit ? fibres.data () + fibre_offset[e] : nullptr);
-        force[a] += nodal.force_a;
-        force[b] += nodal.force_b;
-        moment[a] += nodal.moment_a;
-        moment[b] += nodal.moment_b;
+        own_force[a] += nodal.force_a;
+        own_force[b] += nodal.force_b;
+        own_moment[a] += nodal.moment_a;
+        own_moment[b] += nodal.moment_b;
         if (commit)
           {
             // Trapezoidal work of the generalised forces over the step: the elastic
@@ -368,97 +336,109 @@ namespace spall::bars
   void
   BarPart::zero_forces ()
   {
-    std::fill (force.begin (), force.end (), base::Vec3{});
-    std::fill (moment.begin (), moment.end (), base::Vec3{});
-    std::fill (coupling.begin (), coupling.end (), base::Vec3{});
-    std::fill (slip.begin (), slip.end (), 0.);
+    for (auto *w : {&own_force, &own_moment, &force, &moment})
+      std::fill (w->begin (), w->end (), base::Vec3{});
   }
 
   void
-  BarPart::add_internal_forces (double, const double dt_increment)
+  BarPart::add_internal_forces (const time::StepTime &step)
   {
-    add_element_forces (dt_increment > 0.);
+    add_element_forces (step.advancing);
   }
 
   void
-  BarPart::add_external_forces (const double time, const double dt)
+  BarPart::add_external_forces (const time::StepTime &step)
   {
-    if (!coupling.empty ())
-      {
-        // Each rank added the interactions of its DEs: sum them, identically everywhere.
-        parallel::sum_in_place (reinterpret_cast<double *> (coupling.data ()), 3 * coupling.size ());
-        for (std::size_t i = 0; i < coupling.size (); ++i)
-          force[i] += coupling[i];
-      }
     for (auto &load : point_loads)
       {
-        const double g = load.function.value (time), share = 1. / static_cast<double> (load.nodes.size ());
-        double power = 0.;
+        const double g = load.function.value (step.time), share = 1. / static_cast<double> (load.nodes.size ());
+        double unit_power = 0.;
         for (const auto node : load.nodes)
           {
-            force[node] += g * share * load.force;
-            moment[node] += g * share * load.moment;
-            power += share * (base::dot (load.force, velocity[node]) + base::dot (load.moment, angular_velocity[node]));
+            own_force[node] += g * share * load.force;
+            own_moment[node] += g * share * load.moment;
+            unit_power +=
+              share * (base::dot (load.force, velocity[node]) + base::dot (load.moment, angular_velocity[node]));
           }
-        // ½ (F^n + F^{n+1})·(x^{n+1} − x^n), as the other parts' loads.
-        load.work += 0.5 * dt * (g + load.last_factor) * power;
-        load.last_factor = g;
-      }
-    for (auto &motion : imposed)
-      {
-        motion.reaction = base::Vec3{};
-        double power = 0.;
-        for (std::size_t k = 0; k < motion.nodes.size (); ++k)
-          {
-            const auto node = motion.nodes[k];
-            // What must be added to the force to give the imposed acceleration.
-            const base::Vec3 r =
-              dt > 0. ? (mass[node] / dt) * (imposed_velocity (motion, time + 0.5 * dt) - velocity[node]) - force[node]
-                      : -1. * force[node];
-            power += base::dot (r + motion.last_reaction[k], velocity[node]);
-            motion.last_reaction[k] = r;
-            motion.reaction += r;
-          }
-        motion.work += 0.5 * dt * power;
+        load.work.add (g, unit_power, step.increment ());
       }
   }
 
   void
-  BarPart::update_velocities (const double time_mid, const double dt)
+  BarPart::finish_forces ()
   {
-    // ½ m v_old·v_new, the kinetic energy central differences conserve; the damping
-    // force -alpha m v uses the half-step velocity, explicitly.
+    // Each rank added the interactions of its share (the bond's of its DEs): sum them,
+    // identically everywhere, and add the elements' and loads', which every rank has.
+    Assert (force.size () == own_force.size (), dealii::ExcInternalError ());
+    if (receiving && parallel::n_ranks () > 1)
+      for (auto *w : {&force, &moment})
+        parallel::sum_in_place (reinterpret_cast<double *> (w->data ()), 3 * w->size ());
+    for (std::size_t i = 0; i < force.size (); ++i)
+      {
+        force[i] += own_force[i];
+        moment[i] += own_moment[i];
+      }
+  }
+
+  void
+  BarPart::update_velocities (const double dt)
+  {
+    // The damping force -alpha m v uses the half-step velocity, explicitly. A held
+    // rotation's spin is 0; a held translation keeps its velocity for its constraint.
+    previous_velocity = velocity;
+    previous_angular_velocity = angular_velocity;
+    for (std::size_t i = 0; i < position.size (); ++i)
+      {
+        if (inverse_mass[i] > 0.)
+          velocity[i] += dt * inverse_mass[i] * (force[i] - mass_damping * mass[i] * velocity[i]);
+        angular_velocity[i] =
+          inverse_inertia[i] > 0.
+            ? angular_velocity[i] + dt * inverse_inertia[i] * (moment[i] - mass_damping * inertia[i] * angular_velocity[i])
+            : base::Vec3{};
+      }
+  }
+
+  void
+  BarPart::constrain_velocities (const time::StepTime &step)
+  {
+    for (const auto &motion : imposed)
+      for (const auto node : motion.nodes)
+        velocity[node] = imposed_velocity (motion, step.middle ());
+  }
+
+  void
+  BarPart::close_step (const time::StepTime &step)
+  {
+    // ½ m v_old·v_new, the kinetic energy central differences conserve, of what this
+    // part carries; the damping's work over the step.
     double twice_translational = 0., twice_rotational = 0., damping_power = 0.;
     for (std::size_t i = 0; i < position.size (); ++i)
       {
-        const base::Vec3 v_new =
-          inverse_mass[i] > 0. ? velocity[i] + dt * inverse_mass[i] * (force[i] - mass_damping * mass[i] * velocity[i])
-                               : velocity[i];
-        const base::Vec3 w_new =
-          inverse_inertia[i] > 0.
-            ? angular_velocity[i] +
-                dt * inverse_inertia[i] * (moment[i] - mass_damping * inertia[i] * angular_velocity[i])
-            : base::Vec3{};
+        const base::Vec3 &v_old = previous_velocity[i], &w_old = previous_angular_velocity[i];
         if (inverse_mass[i] > 0.)
-          damping_power += mass[i] * base::dot (velocity[i], velocity[i] + v_new);
+          damping_power += mass[i] * base::dot (v_old, v_old + velocity[i]);
         if (inverse_inertia[i] > 0.)
-          damping_power += inertia[i] * base::dot (angular_velocity[i], angular_velocity[i] + w_new);
-        if (!tied[i])
-          twice_translational += mass[i] * base::dot (velocity[i], v_new);
-        twice_rotational += inertia[i] * base::dot (angular_velocity[i], w_new);
-        velocity[i] = v_new;
-        angular_velocity[i] = w_new;
+          damping_power += inertia[i] * base::dot (w_old, w_old + angular_velocity[i]);
+        if (!translation_slaved (i))
+          twice_translational += mass[i] * base::dot (v_old, velocity[i]);
+        if (!rotation_slaved (i))
+          twice_rotational += inertia[i] * base::dot (w_old, angular_velocity[i]);
       }
-    damped += 0.5 * dt * mass_damping * damping_power;
-    for (const auto &motion : imposed)
-      for (const auto node : motion.nodes)
-        {
-          const base::Vec3 v_new = imposed_velocity (motion, time_mid);
-          twice_translational += mass[node] * base::dot (velocity[node], v_new - velocity[node]);
-          velocity[node] = v_new;
-        }
+    damped += 0.5 * step.dt * mass_damping * damping_power;
     kinetic_translational = 0.5 * twice_translational;
     kinetic_rotational = 0.5 * twice_rotational;
+    for (auto &motion : imposed)
+      {
+        motion.reaction.start ();
+        for (std::size_t k = 0; k < motion.nodes.size (); ++k)
+          {
+            const auto node = motion.nodes[k];
+            motion.reaction.add (time::imposed_reaction (mass[node], previous_velocity[node], velocity[node],
+                                                         force[node], step.increment ()),
+                                 motion.last_reaction[k], previous_velocity[node]);
+          }
+        motion.reaction.finish (step.increment ());
+      }
   }
 
   void
@@ -468,17 +448,12 @@ namespace spall::bars
       {
         velocity[i] -= 0.5 * dt * inverse_mass[i] * force[i];
         angular_velocity[i] -= 0.5 * dt * inverse_inertia[i] * moment[i];
-      }
-    for (std::size_t i = 0; i < position.size (); ++i)
-      {
         if (inverse_mass[i] == 0.)
           velocity[i] = base::Vec3{};
         if (inverse_inertia[i] == 0.)
           angular_velocity[i] = base::Vec3{};
       }
-    for (const auto &motion : imposed)
-      for (const auto node : motion.nodes)
-        velocity[node] = imposed_velocity (motion, -0.5 * dt);
+    constrain_velocities ({-dt, dt, false});
   }
 
   void
@@ -495,9 +470,9 @@ namespace spall::bars
     ledger.elastic += elastic;
     ledger.dissipated += internal_work - elastic + damped;
     for (const auto &load : point_loads)
-      ledger.external_work += load.work;
+      ledger.external_work += load.work.work_done ();
     for (const auto &motion : imposed)
-      ledger.external_work += motion.work;
+      ledger.external_work += motion.reaction.work_done ();
   }
 
   bool
@@ -574,10 +549,69 @@ namespace spall::bars
   BarPart::power_iteration_start (std::vector<double> &x) const
   {
     for (std::size_t k = 0; k < n_dofs (); ++k)
+      x[k] = time::power_iteration_value (0xB5AD4ECEDA1CE2A9ULL, k);
+  }
+
+  void
+  BarPart::power_displacements (const std::vector<double> &x, std::vector<base::Vec3> &displacement,
+                                std::vector<base::Vec3> &rotation) const
+  {
+    // Rank 0 holds the network's share of the iterate; every rank holds the network.
+    const std::size_t n = position.size ();
+    std::vector<double> all (6 * n, 0.);
+    if (parallel::this_rank () == 0)
+      std::copy (x.begin (), x.end (), all.begin ());
+    parallel::broadcast_bytes (all.data (), all.size () * sizeof (double), 0);
+    displacement.resize (n);
+    rotation.resize (n);
+    for (std::size_t i = 0; i < n; ++i)
       {
-        std::mt19937_64 random (0xB5AD4ECEDA1CE2A9ULL + k);
-        x[k] = std::uniform_real_distribution<double> (-1., 1.) (random);
+        displacement[i] = std::sqrt (inverse_mass[i]) * base::Vec3{all[6 * i], all[6 * i + 1], all[6 * i + 2]};
+        rotation[i] = std::sqrt (inverse_inertia[i]) * base::Vec3{all[6 * i + 3], all[6 * i + 4], all[6 * i + 5]};
       }
+  }
+
+  void
+  BarPart::add_power_forces (const std::vector<base::Vec3> &f, const std::vector<base::Vec3> &m,
+                             std::vector<double> &y) const
+  {
+    const std::size_t n = position.size ();
+    std::vector<double> sums (6 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          sums[6 * i + d] = f[i][d];
+          sums[6 * i + 3 + d] = m[i][d];
+        }
+    parallel::sum_in_place (sums);
+    if (parallel::this_rank () != 0)
+      return;
+    for (std::size_t i = 0; i < n; ++i)
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          y[6 * i + d] -= std::sqrt (inverse_mass[i]) * sums[6 * i + d];
+          y[6 * i + 3 + d] -= std::sqrt (inverse_inertia[i]) * sums[6 * i + 3 + d];
+        }
+  }
+
+  time::PointView
+  BarPart::points ()
+  {
+    time::PointView view;
+    view.n_owned = view.n_held = position.size ();
+    view.replicated = true;
+    view.position = position.data ();
+    view.initial_position = initial_position.data ();
+    view.velocity = velocity.data ();
+    view.angular_velocity = angular_velocity.data ();
+    view.force = force.data ();
+    view.moment = moment.data ();
+    view.mass = mass.data ();
+    view.inverse_mass = inverse_mass.data ();
+    view.inertia = inertia.data ();
+    view.inverse_inertia = inverse_inertia.data ();
+    view.slaved = slaved.data ();
+    return view;
   }
 
   time::FastestPoint
@@ -586,15 +620,12 @@ namespace spall::bars
     time::FastestPoint fastest;
     if (parallel::this_rank () != 0)
       return fastest;
-    for (std::size_t i = 0; i < position.size (); ++i)
+    for (std::size_t i = 0; i < position.size () && std::isfinite (fastest.kinetic_energy); ++i)
       {
-        const double energy = 0.5 * mass[i] * base::norm_square (velocity[i]);
-        if (energy > fastest.kinetic_energy || !std::isfinite (energy))
-          {
-            fastest = {energy, base::norm (velocity[i]), position[i], time::FastestPoint::Kind::bar_node, i};
-            if (!std::isfinite (energy))
-              break;
-          }
+        // A node another part carries moves with it: its speed is that part's.
+        const double energy = translation_slaved (i) ? 0. : 0.5 * mass[i] * base::norm_square (velocity[i]);
+        if (fastest.is_exceeded_by (energy))
+          fastest = {energy, base::norm (velocity[i]), position[i], time::FastestPoint::Kind::bar_node, i};
       }
     return fastest;
   }

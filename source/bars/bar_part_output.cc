@@ -16,11 +16,7 @@ namespace spall::bars
   void
   BarPart::write_output (const std::string &directory, const unsigned int index, const double time)
   {
-    // Every rank holds the same network: rank 0 writes it, as one piece, with the bond
-    // slips of every rank's links.
-    std::vector<double> slips = slip;
-    if (!slips.empty ())
-      parallel::max_in_place (slips);
+    // Every rank holds the same network: rank 0 writes it, as one piece.
     if (parallel::this_rank () != 0)
       return;
     io::PointsAndLines grid;
@@ -55,13 +51,7 @@ namespace spall::bars
         cut.values.push_back (last_response[e].cut ? 1. : 0.);
       }
     grid.cell_data = {axial, stress, plastic, cut};
-    if (!slips.empty ())
-      grid.cell_data.push_back ({"bond slip", 1, slips});
-    const std::string frame = "bars_" + dealii::Utilities::int_to_string (index, 5) + ".vtu";
-    io::write_vtu (directory + "/" + frame, grid);
-    if (!pvd)
-      pvd = std::make_unique<io::PvdRecord> (directory + "/bars.pvd");
-    pvd->add (time, frame);
+    io::write_whole_frame (frames, directory, index, time, grid);
   }
 
   std::vector<std::string>
@@ -70,8 +60,8 @@ namespace spall::bars
     std::vector<std::string> columns = {"momentum x",         "momentum y",         "momentum z",
                                         "angular momentum x", "angular momentum y", "angular momentum z"};
     for (const auto &motion : imposed)
-      for (const char *c : {" reaction x", " reaction y", " reaction z"})
-        columns.push_back (motion.name + c);
+      for (const std::string &c : time::reaction_columns (motion.name))
+        columns.push_back (c);
     for (const auto &probe : probes)
       columns.push_back (probe.name);
     return columns;
@@ -102,19 +92,19 @@ namespace spall::bars
     base::Vec3 momentum, angular;
     for (std::size_t i = 0; i < position.size (); ++i)
       {
-        if (!tied[i])
+        if (!translation_slaved (i))
           {
             momentum += mass[i] * velocity[i];
             angular += mass[i] * base::cross (position[i], velocity[i]);
           }
-        if (!tied[i] || inverse_inertia[i] > 0.)
+        if (!rotation_slaved (i))
           angular += inertia[i] * angular_velocity[i];
       }
     for (const base::Vec3 *sum : {&momentum, &angular})
       values.insert (values.end (), {sum->x, sum->y, sum->z});
     for (const auto &motion : imposed)
       for (unsigned int d = 0; d < 3; ++d)
-        values.push_back (motion.reaction[d]);
+        values.push_back (motion.reaction.total ()[d]);
     for (const auto &probe : probes)
       values.push_back (probe_value (probe));
   }
@@ -151,32 +141,31 @@ namespace spall::bars
         << element_time_step << " s\n";
   }
 
+  template <typename Self, typename Archive>
+  void
+  BarPart::transfer_state (Self &self, Archive &archive)
+  {
+    archive.field (self.position).field (self.velocity).field (self.angular_velocity).field (self.orientation);
+    archive.field (self.fibres).field (self.last_response).field (self.last_deformation);
+    archive.field (self.damped).field (self.internal_work);
+    archive.field (self.kinetic_translational).field (self.kinetic_rotational);
+    for (auto &motion : self.imposed)
+      {
+        archive.field (motion.last_reaction);
+        time::ReactionRecord::transfer (motion.reaction, archive);
+      }
+    for (auto &load : self.point_loads)
+      time::LoadWork::transfer (load.work, archive);
+    self.frames.transfer (archive);
+  }
+
   void
   BarPart::save_state (io::ArchiveWriter &out) const
   {
     out.section ("bars");
     out.put (static_cast<std::uint64_t> (position.size ()));
     out.put (static_cast<std::uint64_t> (elements.size ()));
-    for (const auto *w : {&position, &velocity, &angular_velocity})
-      out.put (*w);
-    out.put (orientation);
-    out.put (fibres);
-    out.put (last_response);
-    out.put (last_deformation);
-    for (const double value : {damped, internal_work, kinetic_translational, kinetic_rotational})
-      out.put (value);
-    for (const auto &motion : imposed)
-      {
-        out.put (motion.reaction);
-        out.put (motion.last_reaction);
-        out.put (motion.work);
-      }
-    for (const auto &load : point_loads)
-      {
-        out.put (load.last_factor);
-        out.put (load.work);
-      }
-    io::save_pvd (out, pvd);
+    transfer_state (*this, out);
   }
 
   void
@@ -189,25 +178,7 @@ namespace spall::bars
     base::check_input (n_nodes == position.size () && n_elements == elements.size (),
                        "checkpoint file '" + in.source () + "' holds " + std::to_string (n_elements) +
                          " bar elements, the scene " + std::to_string (elements.size ()));
-    for (auto *w : {&position, &velocity, &angular_velocity})
-      in.get (*w);
-    in.get (orientation);
-    in.get (fibres);
-    in.get (last_response);
-    in.get (last_deformation);
-    for (double *value : {&damped, &internal_work, &kinetic_translational, &kinetic_rotational})
-      in.get (*value);
-    for (auto &motion : imposed)
-      {
-        in.get (motion.reaction);
-        in.get (motion.last_reaction);
-        in.get (motion.work);
-      }
-    for (auto &load : point_loads)
-      {
-        in.get (load.last_factor);
-        in.get (load.work);
-      }
-    io::load_pvd (in, pvd, output_directory);
+    transfer_state (*this, in);
+    frames.rewrite (output_directory);
   }
 } // namespace spall::bars

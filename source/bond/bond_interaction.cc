@@ -1,11 +1,13 @@
+#include <deal.II/base/exceptions.h>
+
 #include <spall/bars/bar_part.h>
 #include <spall/base/exceptions.h>
 #include <spall/bond/bar_surface.h>
 #include <spall/bond/bond_geometry.h>
 #include <spall/bond/bond_interaction.h>
-#include <spall/dem/dem_part.h>
 #include <spall/io/archive.h>
 #include <spall/io/json_writer.h>
+#include <spall/time/eigenfrequency_estimate.h>
 #include <spall/parallel/exchange.h>
 #include <spall/parallel/reductions.h>
 
@@ -29,16 +31,17 @@ namespace spall::bond
     }
   } // namespace
 
-  BondInteraction::BondInteraction (const BondSettings &settings, dem::DemPart &dem_part, bars::BarPart &bar_part,
+  BondInteraction::BondInteraction (const BondSettings &settings, time::PointPart &des, bars::BarPart &bars,
                                     const std::string &scene_file)
-    : dem (&dem_part), bars (&bar_part), normal_law (settings.normal), tangential_law (*settings.curve)
+    : des (des), bars (bars), normal_law (settings.normal), tangential_law (*settings.curve),
+      write_links (settings.write_links)
   {
     create_links (settings);
     // Every rank holds every link: the check is the same everywhere.
     base::check_input (!links.empty (),
                        scene_file + ", subsection 'Bond': no DE lies within the creation distance of a bar; "
                                     "check that the bars run through the DEM zone");
-    bars->use_interaction_forces ();
+    bars.receive_point_forces ();
     index_owned_des ();
     compute_time_step ();
     // The damping coefficients need the masses of compute_time_step's pass.
@@ -54,19 +57,20 @@ namespace spall::bond
   void
   BondInteraction::create_links (const BondSettings &settings)
   {
-    const dem::ParticleStore &des = dem->store ();
+    const time::PointView de = des.points ();
+    base::check_input (de.radius != nullptr, "subsection 'Bond': the part it bonds to the bars has no radii");
     double smallest_radius = std::numeric_limits<double>::max ();
-    for (std::size_t i = 0; i < des.n_owned; ++i)
-      smallest_radius = std::min (smallest_radius, des.radius[i]);
+    for (std::size_t i = 0; i < de.n_owned; ++i)
+      smallest_radius = std::min (smallest_radius, de.radius[i]);
     smallest_radius = parallel::min (smallest_radius);
-    const auto &x = bars->positions ();
-    const auto &nodes = bars->element_nodes ();
+    const auto &x = bars.positions ();
+    const auto &nodes = bars.element_nodes ();
     // Elements by the cells of a grid that their creation cylinders touch.
     std::vector<double> reach (nodes.size ());
     double cell = 0.;
     for (std::size_t e = 0; e < nodes.size (); ++e)
       {
-        const double bar_radius = 0.5 * bars->element_diameter (e);
+        const double bar_radius = 0.5 * bars.element_diameter (e);
         const double lambda = settings.creation_factor ? *settings.creation_factor
                                                        : bond_creation_coefficient (bar_radius, smallest_radius);
         lambda_used = std::max (lambda_used, lambda);
@@ -93,18 +97,18 @@ namespace spall::bond
       }
     // For each owned DE, the nearest element of each bar it projects on within reach.
     std::vector<BondLink> mine;
-    for (std::size_t i = 0; i < des.n_owned; ++i)
+    for (std::size_t i = 0; i < de.n_owned; ++i)
       {
-        const auto found = grid.find (cell_of (des.position[i]));
+        const auto found = grid.find (cell_of (de.position[i]));
         if (found == grid.end ())
           continue;
         std::map<std::uint32_t, std::pair<double, std::uint32_t>> nearest_by_bar;
         for (const std::uint32_t e : found->second)
           {
-            const BondKinematics k = bond_kinematics (x[nodes[e][0]], x[nodes[e][1]], des.position[i]);
+            const BondKinematics k = bond_kinematics (x[nodes[e][0]], x[nodes[e][1]], de.position[i]);
             if (k.projection < 0. || k.projection > k.length || k.distance > reach[e])
               continue;
-            const std::uint32_t bar = bars->element_bars ()[e];
+            const std::uint32_t bar = bars.element_bars ()[e];
             const auto known = nearest_by_bar.find (bar);
             if (known == nearest_by_bar.end () || k.distance < known->second.first)
               nearest_by_bar[bar] = {k.distance, e};
@@ -112,18 +116,18 @@ namespace spall::bond
         for (const auto &[bar, nearest] : nearest_by_bar)
           {
             const std::uint32_t e = nearest.second;
-            const BondKinematics k = bond_kinematics (x[nodes[e][0]], x[nodes[e][1]], des.position[i]);
+            const BondKinematics k = bond_kinematics (x[nodes[e][0]], x[nodes[e][1]], de.position[i]);
             BondLink link;
-            link.de_id = des.global_id[i];
+            link.de_id = de.global_id[i];
             link.element = link.normal_element = e;
             link.s0 = k.projection;
             link.d0 = k.length;
             link.h0 = k.distance;
-            link.radius = des.radius[i];
-            link.surface = interaction_surface (des.radius[i]);
+            link.radius = de.radius[i];
+            link.surface = interaction_surface (de.radius[i]);
             // A DE centred nearer the axis than its radius gets the stiffness at h = R:
             // K_N = E S / h0 would grow without bound, and the step would vanish.
-            link.k_n = normal_law.stiffness (link.surface, std::max (k.distance, des.radius[i]));
+            link.k_n = normal_law.stiffness (link.surface, std::max (k.distance, de.radius[i]));
             link.k_s = tangential_law.stiffness (link.surface);
             mine.push_back (link);
           }
@@ -136,11 +140,11 @@ namespace spall::bond
   void
   BondInteraction::share_bar_surface (const bool apply)
   {
-    std::vector<double> diameters (bars->element_nodes ().size ());
+    std::vector<double> diameters (bars.element_nodes ().size ());
     for (std::size_t e = 0; e < diameters.size (); ++e)
-      diameters[e] = bars->element_diameter (e);
+      diameters[e] = bars.element_diameter (e);
     const std::vector<double> factor = bar_surface_factors (
-      links, {bars->positions (), bars->element_nodes (), bars->element_neighbours (), diameters});
+      links, {bars.positions (), bars.element_nodes (), bars.element_neighbours (), diameters});
     double sampled = 0., shared = 0.;
     for (auto &link : links)
       {
@@ -161,11 +165,11 @@ namespace spall::bond
   void
   BondInteraction::index_owned_des ()
   {
-    const dem::ParticleStore &des = dem->store ();
+    const time::PointView de = des.points ();
     std::unordered_map<std::uint64_t, std::uint32_t> owned;
-    owned.reserve (des.n_owned);
-    for (std::size_t i = 0; i < des.n_owned; ++i)
-      owned.emplace (des.global_id[i], static_cast<std::uint32_t> (i));
+    owned.reserve (de.n_owned);
+    for (std::size_t i = 0; i < de.n_owned; ++i)
+      owned.emplace (de.global_id[i], static_cast<std::uint32_t> (i));
     local_de.assign (links.size (), not_here);
     for (std::size_t l = 0; l < links.size (); ++l)
       {
@@ -173,7 +177,7 @@ namespace spall::bond
         if (found != owned.end ())
           local_de[l] = found->second;
       }
-    indexed_at_redistribution = dem->n_redistributions ();
+    indexed_layout = des.layout ();
   }
 
   void
@@ -193,15 +197,15 @@ namespace spall::bond
   {
     // Each spring between its DE and the bar side (bond_bar_mass: the two nodes with
     // the weights of the foot, or of the anchor and the lever h/D of the couple).
-    const dem::ParticleStore &des = dem->store ();
-    const auto &m = bars->masses ();
-    const auto &nodes = bars->element_nodes ();
+    const time::PointView de = des.points ();
+    const auto &m = bars.masses ();
+    const auto &nodes = bars.element_nodes ();
     link_time_step = std::numeric_limits<double>::max ();
     for (std::size_t l = 0; l < links.size (); ++l)
       if (local_de[l] != not_here)
         {
           BondLink &link = links[l];
-          const double m_c = des.mass[local_de[l]];
+          const double m_c = de.mass[local_de[l]];
           const double m_a = m[nodes[link.element][0]], m_b = m[nodes[link.element][1]];
           const double w = link.s0 / link.d0;
           const double normal_side = bond_bar_mass (m_a, m_b, w);
@@ -217,9 +221,9 @@ namespace spall::bond
   std::uint32_t
   BondInteraction::normal_element_of (const BondLink &link, const base::Vec3 &c) const
   {
-    const auto &x = bars->positions ();
-    const auto &nodes = bars->element_nodes ();
-    const auto &next = bars->element_neighbours ();
+    const auto &x = bars.positions ();
+    const auto &nodes = bars.element_nodes ();
+    const auto &next = bars.element_neighbours ();
     std::uint32_t e = link.normal_element;
     // At most two hand-overs: from a neighbour across the element to the other neighbour.
     for (unsigned int hop = 0; hop < 3; ++hop)
@@ -249,8 +253,8 @@ namespace spall::bond
   {
     // Half-step velocities. The slip u_s = d - s also changes when the element turns:
     // d(d)/dt has the term (h/D) e_n · (v_B - v_A).
-    const auto &v = bars->velocities ();
-    const auto &nodes = bars->element_nodes ();
+    const auto &v = bars.velocities ();
+    const auto &nodes = bars.element_nodes ();
     const auto [a, b] = nodes[link.element];
     const auto [an, bn] = nodes[link.normal_element];
     const double wn = foot.projection / foot.length, ws = s / anchor.length;
@@ -264,8 +268,8 @@ namespace spall::bond
   BondInteraction::let_go (BondLink &link, const double u_s, const base::Vec3 &c)
   {
     // The springs' forces fall to 0 over this step: close their work (trapezoid rule).
-    const auto &x = bars->positions ();
-    const auto [an, bn] = bars->element_nodes ()[link.normal_element];
+    const auto &x = bars.positions ();
+    const auto [an, bn] = bars.element_nodes ()[link.normal_element];
     const double opening = bond_kinematics (x[an], x[bn], c).distance - link.h0;
     link.tangential.work -= 0.5 * link.tangential.force * (u_s - link.tangential.slip);
     link.normal.work -= 0.5 * link.normal.force * (opening - link.normal.opening);
@@ -275,29 +279,34 @@ namespace spall::bond
   }
 
   void
-  BondInteraction::add_forces (double, const double dt_increment)
+  BondInteraction::prepare (const time::StepTime &)
   {
-    if (dem->n_redistributions () != indexed_at_redistribution)
+    // The DEs were redistributed: their former owners hold the links' current states.
+    if (des.layout () != indexed_layout)
       {
         share_states ();
         index_owned_des ();
       }
-    const dem::ParticleStore &des = dem->store ();
-    std::vector<base::Vec3> &de_force = dem->forces ();
-    std::vector<base::Vec3> &bar_force = bars->interaction_forces ();
-    std::vector<double> &slip = bars->bond_slips ();
-    const auto &x = bars->positions ();
-    const auto &nodes = bars->element_nodes ();
-    const bool advance = dt_increment > 0.;
+  }
+
+  void
+  BondInteraction::add_forces (const time::StepTime &step)
+  {
+    const time::PointView de = des.points (), bar = bars.points ();
+    const base::Vec3 *x = bar.position;
+    const auto &nodes = bars.element_nodes ();
+    const bool advance = step.advancing;
+    const double dt_increment = step.increment ();
     for (std::size_t l = 0; l < links.size (); ++l)
       {
         const std::uint32_t i = local_de[l];
         if (i == not_here || links[l].detached)
           continue;
+        Assert (i < de.n_owned, dealii::ExcMessage ("a bond link indexes a DE this rank does not own"));
         // At t = 0 (no increment) the forces are evaluated on a copy: the states stay.
         BondLink trial;
         BondLink &link = advance ? links[l] : (trial = links[l]);
-        const base::Vec3 c = des.position[i];
+        const base::Vec3 c = de.position[i];
         const auto [a, b] = nodes[link.element];
         const BondKinematics anchor = bond_kinematics (x[a], x[b], c);
         const double s = anchor_coordinate (anchor, link.s0, link.d0);
@@ -313,12 +322,11 @@ namespace spall::bond
         link.normal_element = e_n;
         const auto [an, bn] = nodes[e_n];
         const BondKinematics foot = bond_kinematics (x[an], x[bn], c);
-        slip[link.element] = std::max (slip[link.element], std::abs (u_s));
         double f_s = tangential_law.update (u_s, link.surface, link.tangential);
         double f_n = normal_law.update (foot.distance - link.h0, link.k_n, link.surface, link.normal);
         if (link.c_n > 0.)
           {
-            const auto [h_rate, slip_rate] = rates (link, des.velocity[i], anchor, foot, s);
+            const auto [h_rate, slip_rate] = rates (link, de.velocity[i], anchor, foot, s);
             // A broken normal spring that has opened leaves C free to go: no damper.
             const double damping_n = link.normal.broken && foot.distance > link.h0 ? 0. : -link.c_n * h_rate;
             const double damping_s = -link.c_s * slip_rate;
@@ -337,11 +345,11 @@ namespace spall::bond
           }
         const BondForces tangential = bond_forces (anchor, s, 0., f_s);
         const BondForces normal = bond_forces (foot, s, f_n, 0.);
-        de_force[i] += tangential.on_c + normal.on_c;
-        bar_force[a] += tangential.on_a;
-        bar_force[b] += tangential.on_b;
-        bar_force[an] += normal.on_a;
-        bar_force[bn] += normal.on_b;
+        de.force[i] += tangential.on_c + normal.on_c;
+        bar.force[a] += tangential.on_a;
+        bar.force[b] += tangential.on_b;
+        bar.force[an] += normal.on_a;
+        bar.force[bn] += normal.on_b;
       }
   }
 
@@ -396,14 +404,114 @@ namespace spall::bond
         << " m, " << tangential_law.curve ().elastic_stress () << " Pa); critical step " << dt << " s\n";
     // A bar that no DE holds is likely misplaced (outside the DEM zone, or a typo in its ends).
     std::vector<std::size_t> per_bar;
-    for (const std::uint32_t bar : bars->element_bars ())
+    for (const std::uint32_t bar : bars.element_bars ())
       per_bar.resize (std::max<std::size_t> (per_bar.size (), bar + 1));
     for (const auto &link : links)
-      ++per_bar[bars->element_bars ()[link.element]];
+      ++per_bar[bars.element_bars ()[link.element]];
     for (std::size_t bar = 0; bar < per_bar.size (); ++bar)
       if (per_bar[bar] == 0)
-        out << "bond: warning: bar '" << bars->bar_name (bar) << "' has no bond link: no DE lies within the "
+        out << "bond: warning: bar '" << bars.bar_name (bar) << "' has no bond link: no DE lies within the "
             << "creation distance of it; is it outside the DEM zone?\n";
+  }
+
+  void
+  BondInteraction::add_scaled_stiffness (time::PowerIterate &iterate) const
+  {
+    // Each link's springs at their elastic stiffness along the gradients of their
+    // lengths h and u_s (bond_forces at a unit force): K = k_n g_n g_n^T + k_s g_s g_s^T.
+    std::vector<base::Vec3> du_c, dr_c, du_b, dr_b;
+    des.power_displacements (iterate.x (des), du_c, dr_c);
+    bars.power_displacements (iterate.x (bars), du_b, dr_b);
+    std::vector<base::Vec3> f_c (du_c.size ()), m_c (du_c.size ()), f_b (du_b.size ()), m_b (du_b.size ());
+    const time::PointView de = des.points ();
+    const auto &x = bars.positions ();
+    const auto &nodes = bars.element_nodes ();
+    auto spring = [&] (const std::size_t i, const std::array<std::uint32_t, 2> &ends, const BondForces &g,
+                       const double k) {
+      const auto [a, b] = ends;
+      const double stretch = base::dot (g.on_c, du_c[i]) + base::dot (g.on_a, du_b[a]) + base::dot (g.on_b, du_b[b]);
+      f_c[i] -= (k * stretch) * g.on_c;
+      f_b[a] -= (k * stretch) * g.on_a;
+      f_b[b] -= (k * stretch) * g.on_b;
+    };
+    for (std::size_t l = 0; l < links.size (); ++l)
+      if (local_de[l] != not_here && !links[l].detached)
+        {
+          const BondLink &link = links[l];
+          const std::uint32_t i = local_de[l];
+          const auto ends = nodes[link.element], foot_ends = nodes[link.normal_element];
+          const BondKinematics anchor = bond_kinematics (x[ends[0]], x[ends[1]], de.position[i]);
+          const BondKinematics foot = bond_kinematics (x[foot_ends[0]], x[foot_ends[1]], de.position[i]);
+          const double s = anchor_coordinate (anchor, link.s0, link.d0);
+          spring (i, ends, bond_forces (anchor, s, 0., 1.), link.k_s);
+          spring (i, foot_ends, bond_forces (foot, s, 1., 0.), link.k_n);
+        }
+    des.add_power_forces (f_c, m_c, iterate.y (des));
+    bars.add_power_forces (f_b, m_b, iterate.y (bars));
+  }
+
+  io::PointsAndLines
+  BondInteraction::link_grid ()
+  {
+    // Each link once, by the owner of its DE: the DE's centre and its anchor on the bar.
+    const time::PointView de = des.points ();
+    const auto &x = bars.positions ();
+    const auto &nodes = bars.element_nodes ();
+    io::PointsAndLines grid;
+    grid.with_vertex_cells = false;
+    io::DataArray slip{"slip", 1, {}}, opening{"opening", 1, {}}, shear{"tangential force", 1, {}},
+      normal{"normal force", 1, {}}, state{"state", 1, {}};
+    for (std::size_t l = 0; l < links.size (); ++l)
+      if (local_de[l] != not_here)
+        {
+          const BondLink &link = links[l];
+          const base::Vec3 c = de.position[local_de[l]];
+          const auto [a, b] = nodes[link.element];
+          const BondKinematics anchor = bond_kinematics (x[a], x[b], c);
+          const auto first = static_cast<std::uint32_t> (grid.points.size ());
+          grid.points.push_back (c);
+          grid.points.push_back (x[a] + anchor_coordinate (anchor, link.s0, link.d0) * anchor.e_t);
+          grid.lines.emplace_back (first, first + 1);
+          slip.values.push_back (link.tangential.slip);
+          opening.values.push_back (link.normal.opening);
+          shear.values.push_back (link.tangential.force);
+          normal.values.push_back (link.normal.force);
+          // 0 bonded, 1 normal spring broken, 2 detached (past the neighbours of its element).
+          state.values.push_back (link.detached ? 2. : (link.normal.broken ? 1. : 0.));
+        }
+    grid.cell_data = {slip, opening, shear, normal, state};
+    return grid;
+  }
+
+  void
+  BondInteraction::write_output (const std::string &directory, const unsigned int index, const double time)
+  {
+    if (write_links)
+      io::write_parallel_frame (frames, directory, index, time, link_grid (), parallel::this_rank (),
+                                parallel::n_ranks ());
+  }
+
+  std::vector<std::string>
+  BondInteraction::history_columns () const
+  {
+    return {"detached links", "broken normal springs", "largest slip"};
+  }
+
+  void
+  BondInteraction::add_history_values (std::vector<double> &values) const
+  {
+    std::vector<double> counts = {0., 0.};
+    double largest_slip = 0.;
+    for (std::size_t l = 0; l < links.size (); ++l)
+      if (local_de[l] != not_here)
+        {
+          counts[0] += links[l].detached ? 1. : 0.;
+          counts[1] += links[l].normal.broken ? 1. : 0.;
+          if (!links[l].detached)
+            largest_slip = std::max (largest_slip, std::abs (links[l].tangential.slip));
+        }
+    parallel::sum_in_place (counts);
+    values.insert (values.end (), {counts[0], counts[1], parallel::max (largest_slip)});
   }
 
   void
@@ -412,10 +520,11 @@ namespace spall::bond
     out.section ("bond");
     out.put (links);
     out.put (damped);
+    frames.transfer (out);
   }
 
   void
-  BondInteraction::load_state (io::ArchiveReader &in)
+  BondInteraction::load_state (io::ArchiveReader &in, const std::string &output_directory)
   {
     in.section ("bond");
     const std::size_t n = links.size ();
@@ -424,6 +533,8 @@ namespace spall::bond
                                              std::to_string (links.size ()) + " bond links, the scene " +
                                              std::to_string (n));
     in.get (damped);
+    frames.transfer (in);
+    frames.rewrite (output_directory);
     // This rank's file holds the current states of the links of the DEs it owns.
     index_owned_des ();
   }

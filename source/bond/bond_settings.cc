@@ -70,6 +70,9 @@ namespace spall::bond
                           "proportion to pi R^2 (the bond force per length is then pi d tau at any DE size).");
     base::declare_double (prm, "Damping ratio", 0., 0., 1., "-",
                           "Viscous damping ratio xi of both springs (thesis §3.4.5.4: 1 % typical; 0: none).");
+    base::declare_bool (prm, "Write links", true,
+                        "Write the links at every frame (bond_*.pvtu): a line from each DE to its anchor "
+                        "on the bar, with its slip, opening, forces and state.");
     prm.leave_subsection ();
   }
 
@@ -100,6 +103,7 @@ namespace spall::bond
       creation_factor = factor;
     share_bar_surface = prm.get ("Bond surface") == "bar surface";
     damping_ratio = prm.get_double ("Damping ratio");
+    write_links = prm.get_bool ("Write links");
     prm.leave_subsection ();
   }
 } // namespace spall::bond

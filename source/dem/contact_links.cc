@@ -2,7 +2,6 @@
 #include <spall/dem/contact_links.h>
 #include <spall/dem/link_kinematics.h>
 #include <spall/dem/pair_key.h>
-#include <spall/dem/radial_return.h>
 #include <spall/dem/shear_rotation.h>
 
 #include <algorithm>
@@ -12,7 +11,7 @@ namespace spall::dem
 {
   ContactLinks::ContactLinks (const MicroMacro &law, const double friction_angle,
                               const double skin)
-    : law (law), tan_friction (std::tan (friction_angle)), skin (skin)
+    : law (law), friction{law.stiffness_ratio (), std::tan (friction_angle)}, skin (skin)
   {}
 
   double
@@ -174,7 +173,6 @@ namespace spall::dem
             continue;
           }
         const double k_n = normal_stiffness[c];
-        const double k_s = law.stiffness_ratio () * k_n;
         const double f_n = k_n * overlap;
         Vec3 f_s = active[c] ? shear_force[c] : Vec3{};
         if (dt != 0.)
@@ -194,8 +192,7 @@ namespace spall::dem
                 if (i < p.n_owned)
                   friction_work += work;
               }
-            f_s -= (k_s * dt) * tangential_velocity (p, i, j, g, dt);
-            const double slip = radial_return (f_s, carried, tan_friction * f_n, k_s);
+            const double slip = friction.update_shear (f_s, carried, tangential_velocity (p, i, j, g, dt), dt, k_n, f_n);
             if (i < p.n_owned)
               friction_work += slip;
             shear_force[c] = f_s;

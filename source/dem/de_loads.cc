@@ -105,8 +105,7 @@ namespace spall::dem
         p.force[i] += f;
         power += dot (f, p.velocity[i]);
       }
-    // Constant force: ½ (F^n + F^{n+1}) = F.
-    work += dt_work * power;
+    work.add (1., power, dt_work);
   }
 
   void
@@ -207,28 +206,35 @@ namespace spall::dem
   }
 
   void
-  ImposedMotion::add_reactions (ParticleStore &p, const double time, const double dt)
+  ImposedMotion::constrain (ParticleStore &p, const time::StepTime &step)
   {
-    if (has_free_component () && dt > 0.)
-      advance_free_velocity (p, time, dt);
-    double power = 0.;
-    total_reaction = Vec3{};
+    if (has_free_component () && step.advancing)
+      advance_free_velocity (p, step.time, step.dt);
     for (const std::uint32_t i : group.members)
       {
-        const Vec3 v_new = velocity_at (time + 0.5 * dt, p.initial_position[i]);
-        // Reaction = what must be added to the computed force to produce the imposed
-        // acceleration: m dv/dt - f (and I dw/dt - M with w = 0).
-        const Vec3 r = dt > 0. ? (p.mass[i] / dt) * (v_new - p.velocity[i]) - p.force[i]
-                               : -p.force[i];
-        const Vec3 m = rotations_free ? Vec3{}
-                       : dt > 0.      ? (-p.inertia[i] / dt) * p.angular_velocity[i] - p.moment[i]
-                                      : -p.moment[i];
-        power += dot (p.reaction[i] + r, p.velocity[i]) + dot (p.reaction_moment[i] + m, p.angular_velocity[i]);
-        p.reaction[i] = r;
-        p.reaction_moment[i] = m;
-        total_reaction += r;
+        p.velocity[i] = velocity_at (step.middle (), p.initial_position[i]);
+        if (!rotations_free)
+          p.angular_velocity[i] = Vec3{};
       }
-    work += 0.5 * dt * power;
+  }
+
+  void
+  ImposedMotion::record_reactions (ParticleStore &p, const std::vector<Vec3> &before,
+                                   const std::vector<Vec3> &spin_before, const time::StepTime &step)
+  {
+    // What must be added to the computed force to produce the imposed acceleration:
+    // m dv/dt - f (and I dw/dt - M, w imposed to 0).
+    const double dt = step.increment ();
+    reaction.start ();
+    for (const std::uint32_t i : group.members)
+      {
+        reaction.add (time::imposed_reaction (p.mass[i], before[i], p.velocity[i], p.force[i], dt), p.reaction[i],
+                      before[i]);
+        if (!rotations_free)
+          reaction.add_moment (time::imposed_reaction (p.inertia[i], spin_before[i], Vec3{}, p.moment[i], dt),
+                               p.reaction_moment[i], spin_before[i]);
+      }
+    reaction.finish (dt);
   }
 
   void
@@ -260,14 +266,14 @@ namespace spall::dem
   void
   PointLoad::add_forces (ParticleStore &p, const double time, const double dt)
   {
-    const Vec3 per_de = (function.value (time) / static_cast<double> (group.size ())) * force;
-    double power = 0.;
+    const double factor = function.value (time);
+    const Vec3 unit_share = (1. / static_cast<double> (group.size ())) * force;
+    double unit_power = 0.;
     for (const std::uint32_t i : group.members)
       {
-        p.force[i] += per_de;
-        power += dot (previous_per_de + per_de, p.velocity[i]);
+        p.force[i] += factor * unit_share;
+        unit_power += dot (unit_share, p.velocity[i]);
       }
-    work += 0.5 * dt * power;
-    previous_per_de = per_de;
+    work.add (factor, unit_power, dt);
   }
 } // namespace spall::dem

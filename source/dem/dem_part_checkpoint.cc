@@ -1,45 +1,35 @@
-// Checkpoint and restart of the DE assembly, and the watchdog's view of its speeds
-// (DemPart, see dem_part.h).
+// Checkpoint and restart of the DE assembly (DemPart, see dem_part.h).
 #include <spall/base/exceptions.h>
 #include <spall/dem/dem_part.h>
-#include <spall/mesh/host_mesh.h>
 #include <spall/io/archive.h>
-#include <spall/parallel/reductions.h>
-
-#include <cmath>
 
 namespace spall::dem
 {
-  time::FastestPoint
-  DemPart::fastest_point () const
+  // A restart takes up the distribution of the run as it was: the scene restores the
+  // partition of the host mesh, and the DEs come back to the ranks that held them with
+  // the same positions at the last rebuild, so that the run migrates and rebuilds at
+  // the very steps the uninterrupted one does and every sum over a rank adds the same
+  // terms.
+  template <typename Self, typename Archive>
+  void
+  DemPart::transfer_state (Self &self, Archive &archive)
   {
-    time::FastestPoint fastest;
-    std::size_t at = particles.n_owned;
-    for (std::size_t i = 0; i < particles.n_owned; ++i)
+    archive.field (self.positions_at_build);
+    for (auto &motion : self.imposed)
       {
-        const double energy = 0.5 * particles.mass[i] * norm_square (particles.velocity[i]);
-        if (energy > fastest.kinetic_energy || !std::isfinite (energy))
-          {
-            fastest.kinetic_energy = energy;
-            at = i;
-            if (!std::isfinite (energy))
-              break;
-          }
+        archive.field (motion.free_velocity);
+        time::ReactionRecord::transfer (motion.reaction, archive);
       }
-    if (at < particles.n_owned)
-      {
-        fastest.speed = norm (particles.velocity[at]);
-        fastest.position = particles.position[at];
-        fastest.kind = time::FastestPoint::Kind::de;
-        fastest.id = particles.global_id[at];
-      }
-    return fastest;
+    for (auto &load : self.point_loads)
+      time::LoadWork::transfer (load.work, archive);
+    if (self.gravity)
+      time::LoadWork::transfer (self.gravity->work, archive);
+    archive.field (self.kinetic_translational).field (self.kinetic_rotational).field (self.force_time);
+    archive.field (self.built_reach).field (self.redistributions).field (self.migrations).field (self.skin_rebuilds);
+    self.particle_frames.transfer (archive);
+    self.link_frames.transfer (archive);
   }
 
-  // A restart takes up the distribution of the run as it was: the same DEs on each rank,
-  // the same partition of the host mesh and the same positions at the last rebuild, so
-  // that it migrates, rebuilds and repartitions at the very steps the uninterrupted run
-  // does and every sum over a rank adds the same terms.
   void
   DemPart::save_state (io::ArchiveWriter &out) const
   {
@@ -49,32 +39,13 @@ namespace spall::dem
     for (std::size_t i = 0; i < particles.n_owned; ++i)
       owned[i] = particles.record (i);
     out.put (owned);
-    out.put (positions_at_build);
-    host->save_partition (out);
     cohesive.save (out);
     out.put (static_cast<std::uint8_t> (contacts ? 1 : 0));
     if (contacts)
       contacts->save (out);
     for (const RigidWall &wall : walls)
       wall.save (out);
-    for (const ImposedMotion &motion : imposed)
-      {
-        out.put (motion.free_velocity);
-        out.put (motion.total_reaction);
-        out.put (motion.work);
-      }
-    for (const PointLoad &load : point_loads)
-      {
-        out.put (load.previous_per_de);
-        out.put (load.work);
-      }
-    out.put (gravity ? gravity->work : 0.);
-    for (const double value : {kinetic_translational, kinetic_rotational, force_time, load_after_repartition, built_reach})
-      out.put (value);
-    for (const std::size_t count : {redistributions, repartitions, migrations, skin_rebuilds})
-      out.put (static_cast<std::uint64_t> (count));
-    io::save_pvd (out, particles_pvd);
-    io::save_pvd (out, links_pvd);
+    transfer_state (*this, out);
   }
 
   void
@@ -89,11 +60,6 @@ namespace spall::dem
     std::vector<ParticleStore::Record> owned;
     in.get (owned);
     particles.assign_owned (std::move (owned));
-    std::vector<Vec3> build_positions;
-    in.get (build_positions);
-    // Written from the partition of the host mesh, so read before the FE part is built
-    // on it: a scene with an FE solid never repartitions (freeze_partition).
-    host->load_partition (in, !partition_frozen);
     cohesive.load (in);
     std::uint8_t with_contacts = 0;
     in.get (with_contacts);
@@ -104,32 +70,11 @@ namespace spall::dem
       contact_states = contacts->load (in);
     for (RigidWall &wall : walls)
       wall.load (in);
-    for (ImposedMotion &motion : imposed)
-      {
-        in.get (motion.free_velocity);
-        in.get (motion.total_reaction);
-        in.get (motion.work);
-      }
-    for (PointLoad &load : point_loads)
-      {
-        in.get (load.previous_per_de);
-        in.get (load.work);
-      }
-    double gravity_work = 0.;
-    in.get (gravity_work);
-    if (gravity)
-      gravity->work = gravity_work;
-    for (double *value : {&kinetic_translational, &kinetic_rotational, &force_time, &load_after_repartition, &built_reach})
-      in.get (*value);
-    for (std::size_t *count : {&redistributions, &repartitions, &migrations, &skin_rebuilds})
-      {
-        std::uint64_t c = 0;
-        in.get (c);
-        *count = static_cast<std::size_t> (c);
-      }
-    io::load_pvd (in, particles_pvd, output_directory);
-    io::load_pvd (in, links_pvd, output_directory);
+    transfer_state (*this, in);
+    particle_frames.rewrite (output_directory);
+    link_frames.rewrite (output_directory);
+    const std::vector<Vec3> build_positions = positions_at_build;
     rebuild_local_lists (built_reach, contact_states, skin);
-    positions_at_build = std::move (build_positions);
+    positions_at_build = build_positions;
   }
 } // namespace spall::dem

@@ -1,5 +1,8 @@
 // The distribution of the DE assembly among MPI ranks: who owns which DE, when DEs
-// migrate, and when the host mesh is repartitioned (DemPart, see dem_part.h).
+// migrate, and their share of the load when the scene repartitions the host mesh
+// (DemPart, see dem_part.h).
+#include <deal.II/base/exceptions.h>
+
 #include <spall/dem/de_migration.h>
 #include <spall/dem/dem_part.h>
 #include <spall/mesh/host_mesh.h>
@@ -93,8 +96,13 @@ namespace spall::dem
         ++skin_rebuilds;
         base::ScopedPhase phase (distribution_time, "redistribution");
         redistribute ();
-        balance_load ();
       }
+  }
+
+  void
+  DemPart::after_repartition ()
+  {
+    redistribute ();
   }
 
   void
@@ -106,6 +114,7 @@ namespace spall::dem
     std::vector<ContactLinks::State> contact_states;
     migrations += migrate (particles, destination, cohesive, contacts.get (), contact_states);
     rebuild_local_lists (reach, contact_states);
+    // An event the interactions that index the DEs see through layout().
     ++redistributions;
   }
 
@@ -114,6 +123,7 @@ namespace spall::dem
                                 const double extra_reach)
   {
     built_reach = reach;
+    locate_host_cells ();
     ghosts.build (particles, reach + extra_reach);
     cohesive.localize (particles);
     bonded_keys = cohesive.bonded_pair_keys ();
@@ -152,27 +162,42 @@ namespace spall::dem
   }
 
   void
-  DemPart::balance_load ()
+  DemPart::add_cell_weights (std::vector<unsigned int> &weights) const
   {
-    const unsigned int n_ranks = parallel::n_ranks ();
-    if (n_ranks == 1 || partition_frozen)
-      return;
-    const double load = local_load ();
-    const double most = parallel::max (load), mean = parallel::sum (load) / n_ranks;
-    const double imbalance = mean > 0. ? most / mean : 1.;
-    // Cells are indivisible, so the best partition may stay above the threshold: try
-    // again only once some rank's load has moved by 5 % of the mean since the last
-    // repartition. A threshold of 1 repartitions at every check.
-    const double threshold = balance.imbalance_threshold;
-    const double moved = parallel::max (std::abs (load - load_after_repartition));
-    if (imbalance <= threshold || (threshold > 1. && moved <= 0.05 * mean))
-      return;
+    const std::vector<unsigned int> cost = de_costs ();
+    for (std::size_t i = 0; i < particles.n_owned; ++i)
+      if (particles.host_cell[i] >= 0)
+        {
+          AssertIndexRange (static_cast<std::size_t> (particles.host_cell[i]), weights.size ());
+          weights[particles.host_cell[i]] += cost[i];
+        }
+  }
+
+  void
+  DemPart::locate_host_cells ()
+  {
+    // A DE outside the mesh's cells (near a curved boundary the cells cut, or flown
+    // off) counts where place_in_cells put it: at its point moved towards the middle.
     std::vector<Vec3> placed = particles.owned_positions ();
-    place_in_cells (*host, placed);
-    host->repartition (placed, de_costs (), 1);
-    ++repartitions;
-    redistribute ();
-    load_after_repartition = local_load ();
+    std::vector<int> cells = host->owned_cells_of (placed);
+    const Vec3 middle = 0.5 * (host->lower_corner () + host->upper_corner ());
+    for (int attempt = 0; attempt < 30; ++attempt)
+      {
+        std::vector<std::size_t> lost;
+        for (std::size_t i = 0; i < cells.size (); ++i)
+          if (cells[i] < 0)
+            lost.push_back (i);
+        if (lost.empty ())
+          break;
+        std::vector<Vec3> moved;
+        for (const std::size_t i : lost)
+          moved.push_back (placed[i] = middle + 0.9 * (placed[i] - middle));
+        const std::vector<int> found = host->owned_cells_of (moved);
+        for (std::size_t k = 0; k < lost.size (); ++k)
+          cells[lost[k]] = found[k];
+      }
+    std::fill (particles.host_cell.begin (), particles.host_cell.end (), -1);
+    std::copy (cells.begin (), cells.end (), particles.host_cell.begin ());
   }
 
   void

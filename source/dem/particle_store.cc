@@ -25,6 +25,7 @@ namespace spall::dem
     n_intact_links.push_back (0);
     reaction.emplace_back ();
     reaction_moment.emplace_back ();
+    host_cell.push_back (-1);
     n_owned = size ();
   }
 
@@ -58,6 +59,7 @@ namespace spall::dem
     motion_group[i] = r.motion_group;
     n_initial_links[i] = r.n_initial_links;
     n_intact_links[i] = r.n_intact_links;
+    host_cell[i] = -1;
   }
 
   void
@@ -97,6 +99,7 @@ namespace spall::dem
     n_intact_links.resize (n);
     reaction.resize (n);
     reaction_moment.resize (n);
+    host_cell.resize (n);
   }
 
   void

@@ -83,7 +83,7 @@ namespace spall::dem
     by_displacement = prm.get ("Motion") == "displacement";
     motion = base::get_vec3 (prm, by_displacement ? "Displacement" : "Velocity");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
-    tan_friction = std::tan (prm.get_double ("Friction angle") * M_PI / 180.);
+    friction = {link_law.stiffness_ratio (), std::tan (prm.get_double ("Friction angle") * M_PI / 180.)};
     stiffness_factor = prm.get_double ("Stiffness factor");
     law = link_law;
   }
@@ -125,7 +125,6 @@ namespace spall::dem
     // The DEs' velocities are those of the half step before: compare with the wall's
     // over the same step.
     const Vec3 wall_velocity = dt > 0. ? (1. / dt) * advance : Vec3{};
-    const double r = law.stiffness_ratio ();
     total_force = Vec3{};
     elastic = 0.;
     next_contacts.clear ();
@@ -138,7 +137,7 @@ namespace spall::dem
         const double overlap_before = overlap + dt * dot (p.velocity[i], normal) - dot (advance, normal);
         if (overlap <= 0. && overlap_before <= 0.)
           continue;
-        const double k = stiffness (p.radius[i]), k_s = r * k;
+        const double k = stiffness (p.radius[i]);
         work_done += k * mean_overlap (overlap_before, overlap) * dot (advance, normal);
         if (overlap <= 0.)
           continue; // opened during the step
@@ -151,9 +150,9 @@ namespace spall::dem
         if (dt != 0.)
           {
             const Vec3 v_c = p.velocity[i] + cross (p.angular_velocity[i], arm) - wall_velocity;
-            f_s -= (k_s * dt) * (v_c - dot (v_c, normal) * normal);
-            f_s -= dot (f_s, normal) * normal;
-            friction_work += radial_return (f_s, f_s_before, tan_friction * f_n, k_s);
+            // The last step's force, in the tangent plane of this one.
+            const Vec3 carried = f_s_before - dot (f_s_before, normal) * normal;
+            friction_work += friction.update_shear (f_s, carried, v_c - dot (v_c, normal) * normal, dt, k, f_n);
             work_done += 0.5 * dot (f_s_before + f_s, advance - dot (advance, normal) * normal);
           }
         next_contacts.push_back ({p.global_id[i], f_s});
@@ -161,6 +160,7 @@ namespace spall::dem
         p.force[i] += f;
         p.moment[i] += cross (arm, f);
         total_force += f;
+        const double k_s = friction.stiffness_ratio * k;
         elastic += 0.5 * f_n * f_n / k + (k_s > 0. ? 0.5 * norm_square (f_s) / k_s : 0.);
       }
     std::sort (next_contacts.begin (), next_contacts.end (),

@@ -16,7 +16,7 @@ namespace spall::fem
 {
   void
   ElasticityOperator::reinit (const dealii::DoFHandler<3> &dofs, const unsigned int fe_degree,
-                              const ElasticMaterial &material, const Kind kind)
+                              const base::ElasticMaterial &material, const Kind kind)
   {
     degree = fe_degree;
     chosen = kind != Kind::automatic ? kind : Kind::cell_matrices;
@@ -48,7 +48,7 @@ namespace spall::fem
   }
 
   void
-  ElasticityOperator::assemble (const dealii::DoFHandler<3> &dofs, const ElasticMaterial &material)
+  ElasticityOperator::assemble (const dealii::DoFHandler<3> &dofs, const base::ElasticMaterial &material)
   {
     const dealii::IndexSet &owned = dofs.locally_owned_dofs ();
     dealii::IndexSet relevant;

@@ -3,7 +3,7 @@
 namespace spall::fem
 {
   void
-  element_stiffness_matrix (const dealii::FEValues<3> &values, const ElasticMaterial &material,
+  element_stiffness_matrix (const dealii::FEValues<3> &values, const base::ElasticMaterial &material,
                             dealii::FullMatrix<double> &k)
   {
     const auto &fe = values.get_fe ();

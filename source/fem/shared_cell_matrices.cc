@@ -3,6 +3,7 @@
 #include <deal.II/fe/mapping_q1.h>
 
 #include <spall/base/cpu_clones.h>
+#include <spall/fem/cell_shape.h>
 #include <spall/fem/element_stiffness.h>
 #include <spall/fem/shared_cell_matrices.h>
 
@@ -13,30 +14,9 @@
 
 namespace spall::fem
 {
-  namespace
-  {
-    /**
-     * A cell's shape up to translation: its vertices relative to the first, rounded to
-     * 1e-9 of its first edge. Cells with the same key have the same element matrix.
-     */
-    using ShapeKey = std::array<long long, 21>;
-
-    ShapeKey
-    shape_key (const dealii::DoFHandler<3>::active_cell_iterator &cell)
-    {
-      const dealii::Point<3> origin = cell->vertex (0);
-      const double unit = 1e-9 * origin.distance (cell->vertex (1));
-      ShapeKey key{};
-      for (unsigned int v = 1; v < 8; ++v)
-        for (unsigned int d = 0; d < 3; ++d)
-          key[3 * (v - 1) + d] = std::llround ((cell->vertex (v)[d] - origin[d]) / unit);
-      return key;
-    }
-  } // namespace
-
   void
   SharedCellMatrices::reinit (const dealii::DoFHandler<3> &dofs, const unsigned int degree,
-                              const ElasticMaterial &material, const Vector &layout)
+                              const base::ElasticMaterial &material, const Vector &layout)
   {
     const dealii::MappingQ1<3> mapping;
     dealii::FEValues<3> values (mapping, dofs.get_fe (), dealii::QGauss<3> (degree + 1),
@@ -45,14 +25,14 @@ namespace spall::fem
     matrices.clear ();
     cell_shape.clear ();
     cell_dofs.clear ();
-    std::map<ShapeKey, std::uint32_t> shapes;
+    std::map<CellShapeKey, std::uint32_t> shapes;
     dealii::FullMatrix<double> k;
     std::vector<dealii::types::global_dof_index> indices (dofs_per_cell);
     const auto &partitioner = *layout.get_partitioner ();
     for (const auto &cell : dofs.active_cell_iterators ())
       if (cell->is_locally_owned ())
         {
-          const auto [at, is_new] = shapes.emplace (shape_key (cell), static_cast<std::uint32_t> (shapes.size ()));
+          const auto [at, is_new] = shapes.emplace (cell_shape_key (cell), static_cast<std::uint32_t> (shapes.size ()));
           if (is_new)
             {
               values.reinit (cell);

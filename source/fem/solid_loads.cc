@@ -17,8 +17,9 @@ namespace spall::fem
   }
 
   void
-  SolidImposedVelocity::parse_parameters (dealii::ParameterHandler &prm, const std::string &where)
+  SolidImposedVelocity::parse_parameters (dealii::ParameterHandler &prm, const std::string &at)
   {
+    where = at;
     region = prm.get ("Region");
     velocity = base::get_vec3 (prm, "Velocity");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
@@ -34,8 +35,9 @@ namespace spall::fem
   }
 
   void
-  SolidPointLoad::parse_parameters (dealii::ParameterHandler &prm, const std::string &where)
+  SolidPointLoad::parse_parameters (dealii::ParameterHandler &prm, const std::string &at)
   {
+    where = at;
     region = prm.get ("Region");
     force = base::get_vec3 (prm, "Force");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
@@ -54,8 +56,9 @@ namespace spall::fem
   }
 
   void
-  SolidSurfaceLoad::parse_parameters (dealii::ParameterHandler &prm, const std::string &where)
+  SolidSurfaceLoad::parse_parameters (dealii::ParameterHandler &prm, const std::string &at)
   {
+    where = at;
     region = prm.get ("Region");
     traction = base::get_vec3 (prm, "Traction");
     pressure = prm.get_double ("Pressure");

@@ -27,8 +27,10 @@ namespace spall::fem
   }
 
   void
-  SolidProbe::select (const dealii::DoFHandler<3> &dofs, const mesh::HostMesh &mesh, const std::string &where)
+  SolidProbe::select (const dealii::DoFHandler<3> &dofs, const mesh::HostMesh &mesh, const std::string &at)
   {
+    where = at;
+    group = {};
     const DofGroup all = DofGroup::select (dofs, region, mesh, where);
     for (std::size_t k = 0; k < all.dofs.size (); ++k)
       if (all.components[k] == component)

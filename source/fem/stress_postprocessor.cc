@@ -4,7 +4,7 @@
 
 namespace spall::fem
 {
-  StressPostprocessor::StressPostprocessor (const ElasticMaterial &material)
+  StressPostprocessor::StressPostprocessor (const base::ElasticMaterial &material)
     : lambda (material.lame_lambda ()), mu (material.shear_modulus ())
   {}
 

@@ -249,19 +249,8 @@ namespace spall::io
     write_file_atomically (filename, out.str ());
   }
 
-  PvdRecord::PvdRecord (std::string filename)
-    : filename (std::move (filename))
-  {}
-
   void
-  PvdRecord::add (const double time, const std::string &file)
-  {
-    entries.emplace_back (time, file);
-    write ();
-  }
-
-  void
-  PvdRecord::write () const
+  write_pvd (const std::string &filename, const std::vector<std::pair<double, std::string>> &entries)
   {
     std::ostringstream out;
     // Classic locale: '.' as decimal separator whatever the global locale.
@@ -273,44 +262,6 @@ namespace spall::io
           << xml_escape (f) << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
     write_file_atomically (filename, out.str ());
-  }
-
-  void
-  save_pvd (ArchiveWriter &out, const std::unique_ptr<PvdRecord> &pvd)
-  {
-    out.put (static_cast<std::uint8_t> (pvd ? 1 : 0));
-    if (!pvd)
-      return;
-    // The name only: the restart may reach the output directory by another path.
-    out.put (std::filesystem::path (pvd->filename).filename ().string ());
-    out.put (static_cast<std::uint64_t> (pvd->entries.size ()));
-    for (const auto &[time, file] : pvd->entries)
-      {
-        out.put (time);
-        out.put (file);
-      }
-  }
-
-  void
-  load_pvd (ArchiveReader &in, std::unique_ptr<PvdRecord> &pvd, const std::string &directory)
-  {
-    std::uint8_t exists = 0;
-    in.get (exists);
-    pvd.reset ();
-    if (exists == 0)
-      return;
-    std::string filename;
-    in.get (filename);
-    pvd = std::make_unique<PvdRecord> (directory + "/" + filename);
-    std::uint64_t n = 0;
-    in.get (n);
-    for (std::uint64_t k = 0; k < n; ++k)
-      {
-        auto &[time, file] = pvd->entries.emplace_back ();
-        in.get (time);
-        in.get (file);
-      }
-    pvd->write ();
   }
 
   void

@@ -55,31 +55,29 @@ namespace spall::mesh
     return owners;
   }
 
-  void
-  HostMesh::repartition (const std::vector<base::Vec3> &points, const std::vector<unsigned int> &cost,
-                         const unsigned int cell_cost)
+  std::vector<int>
+  HostMesh::owned_cells_of (const std::vector<base::Vec3> &points) const
   {
-    std::vector<unsigned int> weight (tria.n_active_cells (), cell_cost);
-    {
-      namespace bgi = boost::geometry::index;
-      const dealii::GridTools::Cache<3> cache (tria);
-      const auto &tree = cache.get_locally_owned_cell_bounding_boxes_rtree ();
-      for (std::size_t k = 0; k < points.size (); ++k)
-        {
-          const dealii::Point<3> p = to_point (points[k]);
-          for (auto hit = tree.qbegin (bgi::intersects (p)); hit != tree.qend (); ++hit)
-            if (hit->second->point_inside (p))
-              {
-                weight[hit->second->active_cell_index ()] += cost[k];
-                break;
-              }
-        }
-    }
-    repartition_with (weight);
+    namespace bgi = boost::geometry::index;
+    std::vector<int> cells (points.size (), -1);
+    const dealii::GridTools::Cache<3> cache (tria);
+    const auto &tree = cache.get_locally_owned_cell_bounding_boxes_rtree ();
+    for (std::size_t k = 0; k < points.size (); ++k)
+      {
+        const dealii::Point<3> p = to_point (points[k]);
+        dealii::CellId chosen;
+        for (auto hit = tree.qbegin (bgi::intersects (p)); hit != tree.qend (); ++hit)
+          if (hit->second->point_inside (p) && (cells[k] < 0 || hit->second->id () < chosen))
+            {
+              chosen = hit->second->id ();
+              cells[k] = static_cast<int> (hit->second->active_cell_index ());
+            }
+      }
+    return cells;
   }
 
   void
-  HostMesh::repartition_with (const std::vector<unsigned int> &weight)
+  HostMesh::repartition (const std::vector<unsigned int> &weight)
   {
     partition_weights.clear ();
     for (const auto &cell : tria.active_cell_iterators ())
@@ -100,16 +98,14 @@ namespace spall::mesh
     out.put (partition_weights);
   }
 
-  void
-  HostMesh::load_partition (io::ArchiveReader &in, const bool apply)
+  std::vector<unsigned int>
+  HostMesh::read_partition (io::ArchiveReader &in) const
   {
     std::vector<CellWeight> saved;
     in.get (saved);
-    if (!apply)
-      return;
     const std::vector<CellWeight> all = parallel::all_gather (saved);
     if (all.empty ())
-      return; // never repartitioned: the partition is the one the mesh is created with
+      return {};
     std::map<std::array<unsigned int, 4>, unsigned int> by_cell;
     for (const CellWeight &c : all)
       by_cell[c.cell] = c.weight;
@@ -122,7 +118,7 @@ namespace spall::mesh
                                                         "' does not match the scene: its mesh has other cells");
           weight[cell->active_cell_index ()] = found->second;
         }
-    repartition_with (weight);
+    return weight;
   }
 
   void

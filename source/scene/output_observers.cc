@@ -9,14 +9,16 @@ namespace spall::scene
       "external work", "dissipated", "energy balance error"};
   }
 
-  HistoryObserver::HistoryObserver (const std::string &filename, const double interval,
-                                    const std::vector<std::unique_ptr<time::Part>> &parts,
+  HistoryObserver::HistoryObserver (const std::string &filename, const double interval, const PartRegistry &registry,
                                     const bool active)
-    : clock (interval), parts (parts), filename (filename), columns (energy_columns), active (active)
+    : clock (interval), registry (registry), filename (filename), columns (energy_columns), active (active)
   {
-    for (const auto &part : parts)
+    for (const auto &part : registry.parts ())
       for (const auto &c : part->history_columns ())
         columns.push_back (part->name () + ": " + c);
+    for (const auto &interaction : registry.interactions ())
+      for (const auto &c : interaction->history_columns ())
+        columns.push_back (interaction->name () + ": " + c);
   }
 
   void
@@ -46,18 +48,28 @@ namespace spall::scene
       initial_mechanical = e.mechanical ();
     row = {s.time, static_cast<double> (s.step), e.kinetic_translational, e.kinetic_rotational,
            e.elastic, e.external_work, e.dissipated, e.balance_error (initial_mechanical)};
-    for (const auto &part : parts)
+    for (const auto &part : registry.parts ())
       part->add_history_values (row);
+    for (const auto &interaction : registry.interactions ())
+      interaction->add_history_values (row);
     if (active && !writer)
       writer = std::make_unique<io::HistoryWriter> (filename, columns);
     if (writer)
       writer->write_row (row);
   }
 
-  FrameObserver::FrameObserver (std::string directory, const double interval,
-                                const std::vector<std::unique_ptr<time::Part>> &parts)
-    : directory (std::move (directory)), interval (interval), clock (interval), parts (parts)
+  FrameObserver::FrameObserver (std::string directory, const double interval, PartRegistry &registry)
+    : directory (std::move (directory)), interval (interval), clock (interval), registry (registry)
   {}
+
+  void
+  FrameObserver::write (const unsigned int index, const double time)
+  {
+    for (const auto &part : registry.parts ())
+      part->write_output (directory, index, time);
+    for (const auto &interaction : registry.interactions ())
+      interaction->write_output (directory, index, time);
+  }
 
   bool
   FrameObserver::wants (const time::StepState &s) const
@@ -83,8 +95,7 @@ namespace spall::scene
   FrameObserver::observe (const time::StepState &s, const time::EnergyLedger &)
   {
     clock.advance (s);
-    for (const auto &part : parts)
-      part->write_output (directory, frames, s.time);
+    write (frames, s.time);
     ++frames;
   }
 } // namespace spall::scene

@@ -1,11 +1,9 @@
 #include <deal.II/base/mpi.h>
 
-#include <spall/bars/bar_part.h>
-#include <spall/bond/bond_interaction.h>
+#include <deal.II/base/parameter_handler.h>
+
 #include <spall/base/exceptions.h>
 #include <spall/base/version.h>
-#include <spall/dem/dem_part.h>
-#include <spall/fem/solid_part.h>
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
 #include <spall/scene/interruption.h>
@@ -14,7 +12,7 @@
 #include <spall/scene/physical_ranges.h>
 #include <spall/scene/problem_size.h>
 #include <spall/scene/scene.h>
-#include <spall/tie/bar_solid_tie.h>
+#include <spall/scene/wiring_table.h>
 
 #include <chrono>
 #include <filesystem>
@@ -32,11 +30,11 @@ namespace spall::scene
     CheckpointSettings::declare_parameters (prm);
     mesh::HostMesh::declare_parameters (prm);
     parallel::LoadBalanceSettings::declare_parameters (prm);
-    dem::DemPart::declare_parameters (prm, contents);
-    fem::SolidPart::declare_parameters (prm, contents);
-    bars::BarPart::declare_parameters (prm, contents);
-    bond::BondSettings::declare_parameters (prm);
-    tie::BarSolidTie::declare_parameters (prm, contents);
+    prm.enter_subsection ("Concrete");
+    base::ElasticMaterial::declare_parameters (prm, "the concrete (the DEs and an FE far field alike)");
+    prm.leave_subsection ();
+    for (const WiringRow &row : wiring_table ())
+      row.declare (prm, contents);
   }
 
   Scene::Scene (const SceneFile &file, const std::string &output_directory, std::ostream &log,
@@ -65,58 +63,52 @@ namespace spall::scene
 
     ProblemSizeLimit size_limit;
     size_limit.parse_parameters (prm);
-    host = std::make_unique<mesh::HostMesh> ();
-    host->parse_parameters (prm, scene_file, size_limit.max_cells ());
-    if (file.contents ().has ("DEM"))
-      check_packing_size (prm, *host, size_limit, scene_file);
+    meshes.host ().parse_parameters (prm, scene_file, size_limit.max_cells ());
+    prm.enter_subsection ("Concrete");
+    concrete.parse_parameters (prm);
+    prm.leave_subsection ();
+    build_parts (prm, file, size_limit);
+    stepper = std::make_unique<time::ExplicitIntegrator> (simulation, registry.parts (), registry.interactions (),
+                                                          log, is_root);
+    stepper->set_partition_control (*balancer);
+  }
+
+  void
+  Scene::build_parts (dealii::ParameterHandler &prm, const SceneFile &file, const ProblemSizeLimit &size_limit)
+  {
+    // Model only what the scene requires: a part or interaction exists only if its
+    // subsection does. The parts first, then one partition of the mesh for all of them,
+    // then the interactions between them.
+    SceneBuild build{prm, file.contents (), scene_file, meshes, meshes.host (), concrete, size_limit, registry};
+    std::string part_subsections;
+    for (const WiringRow &row : wiring_table ())
+      if (row.make_part)
+        {
+          part_subsections += (part_subsections.empty () ? "'" : ", '") + row.subsection + "'";
+          if (scene_has (row, file.contents ()))
+            registry.add (row.make_part (build));
+        }
+    base::check_input (!registry.parts ().empty (),
+                       scene_file + ": the scene has no part; add one of the subsections " + part_subsections);
     parallel::LoadBalanceSettings balance;
     balance.parse_parameters (prm);
-    // Model only what the scene requires: a part exists only if its subsection does.
-    dem::DemPart *dem = nullptr;
-    if (file.contents ().has ("DEM"))
-      {
-        auto part = std::make_unique<dem::DemPart> (prm, file.contents (), *host, scene_file, balance);
-        dem = part.get ();
-        all_parts.push_back (std::move (part));
-      }
-    fem::SolidPart *solid = nullptr;
-    if (file.contents ().has ("Solid"))
-      {
-        auto part = std::make_unique<fem::SolidPart> (prm, file.contents (), *host, scene_file);
-        solid = part.get ();
-        all_parts.push_back (std::move (part));
-        // The FE dofs follow the partition made when the DEs were placed.
-        if (dem)
-          dem->freeze_partition ();
-      }
-    bars::BarPart *bar_network = nullptr;
-    if (file.contents ().has ("Bars"))
-      {
-        auto part = std::make_unique<bars::BarPart> (prm, file.contents (), *host, scene_file);
-        bar_network = part.get ();
-        all_parts.push_back (std::move (part));
-      }
-    if (file.contents ().has ("Bond"))
-      {
-        base::check_input (dem && bar_network, scene_file + ": subsection 'Bond' ties the DEs to the bars; the "
-                                                            "scene needs the subsections 'DEM' and 'Bars' too");
-        bond::BondSettings bond_settings;
-        bond_settings.parse_parameters (prm, scene_file + ", subsection 'Bond'");
-        all_interactions.push_back (
-          std::make_unique<bond::BondInteraction> (bond_settings, *dem, *bar_network, scene_file));
-      }
-    // After the bond: a tie passes on the bond's forces on the nodes it holds.
-    if (!file.contents ().instances ("", "Tie").empty ())
-      {
-        base::check_input (solid && bar_network, scene_file + ": subsection 'Tie' welds bar nodes to the solid; the "
-                                                              "scene needs the subsections 'Solid' and 'Bars' too");
-        all_interactions.push_back (
-          std::make_unique<tie::BarSolidTie> (prm, file.contents (), *host, *solid, *bar_network, scene_file));
-      }
-    base::check_input (!all_parts.empty (),
-                       scene_file + ": the scene has no part; add a subsection 'DEM', 'Solid' or 'Bars'");
-    stepper = std::make_unique<time::ExplicitIntegrator> (simulation, all_parts, all_interactions,
-                                                          log, is_root);
+    balancer = std::make_unique<LoadBalancer> (balance, meshes.host (), registry.parts ());
+    balancer->balance ();
+    for (const WiringRow &row : wiring_table ())
+      if (row.make_interaction && scene_has (row, file.contents ()))
+        {
+          std::string needs, missing;
+          for (const std::string &needed : row.requires)
+            {
+              needs += (needs.empty () ? "'" : " and '") + needed + "'";
+              if (!file.contents ().has (needed))
+                missing += (missing.empty () ? "'" : ", '") + needed + "'";
+            }
+          base::check_input (missing.empty (), scene_file + ": subsection '" + row.subsection + "' " + row.purpose +
+                                                 "; the scene needs the subsections " + needs + " too (it has no " +
+                                                 missing + ")");
+          registry.add (row.make_interaction (build));
+        }
   }
 
   Scene::~Scene () = default;
@@ -136,13 +128,13 @@ namespace spall::scene
         std::filesystem::create_directories (settings.directory);
         log << "spall " << SPALL_VERSION << ": " << scene_file << " -> " << settings.directory << "\n";
       }
-    for (const auto &part : all_parts)
+    for (const auto &part : registry.parts ())
       part->describe (log); // collective; rank 0 writes
-    for (const auto &interaction : all_interactions)
+    for (const auto &interaction : registry.interactions ())
       interaction->describe (log);
     history = std::make_unique<HistoryObserver> (settings.directory + "/history.csv", settings.history_interval,
-                                                 all_parts, is_root);
-    frames = std::make_unique<FrameObserver> (settings.directory, settings.frame_interval, all_parts);
+                                                 registry, is_root);
+    frames = std::make_unique<FrameObserver> (settings.directory, settings.frame_interval, registry);
     checkpoints = std::make_unique<CheckpointControl> (
       checkpoint_settings, [this] (const time::StepState &state, const std::string &why) {
         write_checkpoint_folder ("checkpoint");
@@ -193,9 +185,10 @@ namespace spall::scene
     checkpoints->save (out);
     out.put (estimate);
     out.put (elapsed_wall_seconds ());
-    for (const auto &part : all_parts)
+    balancer->save (out);
+    for (const auto &part : registry.parts ())
       part->save_state (out);
-    for (const auto &interaction : all_interactions)
+    for (const auto &interaction : registry.interactions ())
       interaction->save_state (out);
     CheckpointHeader header{SPALL_VERSION,
                             std::filesystem::absolute (scene_file).string (),
@@ -220,10 +213,13 @@ namespace spall::scene
     checkpoints->load (in);
     in.get (estimate);
     in.get (earlier_wall_seconds);
-    for (const auto &part : all_parts)
+    // The partition first: each part then reads the state of the cells it owns.
+    balancer->load (in);
+    for (const auto &part : registry.parts ())
       part->load_state (in, settings.directory);
-    for (const auto &interaction : all_interactions)
-      interaction->load_state (in);
+    for (const auto &interaction : registry.interactions ())
+      interaction->load_state (in, settings.directory);
+    balancer->note_layouts ();
     base::check_input (in.at_end (), "checkpoint file '" + in.source () + "' holds more than the scene reads: "
                                      "it was written for another scene or by another version");
   }
@@ -234,8 +230,7 @@ namespace spall::scene
     const unsigned long step = stepper->n_steps_done ();
     const double t = stepper->time ();
     const unsigned int frame = frames->n_frames ();
-    for (const auto &part : all_parts)
-      part->write_output (settings.directory, frame, t);
+    frames->write (frame, t);
     write_checkpoint_folder ("checkpoint_unstable");
     std::ostringstream text;
     text << "The state at step " << step << " is frame " << frame << " of the output (" << settings.directory
@@ -266,7 +261,7 @@ namespace spall::scene
     // This process's steps, for the throughput: a restart's timers start at its restart.
     const double steps_here = steps - static_cast<double> (restart_step);
     double link_updates = 0.;
-    for (const auto &part : all_parts)
+    for (const auto &part : registry.parts ())
       link_updates += part->link_updates_per_step ();
     const double loop_seconds = std::max (1e-12, stepper->timer ().total () - stepper->timer ().seconds ("initialize"));
     if (is_root)
@@ -321,9 +316,10 @@ namespace spall::scene
     energy.set ("dissipated", e.dissipated);
     energy.set ("balance error", e.balance_error (stepper->watchdog ().initial_mechanical ()));
     energy.set ("worst relative balance error", stepper->watchdog ().worst_relative_error ());
-    for (const auto &part : all_parts)
+    balancer->add_summary (summary);
+    for (const auto &part : registry.parts ())
       part->add_summary (summary);
-    for (const auto &interaction : all_interactions)
+    for (const auto &interaction : registry.interactions ())
       interaction->add_summary (summary);
     if (is_root)
       io::write_file_atomically (settings.directory + "/summary.json", summary.to_string () + "\n");

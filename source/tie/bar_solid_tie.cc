@@ -1,15 +1,8 @@
-#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
-#include <deal.II/base/quadrature.h>
-#include <deal.II/fe/fe_values.h>
-#include <deal.II/fe/mapping_q1.h>
-#include <deal.II/grid/grid_tools.h>
 
-#include <spall/bars/bar_part.h>
 #include <spall/base/declare_instances.h>
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
-#include <spall/fem/solid_part.h>
 #include <spall/io/json_writer.h>
 #include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
@@ -36,41 +29,6 @@ namespace spall::tie
                               "follow its motion (a pin).");
       }
     };
-
-    /** grad N × e_c: the angular velocity that a unit velocity of a dof of component c gives, doubled. */
-    base::Vec3
-    curl_of_unit (const base::Vec3 &g, const unsigned int c)
-    {
-      switch (c)
-        {
-          case 0:
-            return {0., g[2], -g[1]};
-          case 1:
-            return {-g[2], 0., g[0]};
-          default:
-            return {g[1], -g[0], 0.};
-        }
-    }
-
-    /** For each dof of @p cell: global index, component, shape value and gradient at @p reference. */
-    void
-    append_shape_functions (const dealii::MappingQ1<3> &mapping, const dealii::FESystem<3> &fe,
-                            const dealii::DoFHandler<3>::active_cell_iterator &cell,
-                            const dealii::Point<3> &reference, std::vector<double> &packed)
-    {
-      dealii::FEValues<3> values (mapping, fe, dealii::Quadrature<3> (reference),
-                                  dealii::update_values | dealii::update_gradients);
-      values.reinit (cell);
-      std::vector<dealii::types::global_dof_index> cell_dofs (fe.n_dofs_per_cell ());
-      cell->get_dof_indices (cell_dofs);
-      for (unsigned int k = 0; k < cell_dofs.size (); ++k)
-        {
-          const unsigned int c = fe.system_to_component_index (k).first;
-          const dealii::Tensor<1, 3> g = values.shape_grad_component (k, 0, c);
-          packed.insert (packed.end (), {static_cast<double> (cell_dofs[k]), static_cast<double> (c),
-                                         values.shape_value_component (k, 0, c), g[0], g[1], g[2]});
-        }
-    }
   } // namespace
 
   void
@@ -80,144 +38,143 @@ namespace spall::tie
   }
 
   BarSolidTie::BarSolidTie (dealii::ParameterHandler &prm, const base::SceneContents &contents,
-                            const mesh::HostMesh &mesh, fem::SolidPart &solid, bars::BarPart &bars,
+                            const mesh::HostMesh &mesh, time::FieldPart &solid, time::PointPart &nodes,
                             const std::string &scene_file)
-    : solid (solid), bars (bars)
+    : solid (solid), nodes (nodes)
   {
-    for (const auto &name : contents.instances ("", "Tie"))
-      {
-        const std::string where = scene_file + ", subsection '" + name + "'";
-        prm.enter_subsection (name);
+    const time::PointView points = nodes.points ();
+    base::check_input (points.slaved != nullptr, scene_file + ": subsection 'Tie': the part '" + nodes.name () +
+                                                   "' cannot hand its points to another part");
+    base::for_each_instance (
+      prm, contents, "", "Tie", scene_file, [&] (const std::string &, const std::string &where) {
         const std::string region_text = prm.get ("Bar nodes");
         const bool tie_rotations = prm.get ("Rotations") == "tied";
-        prm.leave_subsection ();
         const mesh::Region region = mesh::Region::parse (region_text, where + ", entry 'Bar nodes'", mesh);
         std::size_t found = 0;
-        for (std::uint32_t node = 0; node < bars.n_nodes (); ++node)
-          if (region.contains (bars.positions ()[node]))
+        for (std::uint32_t i = 0; i < points.n_owned; ++i)
+          if (region.contains (points.initial_position[i]))
             {
-              bars.tie_node (node, tie_rotations, where);
-              locate (bars.positions ()[node], bars.masses ()[node], static_cast<std::uint32_t> (nodes.size ()),
-                      where);
-              nodes.push_back (node);
+              base::check_input (points.inverse_mass[i] > 0. && (!tie_rotations || points.inverse_inertia[i] > 0.),
+                                 where + ": the bar node at " + base::to_string (points.initial_position[i]) +
+                                   " is already held by a support, an imposed velocity or another tie");
+              // From now on its mass and motion are the solid's (its spin too, if tied).
+              points.inverse_mass[i] = 0.;
+              points.slaved[i] |= time::PointView::translation;
+              if (tie_rotations)
+                {
+                  points.inverse_inertia[i] = 0.;
+                  points.slaved[i] |= time::PointView::rotation;
+                }
+              tied.push_back (i);
               rotations.push_back (tie_rotations ? 1 : 0);
+              asked_in.push_back (where);
               ++found;
             }
         base::check_input (found > 0, where + ": region '" + region_text + "' (entry 'Bar nodes') holds no bar node");
         ++n_ties;
-      }
-    buffer.assign (6 * nodes.size (), 0.);
+      });
+    locate ();
   }
 
   void
-  BarSolidTie::locate (const base::Vec3 &x, const double node_mass, const std::uint32_t tied_index,
-                       const std::string &where)
+  BarSolidTie::locate ()
   {
-    const dealii::MappingQ1<3> mapping;
-    const dealii::Point<3> p (x[0], x[1], x[2]);
-    const dealii::FESystem<3> &fe = solid.finite_element ();
-    // A node on a face, an edge or a vertex lies in several cells: it takes the mean of
-    // their shape functions' gradients (their mean rotation), whichever ranks own them,
-    // so that the result does not depend on the partition.
-    std::vector<double> packed;
-    unsigned int n_cells = 0;
-    try
+    // In the reference configuration, as the solid's small-strain elements are: the
+    // same shape functions whenever the solid is repartitioned.
+    const time::PointView points = nodes.points ();
+    std::vector<base::Vec3> at (tied.size ());
+    for (std::size_t t = 0; t < tied.size (); ++t)
+      at[t] = points.initial_position[tied[t]];
+    std::vector<unsigned int> n_cells;
+    shapes = solid.locate (at, n_cells);
+    for (std::size_t t = 0; t < tied.size (); ++t)
+      base::check_input (n_cells[t] > 0, asked_in[t] + ": the bar node at " + base::to_string (at[t]) +
+                                           " lies outside the solid; a tied node must be inside it (entry 'Bar nodes')");
+    // Each owned dof of the node's cells takes its share N_k m of the node's mass.
+    const time::DofView dofs = solid.dofs ();
+    for (const time::PointShape &s : shapes)
       {
-        for (const auto &[cell, reference] : dealii::GridTools::find_all_active_cells_around_point (
-               mapping, solid.dofs (), p, 1e-10))
-          if (cell->is_locally_owned ())
-            {
-              append_shape_functions (mapping, fe, cell, reference, packed);
-              ++n_cells;
-            }
+        dofs.mass[s.dof] += s.value * points.mass[tied[s.point]];
+        // Imposed dofs keep their inverse of 0.
+        if (dofs.inverse_mass[s.dof] != 0.)
+          dofs.inverse_mass[s.dof] = 1. / dofs.mass[s.dof];
       }
-    catch (...)
-      {
-        // Not in this rank's part of the mesh.
-      }
-    const unsigned int total_cells = dealii::Utilities::MPI::sum (n_cells, MPI_COMM_WORLD);
-    base::check_input (total_cells > 0, where + ": the bar node at " + base::to_string (x) +
-                                          " lies outside the solid; a tied node must be inside it (entry 'Bar nodes')");
-    const double share = 1. / static_cast<double> (total_cells);
-
-    // Each rank keeps the dofs it owns, and gives them their share of the node's mass.
-    const auto &owned = solid.velocity ();
-    for (const auto &from_rank : dealii::Utilities::MPI::all_gather (MPI_COMM_WORLD, packed))
-      for (std::size_t j = 0; j + 5 < from_rank.size (); j += 6)
-        {
-          const auto dof = static_cast<dealii::types::global_dof_index> (from_rank[j]);
-          if (!owned.in_local_range (dof))
-            continue;
-          const Weight w{tied_index, static_cast<unsigned int> (from_rank[j + 1]), dof, share * from_rank[j + 2],
-                         share * base::Vec3{from_rank[j + 3], from_rank[j + 4], from_rank[j + 5]}};
-          solid.add_tied_mass (dof, w.value * node_mass);
-          weights.push_back (w);
-        }
+    located_layout = solid.layout ();
+    velocity.assign (tied.size (), {});
+    spin.assign (tied.size (), {});
   }
 
   void
-  BarSolidTie::add_forces (double, double)
+  BarSolidTie::prepare (const time::StepTime &)
   {
-    // The elements' forces are the same on every rank (rank 0 passes them on); the
-    // interactions' are each rank's share.
-    const bool first = parallel::this_rank () == 0;
-    for (std::size_t i = 0; i < nodes.size (); ++i)
-      {
-        base::Vec3 f = bars.interaction_force (nodes[i]), m;
-        if (first)
-          {
-            f += bars.element_force (nodes[i]);
-            if (rotations[i])
-              m = bars.element_moment (nodes[i]);
-          }
-        for (unsigned int d = 0; d < 3; ++d)
-          {
-            buffer[6 * i + d] = f[d];
-            buffer[6 * i + 3 + d] = m[d];
-          }
-      }
-    parallel::sum_in_place (buffer);
+    // A repartitioned solid made its dofs and lumped mass anew.
+    if (solid.layout () != located_layout)
+      locate ();
+  }
+
+  void
+  BarSolidTie::carry_forces (const time::StepTime &)
+  {
+    // The nodes' total forces, the same on every rank (their part holds them whole),
+    // go to the solid's owned dofs before its velocity update: the solid moves, and its
+    // imposed dofs react, as if the nodes were its own.
+    const time::PointView points = nodes.points ();
+    const time::DofView dofs = solid.dofs ();
     total_force = base::Vec3{};
-    for (std::size_t i = 0; i < nodes.size (); ++i)
-      total_force += base::Vec3{buffer[6 * i], buffer[6 * i + 1], buffer[6 * i + 2]};
-    for (const Weight &w : weights)
+    for (const std::uint32_t i : tied)
+      total_force += points.force[i];
+    for (const time::PointShape &s : shapes)
       {
-        const double *fm = &buffer[6 * w.tied_index];
-        const base::Vec3 moment{fm[3], fm[4], fm[5]};
-        // f_k = N_k F_c + ½ (M × grad N_k)_c.
-        solid.add_tied_force (w.dof, w.value * fm[w.component] + 0.5 * base::cross (moment, w.gradient)[w.component]);
+        AssertIndexRange (s.dof, dofs.n_owned);
+        const std::uint32_t i = tied[s.point];
+        dofs.force[s.dof] +=
+          time::distributed_force (s, points.force[i], rotations[s.point] && points.moment ? &points.moment[i] : nullptr);
       }
   }
 
   void
-  BarSolidTie::constrain_velocities ()
+  BarSolidTie::constrain_velocities (const time::StepTime &)
   {
-    std::fill (buffer.begin (), buffer.end (), 0.);
-    const auto &v = solid.velocity ();
-    for (const Weight &w : weights)
-      {
-        double *vw = &buffer[6 * w.tied_index];
-        const double vk = v[w.dof];
-        vw[w.component] += w.value * vk;
-        const base::Vec3 turn = curl_of_unit (w.gradient, w.component);
-        for (unsigned int d = 0; d < 3; ++d)
-          vw[3 + d] += 0.5 * vk * turn[d];
-      }
+    // The nodes follow the solid: v = sum N_k v_k, w = ½ curl v, summed over the ranks.
+    const time::PointView points = nodes.points ();
+    const time::DofView dofs = solid.dofs ();
+    std::fill (velocity.begin (), velocity.end (), base::Vec3{});
+    std::fill (spin.begin (), spin.end (), base::Vec3{});
+    time::add_interpolated (shapes, dofs.velocity, velocity, &spin);
+    buffer.resize (6 * tied.size ());
+    for (std::size_t t = 0; t < tied.size (); ++t)
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          buffer[6 * t + d] = velocity[t][d];
+          buffer[6 * t + 3 + d] = spin[t][d];
+        }
     parallel::sum_in_place (buffer);
-    for (std::size_t i = 0; i < nodes.size (); ++i)
+    for (std::size_t t = 0; t < tied.size (); ++t)
       {
-        const double *vw = &buffer[6 * i];
-        bars.set_tied_velocity (nodes[i], {vw[0], vw[1], vw[2]});
-        if (rotations[i])
-          bars.set_tied_angular_velocity (nodes[i], {vw[3], vw[4], vw[5]});
+        const double *vw = &buffer[6 * t];
+        points.velocity[tied[t]] = {vw[0], vw[1], vw[2]};
+        if (rotations[t])
+          points.angular_velocity[tied[t]] = {vw[3], vw[4], vw[5]};
       }
+  }
+
+  std::vector<std::string>
+  BarSolidTie::history_columns () const
+  {
+    return {"force on the solid x", "force on the solid y", "force on the solid z"};
+  }
+
+  void
+  BarSolidTie::add_history_values (std::vector<double> &values) const
+  {
+    values.insert (values.end (), {total_force.x, total_force.y, total_force.z});
   }
 
   void
   BarSolidTie::add_summary (io::JsonObject &summary) const
   {
     io::JsonObject &s = summary.child ("tie");
-    s.set ("bar nodes", static_cast<double> (nodes.size ()));
+    s.set ("bar nodes", static_cast<double> (tied.size ()));
     for (unsigned int d = 0; d < 3; ++d)
       s.set (std::string ("force on the solid ") + "xyz"[d], total_force[d]);
   }
@@ -230,7 +187,7 @@ namespace spall::tie
     std::size_t turning = 0;
     for (const auto r : rotations)
       turning += r;
-    out << "tie: " << nodes.size () << " bar node(s) welded to the solid in " << n_ties << " subsection(s), "
+    out << "tie: " << tied.size () << " bar node(s) welded to the solid in " << n_ties << " subsection(s), "
         << turning << " with their rotations\n";
   }
 } // namespace spall::tie

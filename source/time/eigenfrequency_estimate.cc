@@ -2,11 +2,22 @@
 #include <spall/time/eigenfrequency_estimate.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace spall::time
 {
+  std::size_t
+  PowerIterate::index_of (const Part &part) const
+  {
+    for (std::size_t p = 0; p < parts.size (); ++p)
+      if (parts[p].get () == &part)
+        return p;
+    throw std::logic_error ("power iteration: the interaction's part is not one of the scene's");
+  }
+
   EigenfrequencyEstimate
   estimate_largest_eigenfrequency (const std::vector<std::unique_ptr<Part>> &parts,
+                                   const std::vector<std::unique_ptr<Interaction>> &interactions,
                                    const unsigned int max_iterations, const double tolerance)
   {
     EigenfrequencyEstimate result;
@@ -24,6 +35,7 @@ namespace spall::time
           s += a[p][k] * b[p][k];
       return parallel::sum (s);
     };
+    PowerIterate iterate (parts, x, y);
     double lambda = 0.;
     for (unsigned int it = 0; it < max_iterations; ++it)
       {
@@ -35,6 +47,8 @@ namespace spall::time
             c /= x_norm;
         for (std::size_t p = 0; p < parts.size (); ++p)
           parts[p]->apply_scaled_stiffness (x[p], y[p]);
+        for (const auto &interaction : interactions)
+          interaction->add_scaled_stiffness (iterate);
         const double rayleigh = dot_all (x, y);
         result.last_change = lambda > 0. ? std::abs (rayleigh - lambda) / lambda : 1.;
         lambda = rayleigh;

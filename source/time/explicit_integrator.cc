@@ -42,24 +42,57 @@ namespace spall::time
   }
 
   void
-  ExplicitIntegrator::compute_forces (const double t, const double dt_increment)
+  ExplicitIntegrator::prepare (const StepTime &step)
+  {
+    base::ScopedPhase phase (phases, "prepare");
+    for (auto &part : parts)
+      part->prepare (step);
+    if (partition)
+      partition->rebalance ();
+    for (auto &interaction : interactions)
+      interaction->prepare (step);
+  }
+
+  void
+  ExplicitIntegrator::compute_forces (const StepTime &step)
   {
     {
       base::ScopedPhase phase (phases, "forces: internal");
       for (auto &part : parts)
         {
           part->zero_forces ();
-          part->add_internal_forces (t, dt_increment);
+          part->add_internal_forces (step);
         }
     }
     {
       base::ScopedPhase phase (phases, "forces: interactions");
       for (auto &interaction : interactions)
-        interaction->add_forces (t, dt_increment);
+        interaction->add_forces (step);
     }
     base::ScopedPhase phase (phases, "forces: external");
     for (auto &part : parts)
-      part->add_external_forces (t, dt_increment);
+      {
+        part->add_external_forces (step);
+        part->finish_forces ();
+      }
+    for (auto &interaction : interactions)
+      interaction->carry_forces (step);
+  }
+
+  void
+  ExplicitIntegrator::update_velocities (const StepTime &step)
+  {
+    base::ScopedPhase phase (phases, "update velocities");
+    for (auto &part : parts)
+      part->update_velocities (step.dt);
+    // Each part's own constraints first, then the interactions' in the order of the
+    // wiring table: a tie takes the velocities of a solid whose imposed dofs are set.
+    for (auto &part : parts)
+      part->constrain_velocities (step);
+    for (auto &interaction : interactions)
+      interaction->constrain_velocities (step);
+    for (auto &part : parts)
+      part->close_step (step);
   }
 
   void
@@ -82,7 +115,7 @@ namespace spall::time
           << " x smallest critical step " << dt_crit << " s; " << n_steps << " steps\n";
     if (settings.estimate_eigenfrequency)
       {
-        eigen = estimate_largest_eigenfrequency (parts, settings.power_iterations);
+        eigen = estimate_largest_eigenfrequency (parts, interactions, settings.power_iterations);
         if (log_active && eigen.omega_max > 0.)
           log << "power iteration (" << eigen.iterations
               << " iterations): omega_max = " << eigen.omega_max
@@ -91,14 +124,14 @@ namespace spall::time
               << " of it (stable below 1)\n";
       }
     step = 0;
-    compute_forces (0., 0.);
+    // The state at t = 0: forces that advance no history, then the half-step start
+    // through the ordinary velocity update.
+    const StepTime start{0., dt, false};
+    prepare (start);
+    compute_forces (start);
     for (auto &part : parts)
-      {
-        part->start_half_step (dt);
-        part->update_velocities (0.5 * dt, dt);
-      }
-    for (auto &interaction : interactions)
-      interaction->constrain_velocities ();
+      part->start_half_step (dt);
+    update_velocities (start);
     guard.set_initial (ledger ());
     notify_observers ({0, 0., dt, n_steps == 0});
   }
@@ -130,7 +163,7 @@ namespace spall::time
     for (const auto &part : parts)
       {
         const FastestPoint p = part->fastest_point ();
-        if (p.kinetic_energy > fastest.kinetic_energy || !std::isfinite (p.kinetic_energy))
+        if (fastest.is_exceeded_by (p.kinetic_energy))
           fastest = p;
       }
     // The rank holding the largest tells the others what and where it is.
@@ -168,29 +201,31 @@ namespace spall::time
   }
 
   void
+  ExplicitIntegrator::advance ()
+  {
+    {
+      base::ScopedPhase phase (phases, "predict");
+      for (auto &part : parts)
+        part->predict_positions (dt);
+    }
+    ++step;
+    const StepTime now{time (), dt, true};
+    prepare (now);
+    compute_forces (now);
+    update_velocities (now);
+  }
+
+  void
   ExplicitIntegrator::run ()
   {
     base::ProgressLine progress (log, log_active, settings.progress_interval);
     while (step < n_steps)
       {
-        {
-          base::ScopedPhase phase (phases, "predict");
-          for (auto &part : parts)
-            part->predict_positions (dt);
-        }
-        ++step;
-        const double t = time ();
-        compute_forces (t, dt);
-        {
-          base::ScopedPhase phase (phases, "update velocities");
-          for (auto &part : parts)
-            part->update_velocities (t + 0.5 * dt, dt);
-          for (auto &interaction : interactions)
-            interaction->constrain_velocities ();
-        }
-        notify_observers ({step, t, dt, step == n_steps});
-        progress.update (t, settings.end_time, step, dt, step == n_steps);
-        if (control && control->after_step ({step, t, dt, step == n_steps}))
+        advance ();
+        const StepState state{step, time (), dt, step == n_steps};
+        notify_observers (state);
+        progress.update (state.time, settings.end_time, step, dt, state.last);
+        if (control && control->after_step (state))
           return;
       }
   }

@@ -104,6 +104,8 @@ def main():
     parser.add_argument("--min-redistributions", type=int, default=0)
     parser.add_argument("--min-repartitions", type=int, default=0)
     parser.add_argument("--min-migrations", type=int, default=0)
+    parser.add_argument("--max-imbalance", type=float, default=0.,
+                        help="largest load imbalance (max/mean over the ranks) of the second run at its end")
     args = parser.parse_args()
     problems = compare_histories(args.first + "/history.csv", args.second + "/history.csv",
                                  args.tolerance)
@@ -123,7 +125,9 @@ def main():
             problems.append("power iteration: omega max %r vs %r" % (a, b))
     check_pieces(args.second, second, problems)
     print("summary counts: %s" % ", ".join("%s %s" % (k, v) for k, v in cb.items() if v is not None))
-    parallel = second.get("dem", {}).get("parallel", {})
+    # The DEs' redistributions and migrations, and the scene's repartitions of the mesh.
+    parallel = dict(second.get("dem", {}).get("parallel", {}))
+    parallel.update(second.get("parallel", {}))
     for key, bound in (("redistributions", args.min_redistributions),
                        ("repartitions", args.min_repartitions),
                        ("DE migrations", args.min_migrations)):
@@ -131,6 +135,11 @@ def main():
         print("second run: %s = %s" % (key, value))
         if value < bound:
             problems.append("second run: %s = %s, expected at least %d" % (key, value, bound))
+    if args.max_imbalance > 0.:
+        imbalance = second.get("parallel", {}).get("load imbalance (max/mean)", float("inf"))
+        print("second run: load imbalance %s" % imbalance)
+        if imbalance > args.max_imbalance:
+            problems.append("second run: load imbalance %s, expected at most %s" % (imbalance, args.max_imbalance))
     for p in problems:
         print("MISMATCH: " + p, file=sys.stderr)
     return 1 if problems else 0

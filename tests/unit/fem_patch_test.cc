@@ -44,7 +44,7 @@ namespace
     const dealii::FESystem<3> fe (dealii::FE_Q<3> (degree), 3);
     dealii::DoFHandler<3> dofs (tria);
     dofs.distribute_dofs (fe);
-    ElasticMaterial material;
+    spall::base::ElasticMaterial material;
     ElasticityOperator k;
     k.reinit (dofs, degree, material, kind);
     Vector u, f;
@@ -86,7 +86,7 @@ namespace
     const dealii::FESystem<3> fe (dealii::FE_Q<3> (1), 3);
     dealii::DoFHandler<3> dofs (tria);
     dofs.distribute_dofs (fe);
-    const ElasticMaterial material;
+    const spall::base::ElasticMaterial material;
     ElasticityOperator assembled, shared;
     assembled.reinit (dofs, 1, material, ElasticityOperator::Kind::assembled);
     shared.reinit (dofs, 1, material, ElasticityOperator::Kind::automatic);

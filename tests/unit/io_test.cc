@@ -1,5 +1,6 @@
 #include <spall/io/history_writer.h>
 #include <spall/io/json_writer.h>
+#include <spall/io/frame_series.h>
 #include <spall/io/vtu_writer.h>
 
 #include <gtest/gtest.h>
@@ -235,9 +236,10 @@ TEST_F (IoTest, Pvtu)
 
 TEST_F (IoTest, PvdAfterTwoAdds)
 {
-  io::PvdRecord pvd (path ("run.pvd"));
-  pvd.add (0., "out_0.pvtu");
-  pvd.add (0.1, "out_1.pvtu");
+  io::FrameSeries frames ("run");
+  EXPECT_EQ (frames.frame_name (12), "run_00012");
+  frames.record (dir.string (), 0., "out_0.pvtu");
+  frames.record (dir.string (), 0.1, "out_1.pvtu");
   const std::string xml = read_text (path ("run.pvd"));
   EXPECT_NE (xml.find ("type=\"Collection\""), std::string::npos);
   EXPECT_EQ (count (xml, "<DataSet"), 2u);

@@ -13,7 +13,9 @@ namespace
   std::string
   error_of (const std::string &text)
   {
-    const auto dir = std::filesystem::temp_directory_path () / "spall_scene_errors";
+    // One folder per test: ctest runs the tests of this file side by side.
+    const auto dir = std::filesystem::temp_directory_path () / "spall_scene_errors" /
+                     ::testing::UnitTest::GetInstance ()->current_test_info ()->name ();
     std::filesystem::create_directories (dir);
     const std::string path = (dir / "bad.prm").string ();
     std::ofstream (path) << text;

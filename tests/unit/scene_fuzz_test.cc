@@ -114,7 +114,8 @@ namespace
         "box 0 0 0 1 1 1", "box 1 1 1 0 0 0", "sphere 0 0 0 -1", "cylinder 0 0 0 0 0 0 1", "material 99",
         "all minus all", "box 0 0 0 1 1 1 minus", "table", "table 0:0", "table 1:0, 0:1", "table 0:nan",
         "table 0:1, 1e-9:1e9", "sine", "ramp 0", "constant", "linear 1e-3", "file", "nowhere.txt", "dense",
-        "fcc", "random loose", "auto", "x", "xyz", "inside", "outside", "plane", "automatic", "assembled",
+        "fcc", "random loose", "auto", "x", "xyz", "inside", "outside", "plane", "automatic", "assembled", "own",
+        "concrete",
         std::string (300, '9'), std::string (5000, 'a')};
       return tokens[pick (tokens.size ())];
     }
@@ -125,7 +126,8 @@ namespace
       static const std::vector<std::string> words = {
         "DEM", "Solid", "Concrete", "Mesh", "Simulation", "Output", "Checkpoint", "Packing", "Cohesive law",
         "Wall", "Wall 2", "Probe", "Imposed velocity", "Point load", "Initial velocity", "Gravity",
-        "Rolling resistance", "Strain rate effect", "Surface load", "Load balance", "Nonsense"};
+        "Rolling resistance", "Strain rate effect", "Surface load", "Load balance", "Bars", "Bond", "Tie", "Tie 2",
+        "Parallel", "Material", "Nonsense"};
       return words[pick (words.size ())];
     }
 

@@ -1,7 +1,6 @@
 // `include FILE` in scene files: relative to the scene, top level only, not nested;
 // each error names the file and the line.
 #include <spall/base/exceptions.h>
-#include <spall/dem/dem_part.h>
 #include <spall/scene/scene.h>
 
 #include <gtest/gtest.h>
@@ -49,7 +48,7 @@ namespace
     std::filesystem::current_path (std::filesystem::temp_directory_path ());
     scene::SceneFile file (scene);
     dealii::ParameterHandler prm;
-    dem::DemPart::declare_parameters (prm, file.contents ());
+    scene::Scene::declare_parameters (prm, file.contents ());
     file.parse_into (prm);
     std::filesystem::current_path (cwd);
     prm.enter_subsection ("Concrete");

@@ -40,7 +40,7 @@ namespace
     const double tip = -run.column ("bars: tip").back ();
     const double error = std::abs (run.column ("energy balance error").back ()),
                  worst = largest_abs (run.column ("energy balance error"));
-    const auto &tie = dynamic_cast<const spall::tie::BarSolidTie &> (*run.scene->interactions ().at (0));
+    const auto &tie = run.scene->find_part<spall::tie::BarSolidTie> ();
     std::cout << "welded cantilever: tip " << tip * 1e3 << " mm (P L^3 / 3 E I = " << expected * 1e3 << " mm, "
               << (tip / expected - 1.) * 100. << " %); force on the block " << tie.force_on_solid ()[1]
               << " N; balance error " << error << " J at the end, worst " << worst << " J of "
@@ -85,7 +85,7 @@ namespace
     text = with_block (text, "Bars", "  set Initial velocity = 1, -2, 3\n");
     SceneRun run ("bar_welded_translation", text);
     run.run ();
-    const auto &bars = dynamic_cast<const spall::bars::BarPart &> (*run.scene->parts ().at (1));
+    const auto &bars = run.scene->find_part<spall::bars::BarPart> ();
     double worst_velocity = 0., worst_force = 0.;
     for (std::size_t i = 0; i < bars.n_nodes (); ++i)
       worst_velocity = std::max (worst_velocity, spall::base::norm (bars.velocities ()[i] - spall::base::Vec3{1., -2., 3.}));

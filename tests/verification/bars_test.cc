@@ -21,15 +21,6 @@ namespace
   using spall::testing::with_block;
   using spall::testing::with_entry;
 
-  const spall::bars::BarPart &
-  bars_of (const SceneRun &run)
-  {
-    for (const auto &part : run.scene->parts ())
-      if (const auto *bars = dynamic_cast<const spall::bars::BarPart *> (part.get ()))
-        return *bars;
-    throw std::logic_error ("no bars");
-  }
-
   /** E I of a steel bar of 20 mm. */
   const double youngs = 210e9, diameter = 0.02, second_moment = M_PI * std::pow (diameter, 4) / 64.;
 
@@ -66,7 +57,7 @@ namespace
     text = with_block (text, "Point load", "    set Moment = 0, 0, " + spall::base::exact_text (moment) + "\n");
     SceneRun run ("bar_half_circle", text);
     run.run ();
-    const auto &bars = bars_of (run);
+    const auto &bars = run.scene->find_part<spall::bars::BarPart> ();
     const spall::base::Vec3 tip = bars.positions ()[n], root = bars.positions ()[0];
     const double diameter_of_polygon = (length / n) / std::sin (M_PI / (2. * n));
     std::cout << "half circle: tip at (" << (tip.x - root.x) / length << ", " << (tip.y - root.y) / length
@@ -131,7 +122,7 @@ namespace
     EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-6 * work);
     // Once cut, what the bar received went into plasticity and rupture.
     EXPECT_NEAR (run.column ("dissipated").back (), work, 1e-3 * work);
-    const auto &bars = bars_of (run);
+    const auto &bars = run.scene->find_part<spall::bars::BarPart> ();
     std::cout << "yield: plateau at " << force[t.size () / 10] << " N (A f_y = " << area * fy
               << " N); after rupture " << force.back () << " N\n";
     EXPECT_GT (bars.axial_force (0), -1.);
@@ -173,7 +164,7 @@ end
 )";
     SceneRun run ("bar_spin", text);
     run.run ();
-    const auto &bars = bars_of (run);
+    const auto &bars = run.scene->find_part<spall::bars::BarPart> ();
     ASSERT_EQ (bars.n_nodes (), 17u); // tied at the centre
     double scale = 0.;
     for (std::size_t i = 0; i < bars.n_nodes (); ++i)
@@ -249,7 +240,7 @@ subsection Bars
 end
 )";
     SceneRun run ("bar_layouts", text);
-    const auto &bars = bars_of (run);
+    const auto &bars = run.scene->find_part<spall::bars::BarPart> ();
     // Grid, per face: 0.94 m in 5 spaces of 0.188 and 0.54 m in 3 of 0.18, 4 elements
     // each; 4 bars of 20 elements along x, 6 of 12 along y, 24 shared crossings.
     // Cage: 11 stirrups of 3 + 4 + 3 + 4 elements, 4 longitudinal bars of 10 spaces of
@@ -336,7 +327,7 @@ subsection Bars
 end
 )";
         SceneRun run ("bar_mesh_file_" + std::to_string (static_cast<int> (10 * version)), text);
-        const auto &bars = bars_of (run);
+        const auto &bars = run.scene->find_part<spall::bars::BarPart> ();
         // 10 + 6 elements of the L, 4 of the cross bar, tied at (0.25, 0, 0); the welded
         // cross: 8 elements on 9 nodes, chained into two straight bars through its centre.
         EXPECT_EQ (bars.n_elements (), 28u) << "msh " << version;

@@ -20,7 +20,7 @@ namespace
   const spall::bond::BondInteraction &
   bond_of (const SceneRun &run)
   {
-    return dynamic_cast<const spall::bond::BondInteraction &> (*run.scene->interactions ().at (0));
+    return run.scene->find_part<spall::bond::BondInteraction> ();
   }
 
   /** x of the driven DEs at time t: at rest, a ramp to 10 m/s over 0.1 ms, then 10 m/s. */

@@ -24,7 +24,7 @@ namespace
     double peak = 0.;
     for (const double f : force)
       peak = std::max (peak, 2. * std::abs (f) / (M_PI * diameter * length));
-    const auto &dem = dynamic_cast<const dem::DemPart &> (*run.scene->parts ()[0]);
+    const auto &dem = run.scene->find_part<dem::DemPart> ();
     const auto &p = dem.store ();
     const auto &links = dem.links ();
     std::size_t broken = 0, in_band = 0;

@@ -96,7 +96,7 @@ namespace
     using spall::testing::with_entry;
     const std::string undamped = with_entry (read_scene ("cantilever.prm"), "End time", "0.01");
     SceneRun reference ("cantilever_step", undamped);
-    const double dt0 = reference.scene->parts ()[0]->critical_time_step ();
+    const double dt0 = reference.scene->find_part<spall::fem::SolidPart> ().critical_time_step ();
     const double beta = 2e-6, xi = 0.5 * beta * 2. / dt0;
     SceneRun run ("cantilever_beta", with_block (undamped, "Solid", "  set Rayleigh beta = 2e-6\n"));
     run.run ();

@@ -22,7 +22,7 @@ namespace
   TEST (Chain, PulseSpeedIsSpacingTimesSqrtKOverM)
   {
     spall::testing::SceneRun run ("chain", spall::testing::read_scene ("chain.prm"));
-    const auto &dem = dynamic_cast<const spall::dem::DemPart &> (*run.scene->parts ()[0]);
+    const auto &dem = run.scene->find_part<spall::dem::DemPart> ();
     ASSERT_EQ (dem.store ().n_owned, 100u);
     ASSERT_EQ (dem.links ().size (), 99u);
     run.run ();

@@ -84,7 +84,7 @@ namespace
         SceneRun run ("nooru_mohamed_" + std::to_string (int (shear)),
                       with_entry (text, "Applied force", base::exact_text (shear) + ", 0, 0"));
         run.run ();
-        const auto &dem = dynamic_cast<const dem::DemPart &> (*run.scene->parts ()[0]);
+        const auto &dem = run.scene->find_part<dem::DemPart> ();
         const CrackLine left = crack_between (dem, 0.025, 0.085, 0.025), right = crack_between (dem, 0.115, 0.175, 0.175);
         const auto pn = run.column ("dem: Imposed velocity 3 reaction y");
         std::cout << "Ps = " << shear * 1e-3 << " kN: peak Pn " << *std::max_element (pn.begin (), pn.end ()) * 1e-3

@@ -27,7 +27,7 @@ namespace
   Oscillator
   properties (const SceneRun &run)
   {
-    const auto &dem = dynamic_cast<const spall::dem::DemPart &> (*run.scene->parts ()[0]);
+    const auto &dem = run.scene->find_part<spall::dem::DemPart> ();
     EXPECT_EQ (dem.store ().n_owned, 2u);
     EXPECT_EQ (dem.links ().size (), 1u);
     return {dem.links ().normal_stiffness[0], dem.store ().mass[1]};

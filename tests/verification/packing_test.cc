@@ -59,7 +59,7 @@ namespace
     std::string text = spall::testing::read_scene ("../../examples/packing/l_block.prm");
     text = spall::testing::with_entry (text, "Type  ", "file\n    set File = " + pack);
     spall::testing::SceneRun run ("packing_from_file", text);
-    const auto &dem_part = dynamic_cast<const dem::DemPart &> (*run.scene->parts ()[0]);
+    const auto &dem_part = run.scene->find_part<dem::DemPart> ();
     const dem::ParticleStore &p = dem_part.store ();
     // Same spheres in the same order (ids), none dropped: every DE has links at lambda.
     ASSERT_EQ (p.n_owned, written.spheres.size ());

@@ -57,7 +57,7 @@ namespace
   TEST (Platen, ImposedComponentsStayImposed)
   {
     const SceneRun run = pushed_block ("platen_xy", "x, y");
-    const auto &p = dynamic_cast<const spall::dem::DemPart &> (*run.scene->parts ()[0]).store ();
+    const auto &p = run.scene->find_part<spall::dem::DemPart> ().store ();
     std::size_t n_platen = 0;
     double moved_x = 0.;
     for (std::size_t i = 0; i < p.n_owned; ++i)

@@ -48,7 +48,7 @@ namespace
           result.peak_stress = force[k] / (M_PI * diameter * bond_length);
           result.slip_at_peak = slip[k];
         }
-    const auto &bond = dynamic_cast<const spall::bond::BondInteraction &> (*run.scene->interactions ().at (0));
+    const auto &bond = run.scene->find_part<spall::bond::BondInteraction> ();
     result.lambda = bond.creation_factor_used ();
     result.surface_ratio = bond.sampled_surface_ratio ();
     result.n_links = bond.bond_links ().size ();

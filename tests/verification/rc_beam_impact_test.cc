@@ -22,7 +22,7 @@ namespace
   {
     SceneRun run ("rc_beam_impact", read_scene ("../../examples/rebar/rc_beam_impact.prm"));
     run.run ();
-    const auto &bond = dynamic_cast<const spall::bond::BondInteraction &> (*run.scene->interactions ().at (0));
+    const auto &bond = run.scene->find_part<spall::bond::BondInteraction> ();
     for (const auto &link : bond.bond_links ())
       {
         EXPECT_FALSE (link.detached);
@@ -32,8 +32,8 @@ namespace
     EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-4 * work);
 
     // Each bar node against the mean displacement of the DEs within 6 mm of it.
-    const auto &dem = dynamic_cast<const spall::dem::DemPart &> (*run.scene->parts ()[0]);
-    const auto &bars = dynamic_cast<const spall::bars::BarPart &> (*run.scene->parts ()[1]);
+    const auto &dem = run.scene->find_part<spall::dem::DemPart> ();
+    const auto &bars = run.scene->find_part<spall::bars::BarPart> ();
     const auto &p = dem.store ();
     const auto displacements = run.column ("bars: bar middle");
     double largest = 0., worst = 0.;

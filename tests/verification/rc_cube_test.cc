@@ -21,16 +21,6 @@ namespace
   using spall::testing::SceneRun;
   using spall::testing::with_entry;
 
-  template <typename Part>
-  const Part &
-  part_of (const SceneRun &run)
-  {
-    for (const auto &part : run.scene->parts ())
-      if (const auto *p = dynamic_cast<const Part *> (part.get ()))
-        return *p;
-    throw std::logic_error ("no such part");
-  }
-
   /** The cube of rc_cube.prm moving at @p velocity and spinning at @p omega about its centre. */
   std::string
   moving_cube (const std::string &velocity, const std::string &omega)
@@ -47,7 +37,7 @@ namespace
   double
   largest_bond_force (const SceneRun &run)
   {
-    const auto &bond = dynamic_cast<const spall::bond::BondInteraction &> (*run.scene->interactions ().at (0));
+    const auto &bond = run.scene->find_part<spall::bond::BondInteraction> ();
     double f = 0.;
     for (const auto &link : bond.bond_links ())
       f = std::max ({f, std::abs (link.normal.force), std::abs (link.tangential.force)});
@@ -58,7 +48,7 @@ namespace
   {
     SceneRun run ("rc_cube_translation", moving_cube ("13.1, -7.3, 4.9", "0, 0, 0"));
     run.run ();
-    const auto &bond = dynamic_cast<const spall::bond::BondInteraction &> (*run.scene->interactions ().at (0));
+    const auto &bond = run.scene->find_part<spall::bond::BondInteraction> ();
     ASSERT_GE (bond.bond_links ().size (), 10u);
     // The link scale: K_N R of the stiffest bond spring.
     double scale = 0.;
@@ -85,9 +75,9 @@ namespace
     text = with_entry (text, "History interval", "1e-5");
     SceneRun run ("rc_cube_rotation", text);
     run.run ();
-    const auto &dem = part_of<spall::dem::DemPart> (run);
-    const auto &bars = part_of<spall::bars::BarPart> (run);
-    const auto &bond = dynamic_cast<const spall::bond::BondInteraction &> (*run.scene->interactions ().at (0));
+    const auto &dem = run.scene->find_part<spall::dem::DemPart> ();
+    const auto &bars = run.scene->find_part<spall::bars::BarPart> ();
+    const auto &bond = run.scene->find_part<spall::bond::BondInteraction> ();
 
     // Nothing damaged: DE links intact, bond springs elastic.
     const auto intact = run.column ("dem: intact links");

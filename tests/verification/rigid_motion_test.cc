@@ -21,7 +21,7 @@ namespace
   const spall::dem::DemPart &
   dem_of (const SceneRun &run)
   {
-    return dynamic_cast<const spall::dem::DemPart &> (*run.scene->parts ()[0]);
+    return run.scene->find_part<spall::dem::DemPart> ();
   }
 
   double

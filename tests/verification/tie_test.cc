@@ -89,7 +89,7 @@ namespace
     // Shear lag gives the bar's elongation F / E_s A_s (L - a (L - (2/beta) tanh(beta L/2))),
     // a = E_c A_c / (E_s A_s + E_c A_c): the reference here; perfect bond (beta -> inf)
     // is the homogenised prism.
-    const auto &bond = dynamic_cast<const spall::bond::BondInteraction &> (*run.scene->interactions ().at (0));
+    const auto &bond = run.scene->find_part<spall::bond::BondInteraction> ();
     const double k = bond.tangential_slope () * M_PI * bar_diameter;
     const double beta = std::sqrt (k * (1. / ea_s + 1. / ea_c)), a = ea_c / (ea_s + ea_c);
     const double shear_lag =
@@ -99,7 +99,7 @@ namespace
     // rho = A_s / A_c): Eurocode 2 s_r,max = 3.4 c + 0.425 k1 k2 phi / rho (k1 = 0.8,
     // k2 = 1), fib MC2010 s_r,max = 2 (c + phi f_ctm / (4 tau_bms rho)), tau_bms = 1.8 f_ctm;
     // mean spacings lie between half and all of s_r,max.
-    const auto &dem = dynamic_cast<const spall::dem::DemPart &> (*run.scene->parts ()[0]);
+    const auto &dem = run.scene->find_part<spall::dem::DemPart> ();
     const std::vector<double> cracks = crack_positions (dem);
     const double cover = 0.5 * side - 0.5 * bar_diameter, rho = bar_area / concrete_area;
     const double ec2 = 3.4 * cover + 0.425 * 0.8 * bar_diameter / rho;

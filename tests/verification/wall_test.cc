@@ -100,7 +100,7 @@ namespace
   TEST (Wall, BounceInsideATube)
   {
     const SceneRun block ("wall_impact_tube_probe", read_scene ("wall_impact.prm"));
-    const auto &p = dynamic_cast<const spall::dem::DemPart &> (*block.scene->parts ()[0]).store ();
+    const auto &p = block.scene->find_part<spall::dem::DemPart> ().store ();
     double reach = 0.;
     for (std::size_t i = 0; i < p.n_owned; ++i)
       reach = std::max (reach, std::hypot (p.position[i].x - 0.027, p.position[i].y - 0.027) + p.radius[i]);

@@ -2,6 +2,8 @@
 
 #include <spall/base/time_function.h>
 #include <spall/base/vec3.h>
+#include <spall/time/imposed_reaction.h>
+#include <spall/time/load_work.h>
 
 #include <cstdint>
 #include <string>
@@ -29,10 +31,9 @@ namespace spall::bars
     base::TimeFunction function;
     bool hold_rotations = false;
     std::vector<std::uint32_t> nodes;
-    /** Sum of the reactions at the last step, per node for the trapezoidal work, the work so far. */
-    base::Vec3 reaction;
+    /** Each node's reaction at the last step (for the trapezoidal work), their sum and its work. */
     std::vector<base::Vec3> last_reaction;
-    double work = 0.;
+    time::ReactionRecord reaction;
   };
 
   /**
@@ -48,8 +49,8 @@ namespace spall::bars
     base::Vec3 force, moment;
     base::TimeFunction function;
     std::vector<std::uint32_t> nodes;
-    /** g at the last step, for the trapezoidal work; the work so far. */
-    double last_factor = 0., work = 0.;
+    /** Its work (rank 0 counts it: every rank holds the network). */
+    time::LoadWork work;
   };
 
   /**

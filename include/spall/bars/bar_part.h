@@ -8,7 +8,8 @@
 #include <spall/bars/rotation.h>
 #include <spall/bars/steel.h>
 #include <spall/base/scene_contents.h>
-#include <spall/time/part.h>
+#include <spall/io/frame_series.h>
+#include <spall/time/point_part.h>
 
 #include <memory>
 #include <string>
@@ -22,11 +23,6 @@ namespace dealii
 namespace spall::mesh
 {
   class HostMesh;
-}
-
-namespace spall::io
-{
-  class PvdRecord;
 }
 
 namespace spall::bars
@@ -49,11 +45,14 @@ namespace spall::bars
    *
    * Under MPI every rank holds and advances the whole network, identically: bars are
    * few against the DEs (Meppen: 30,180 beams for 305,071 DEs), so this costs less than
-   * exchanging them. Interactions (the bond) add their forces, from each rank's DEs,
-   * to interaction_forces(), which is summed over the ranks before the velocity update.
-   * Energies, degrees of freedom and the fastest point are counted on rank 0 only.
+   * exchanging them. Its points are `replicated` (time::PointView): the elements' forces
+   * and the loads are the same on every rank, while the interactions (the bond) add
+   * each rank's share of theirs to the view's forces, which finish_forces sums over the
+   * ranks. Energies, degrees of freedom and the fastest point are counted on rank 0 only.
+   * A node another part carries (a tie: PointView::slaved) is neither integrated nor
+   * counted here.
    */
-  class BarPart : public time::Part
+  class BarPart : public time::PointPart
   {
   public:
     static void declare_parameters (dealii::ParameterHandler &prm, const base::SceneContents &contents);
@@ -62,25 +61,40 @@ namespace spall::bars
     ~BarPart () override;
 
     std::string name () const override { return "bars"; }
+    void describe (std::ostream &out) const override;
     double critical_time_step () const override { return element_time_step; }
+
     void predict_positions (double dt) override;
     void zero_forces () override;
-    void add_internal_forces (double time, double dt_increment) override;
-    void add_external_forces (double time, double dt_work) override;
-    void update_velocities (double time_mid, double dt) override;
+    void add_internal_forces (const time::StepTime &step) override;
+    void add_external_forces (const time::StepTime &step) override;
+    void finish_forces () override;
+    void update_velocities (double dt) override;
+    void constrain_velocities (const time::StepTime &step) override;
+    void close_step (const time::StepTime &step) override;
     void start_half_step (double dt) override;
+
     void add_energies (time::EnergyLedger &ledger) const override;
     bool state_is_finite () const override;
+    time::FastestPoint fastest_point () const override;
+
     std::size_t n_dofs () const override;
     void apply_scaled_stiffness (const std::vector<double> &x, std::vector<double> &y) const override;
     void power_iteration_start (std::vector<double> &x) const override;
+    void power_displacements (const std::vector<double> &x, std::vector<base::Vec3> &displacement,
+                              std::vector<base::Vec3> &rotation) const override;
+    void add_power_forces (const std::vector<base::Vec3> &force, const std::vector<base::Vec3> &moment,
+                           std::vector<double> &y) const override;
+
+    time::PointView points () override;
+    void receive_point_forces () override { receiving = true; }
+
     void write_output (const std::string &directory, unsigned int index, double time) override;
     std::vector<std::string> history_columns () const override;
     void add_history_values (std::vector<double> &values) const override;
     void add_summary (io::JsonObject &summary) const override;
-    void describe (std::ostream &out) const override;
     double link_updates_per_step () const override { return static_cast<double> (elements.size ()); }
-    time::FastestPoint fastest_point () const override;
+
     void save_state (io::ArchiveWriter &out) const override;
     void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
 
@@ -105,45 +119,6 @@ namespace spall::bars
     /** Axial force of element @p e at the last force evaluation [N]. */
     double axial_force (std::size_t e) const { return last_response[e].axial; }
 
-    /**
-     * Forces on the nodes from interactions, this rank's share; summed over the ranks
-     * and applied at the velocity update. An interaction calls use_interaction_forces()
-     * once, at set-up, so that a network alone pays no reduction.
-     */
-    std::vector<base::Vec3> &interaction_forces () { return coupling; }
-    void use_interaction_forces ()
-    {
-      coupling.assign (position.size (), base::Vec3{});
-      slip.assign (elements.size (), 0.);
-    }
-    /**
-     * The largest |slip| of the bond links anchored on each element at the last step,
-     * this rank's links (the output takes the maximum over the ranks); written by the
-     * bond, zeroed with the forces.
-     */
-    std::vector<double> &bond_slips () { return slip; }
-
-    /**
-     * Ties node @p node to another part (a weld): from now on the node follows the
-     * velocity that set_tied_velocity() gives it, its translational mass belongs to
-     * that part (the bar no longer counts its kinetic energy and momentum), and the
-     * forces on it (element_force(), element_moment(), interaction_force()) are the
-     * tie's to pass on. With @p rotations the same holds for its rotation (its
-     * rotational inertia is dropped). Refuses a node already held, driven, tied or
-     * loaded, naming @p where.
-     */
-    void tie_node (std::uint32_t node, bool rotations, const std::string &where);
-    /**
-     * The force and moment of the elements on node @p node (identical on every rank)
-     * and this rank's share of the interactions' forces on it; valid between the
-     * interactions' forces and the velocity update.
-     */
-    const base::Vec3 &element_force (std::uint32_t node) const { return force[node]; }
-    const base::Vec3 &element_moment (std::uint32_t node) const { return moment[node]; }
-    base::Vec3 interaction_force (std::uint32_t node) const { return coupling.empty () ? base::Vec3{} : coupling[node]; }
-    void set_tied_velocity (std::uint32_t node, const base::Vec3 &v) { velocity[node] = v; }
-    void set_tied_angular_velocity (std::uint32_t node, const base::Vec3 &w) { angular_velocity[node] = w; }
-
   private:
     void read_layout (dealii::ParameterHandler &prm, const base::SceneContents &contents,
                       const std::string &scene_file);
@@ -167,6 +142,13 @@ namespace spall::bars
       return motion.function.value (time) * motion.velocity;
     }
     double probe_value (const BarProbe &probe) const;
+    /** Whether node @p i's translation (rotation) is another part's (PointView::slaved). */
+    bool translation_slaved (std::size_t i) const { return slaved[i] & time::PointView::translation; }
+    bool rotation_slaved (std::size_t i) const { return slaved[i] & time::PointView::rotation; }
+
+    /** The checkpoint's fields, one list for save and load (@p self const when saving). */
+    template <typename Self, typename Archive>
+    static void transfer_state (Self &self, Archive &archive);
 
     std::vector<BarKind> kinds;
     std::vector<std::array<std::uint32_t, 2>> elements;
@@ -181,13 +163,21 @@ namespace spall::bars
     std::vector<BeamResponse> last_response;
     std::vector<BeamDeformation> last_deformation;
 
-    std::vector<base::Vec3> initial_position, position, velocity, angular_velocity, force, moment, coupling;
-    std::vector<double> slip;
+    std::vector<base::Vec3> initial_position, position, velocity, angular_velocity;
+    /** The nodes' velocities before the update of this step, for close_step. */
+    std::vector<base::Vec3> previous_velocity, previous_angular_velocity;
+    /**
+     * The forces of the elements and loads, the same on every rank, and the view's:
+     * the interactions' shares during the force phase, the totals after finish_forces.
+     */
+    std::vector<base::Vec3> own_force, own_moment, force, moment;
+    /** An interaction adds forces to the nodes: their shares are summed over the ranks. */
+    bool receiving = false;
     std::vector<Quaternion> orientation;
     /** Lumped masses and isotropic inertias; their inverses are 0 where held. */
     std::vector<double> mass, inertia, inverse_mass, inverse_inertia;
-    /** 1 where a tie carries the node's translational mass (its kinetic energy is the other part's). */
-    std::vector<std::uint8_t> tied;
+    /** PointView::slaved: what of each node another part carries. */
+    std::vector<std::uint8_t> slaved;
 
     std::vector<BarImposedVelocity> imposed;
     std::vector<BarPointLoad> point_loads;
@@ -201,6 +191,6 @@ namespace spall::bars
     mutable std::vector<base::Vec3> scratch_x, scratch_f, scratch_m, scratch_f0, scratch_m0;
     mutable std::vector<Quaternion> scratch_q;
     mutable std::vector<FibreState> scratch_fibres;
-    std::unique_ptr<io::PvdRecord> pvd;
+    io::FrameSeries frames{"bars"};
   };
 } // namespace spall::bars

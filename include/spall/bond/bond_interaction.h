@@ -3,17 +3,14 @@
 #include <spall/bond/bond_geometry.h>
 #include <spall/bond/bond_laws.h>
 #include <spall/bond/bond_settings.h>
-#include <spall/time/part.h>
+#include <spall/io/frame_series.h>
+#include <spall/time/interaction.h>
+#include <spall/time/point_part.h>
 
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
-
-namespace spall::dem
-{
-  class DemPart;
-}
 
 namespace spall::bars
 {
@@ -61,24 +58,33 @@ namespace spall::bond
    * detaches (§3.4.3). The forces go to the DE and to the bar nodes only, balanced in
    * force and moment (bond_forces).
    *
+   * It reads and moves the DEs and the bar nodes through their point views: any part
+   * of points with radii (the DEs, time::PointPart) against the bar network's elements.
    * Under MPI every rank holds every link; the rank owning the DE advances it. When the
-   * DEs are redistributed, the owners send their links' states to all, so that a DE's
-   * new owner goes on from its current state.
+   * DEs are redistributed (their layout() changes), the owners send their links'
+   * states to all, so that a DE's new owner goes on from its current state.
    */
   class BondInteraction : public time::Interaction
   {
   public:
-    BondInteraction (const BondSettings &settings, dem::DemPart &dem, bars::BarPart &bars,
+    BondInteraction (const BondSettings &settings, time::PointPart &des, bars::BarPart &bars,
                      const std::string &scene_file);
 
     std::string name () const override { return "bond"; }
-    double critical_time_step () const override { return link_time_step; }
-    void add_forces (double time, double dt_increment) override;
-    void add_energies (time::EnergyLedger &ledger) const override;
-    void add_summary (io::JsonObject &summary) const override;
     void describe (std::ostream &out) const override;
+    double critical_time_step () const override { return link_time_step; }
+    void prepare (const time::StepTime &step) override;
+    void add_forces (const time::StepTime &step) override;
+    void add_energies (time::EnergyLedger &ledger) const override;
+    void add_scaled_stiffness (time::PowerIterate &iterate) const override;
+
+    void write_output (const std::string &directory, unsigned int index, double time) override;
+    std::vector<std::string> history_columns () const override;
+    void add_history_values (std::vector<double> &values) const override;
+    void add_summary (io::JsonObject &summary) const override;
+
     void save_state (io::ArchiveWriter &out) const override;
-    void load_state (io::ArchiveReader &in) override;
+    void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
 
     const std::vector<BondLink> &bond_links () const { return links; }
     /** tau_1 / u_1 of the bond-slip curve: K_S per unit of interaction surface [Pa/m]. */
@@ -105,19 +111,23 @@ namespace spall::bond
                                      const BondKinematics &foot, double s) const;
     /** Closes the work of a link that detaches at slip @p u_s with C at @p c. */
     void let_go (BondLink &link, double u_s, const base::Vec3 &c);
+    /** The links of this rank's DEs as lines from the DE to its anchor, for the output. */
+    io::PointsAndLines link_grid ();
 
     static constexpr std::uint32_t not_here = 0xFFFFFFFFu;
 
-    dem::DemPart *dem;
-    bars::BarPart *bars;
+    time::PointPart &des;
+    bars::BarPart &bars;
     NormalBondLaw normal_law;
     TangentialBondLaw tangential_law;
     std::vector<BondLink> links;
     std::vector<std::uint32_t> local_de;
-    std::size_t indexed_at_redistribution = 0;
+    /** The DEs' layout() the indices were made for. */
+    std::size_t indexed_layout = 0;
     double lambda_used = 0., link_time_step = 0., surface_ratio = 0.;
-    bool surface_shared = false;
+    bool surface_shared = false, write_links = true;
     /** Energy taken by the damping of this rank's links since t = 0. */
     double damped = 0.;
+    io::FrameSeries frames{"bond"};
   };
 } // namespace spall::bond

@@ -33,5 +33,7 @@ namespace spall::bond
     bool share_bar_surface = false;
     /** Viscous damping ratio xi of both springs (0: none). */
     double damping_ratio = 0.;
+    /** The links in the output (`Write links`). */
+    bool write_links = true;
   };
 } // namespace spall::bond

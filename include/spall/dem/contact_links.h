@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/dem/frictional_contact.h>
 #include <spall/dem/micro_macro.h>
 #include <spall/io/archive.h>
 #include <spall/dem/pair_key.h>
@@ -100,7 +101,8 @@ namespace spall::dem
     double rolling_stiffness (const ParticleStore &p, std::size_t c) const;
 
     MicroMacro law;
-    double tan_friction, skin;
+    FrictionalContactLaw friction;
+    double skin;
     std::vector<std::uint32_t> first, second;
     std::vector<std::uint64_t> key;
     std::vector<double> normal_stiffness, normal_force;

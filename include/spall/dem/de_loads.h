@@ -3,6 +3,9 @@
 #include <spall/base/time_function.h>
 #include <spall/dem/de_group.h>
 #include <spall/dem/particle_store.h>
+#include <spall/time/imposed_reaction.h>
+#include <spall/time/load_work.h>
+#include <spall/time/step_time.h>
 
 #include <string>
 #include <vector>
@@ -48,7 +51,7 @@ namespace spall::dem
     void add_forces (ParticleStore &particles, double dt_work);
 
     Vec3 acceleration{0., 0., -9.81};
-    double work = 0.;
+    time::LoadWork work;
   };
 
   /**
@@ -75,10 +78,18 @@ namespace spall::dem
     void parse_parameters (dealii::ParameterHandler &prm, const std::string &where);
     void select (ParticleStore &particles, const mesh::HostMesh &mesh, int group_index);
     /**
-     * Records the reactions at the current forces in particles.reaction; adds their
-     * work if dt_work > 0. total_reaction is this rank's share.
+     * Sets the velocities of the group's DEs for step.middle(), and blocks their spins
+     * unless `Rotations = free`; a platen's free components first advance by the force
+     * on the group. Collective.
      */
-    void add_reactions (ParticleStore &particles, double time, double dt_work);
+    void constrain (ParticleStore &particles, const time::StepTime &step);
+    /**
+     * Once the velocities are final: each DE's reaction (ParticleStore::reaction) from
+     * its velocity @p before the update and the force on it, their sum and their work
+     * over the step.
+     */
+    void record_reactions (ParticleStore &particles, const std::vector<Vec3> &before,
+                           const std::vector<Vec3> &spin_before, const time::StepTime &step);
     Vec3 velocity_at (double time, const Vec3 &initial_position) const
     {
       const Vec3 d = initial_position - gradient_origin;
@@ -104,8 +115,8 @@ namespace spall::dem
     base::TimeFunction force_function;
     bool rotations_free = false;
     DeGroup group;
-    Vec3 total_reaction;
-    double work = 0.;
+    /** The reaction of this rank's DEs and its work. */
+    time::ReactionRecord reaction;
 
   private:
     /** Advances the velocity of the free components over @p dt from the forces at @p time. Collective. */
@@ -124,7 +135,6 @@ namespace spall::dem
     Vec3 force;
     base::TimeFunction function;
     DeGroup group;
-    Vec3 previous_per_de;
-    double work = 0.;
+    time::LoadWork work;
   };
 } // namespace spall::dem

@@ -13,9 +13,10 @@
 #include <spall/dem/particle_store.h>
 #include <spall/dem/test_packings.h>
 #include <spall/dem/zone_packing.h>
+#include <spall/base/elastic_material.h>
+#include <spall/io/frame_series.h>
 #include <spall/io/vtu_writer.h>
-#include <spall/parallel/load_balance_settings.h>
-#include <spall/time/part.h>
+#include <spall/time/point_part.h>
 
 #include <memory>
 #include <optional>
@@ -37,72 +38,85 @@ namespace spall::dem
   /**
    * The bonded discrete-element assembly of a scene (MODEL §2): the DEs packed in the
    * DEM zone of the host mesh, their cohesive links, frictional contacts, initial
-   * conditions, loads, imposed motions and probes. Subsections `Concrete` and `DEM`.
+   * conditions, loads, imposed motions and probes. Subsection `DEM`, and the micro-macro
+   * constants of subsection `Concrete` (its elastic constants are the scene's concrete).
    *
    * Under MPI each rank owns the DEs whose centre lies in its cells of the host mesh and
    * holds ghost copies of the DEs within reach of them (GhostLayer); DEs migrate to the
-   * owner of their cell whenever one has moved by half the Verlet skin. Every
-   * computation is arranged so that the result does not depend on the number of ranks:
-   * the functions of the Part contract that return figures (history, summary) are
-   * collective and return global values.
+   * owner of their cell whenever one has moved by half the Verlet skin, and when the
+   * scene repartitions the mesh (after_repartition). Every computation is arranged so
+   * that the result does not depend on the number of ranks: the functions of the Part
+   * contract that return figures (history, summary) are collective and return global
+   * values.
    */
-  class DemPart : public time::Part
+  class DemPart : public time::PointPart
   {
   public:
-    /** Declares `Concrete` and `DEM` with the repeatable subsections @p contents has. */
+    /** Declares `DEM` and the micro-macro constants of `Concrete`, with the repeatable subsections @p contents has. */
     static void declare_parameters (dealii::ParameterHandler &prm,
                                     const base::SceneContents &contents);
 
     /** Reads the parameters, packs the DEM zone and creates the links. */
     DemPart (dealii::ParameterHandler &prm, const base::SceneContents &contents,
-             mesh::HostMesh &mesh, const std::string &scene_file,
-             const parallel::LoadBalanceSettings &balance);
+             const mesh::HostMesh &mesh, const std::string &scene_file, const base::ElasticMaterial &concrete);
 
     std::string name () const override { return "dem"; }
+    void describe (std::ostream &out) const override;
     double critical_time_step () const override;
+
     void predict_positions (double dt) override;
+    void prepare (const time::StepTime &step) override;
     void zero_forces () override;
-    void add_internal_forces (double time, double dt_increment) override;
-    void add_external_forces (double time, double dt_work) override;
-    void update_velocities (double time_mid, double dt) override;
+    void add_internal_forces (const time::StepTime &step) override;
+    void add_external_forces (const time::StepTime &step) override;
+    void update_velocities (double dt) override;
+    void constrain_velocities (const time::StepTime &step) override;
+    void close_step (const time::StepTime &step) override;
     void start_half_step (double dt) override;
+
     void add_energies (time::EnergyLedger &ledger) const override;
     bool state_is_finite () const override;
+    time::FastestPoint fastest_point () const override;
+
     std::size_t n_dofs () const override { return 6 * particles.n_owned; }
-    void apply_scaled_stiffness (const std::vector<double> &x,
-                                 std::vector<double> &y) const override;
+    void apply_scaled_stiffness (const std::vector<double> &x, std::vector<double> &y) const override;
     void power_iteration_start (std::vector<double> &x) const override;
+    void power_displacements (const std::vector<double> &x, std::vector<Vec3> &displacement,
+                              std::vector<Vec3> &rotation) const override;
+    void add_power_forces (const std::vector<Vec3> &force, const std::vector<Vec3> &moment,
+                           std::vector<double> &y) const override;
+
+    double local_load () const override;
+    void add_cell_weights (std::vector<unsigned int> &weights) const override;
+    void after_repartition () override;
+    std::size_t layout () const override { return redistributions; }
+    time::PointView points () override;
+
     void write_output (const std::string &directory, unsigned int index, double time) override;
     std::vector<std::string> history_columns () const override;
     void add_history_values (std::vector<double> &values) const override;
     void add_summary (io::JsonObject &summary) const override;
-    void describe (std::ostream &out) const override;
     double link_updates_per_step () const override;
 
+    void save_state (io::ArchiveWriter &out) const override;
+    void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
+
     const ParticleStore &store () const { return particles; }
-    /** The DEs' force accumulators, for interactions (bond, coupling) to add to. */
-    std::vector<Vec3> &forces () { return particles.force; }
-    /**
-     * Counts the events that reorder the DEs or move them between ranks: an
-     * interaction that indexes DEs refreshes its indices when it changes.
-     */
-    std::size_t n_redistributions () const { return redistributions; }
     const CohesiveLinks &links () const { return cohesive; }
     const MicroMacro &elastic_law () const { return law; }
 
-    time::FastestPoint fastest_point () const override;
-    void save_state (io::ArchiveWriter &out) const override;
-    void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
-    /**
-     * The host mesh carries another part (an FE solid) whose degrees of freedom follow
-     * its partition: the DEs no longer repartition it.
-     */
-    void freeze_partition () { partition_frozen = true; }
-
   private:
+    /** Reads the micro-macro constants of `Concrete` into law, with the scene's @p concrete. */
+    void read_law (dealii::ParameterHandler &prm, const base::ElasticMaterial &concrete, const std::string &scene_file);
+    /** The cohesive law, rate effect and rolling resistance subsections, and the contacts. */
+    void read_link_laws (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+                         const std::string &scene_file);
+    /** Initial velocity, gravity, point loads, walls and probes. */
+    void read_loads_and_probes (dealii::ParameterHandler &prm, const base::SceneContents &contents,
+                                const std::string &scene_file);
     /** The packing of the DEM zone, every DE on every rank, global id = index. */
-    std::vector<Sphere> pack (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh,
-                              const std::string &scene_file, const std::optional<double> &lambda_given,
+    std::vector<Sphere> pack (dealii::ParameterHandler &prm, const std::string &scene_file,
+                              const std::optional<double> &lambda_given,
                               const std::optional<double> &compactness_given);
     /** Keeps the spheres whose centre lies in this rank's cells. */
     void take_owned (const std::vector<Sphere> &spheres);
@@ -113,40 +127,42 @@ namespace spall::dem
     /** Migrates DEs to the owners of their cells, rebuilds ghosts and lists. Collective. */
     void redistribute ();
     /**
-     * After the owned DEs, their links and @p contact_states are in place: the ghosts
-     * (within @p reach), the links' local indices, the groups, the contact candidates
-     * and the walls' contacts. A restart, which does not rebuild where the run last
-     * did, passes @p extra_reach = skin: ghosts and candidates then cover every pair
-     * that the run's lists hold and that may touch before its next rebuild.
-     * Collective.
+     * After the owned DEs, their links and @p contact_states are in place: their host
+     * cells, the ghosts (within @p reach), the links' local indices, the groups, the
+     * contact candidates and the walls' contacts. A restart, which does not rebuild
+     * where the run last did, passes @p extra_reach = skin: ghosts and candidates then
+     * cover every pair that the run's lists hold and that may touch before its next
+     * rebuild. Collective.
      */
     void rebuild_local_lists (double reach, const std::vector<ContactLinks::State> &contact_states,
                               double extra_reach = 0.);
-    /** Repartitions the host mesh if the load is too uneven. Collective. */
-    void balance_load ();
-    /** This rank's work per step, in DE updates, and its share per owned DE. */
-    double local_load () const;
+    /** The host cell of each owned DE (ParticleStore::host_cell). */
+    void locate_host_cells ();
+    /** The work of each owned DE per step, in DE updates: its share of its links and contacts. */
     std::vector<unsigned int> de_costs () const;
     double ghost_reach () const;
     void localize_groups ();
 
+    // Checkpoint (dem_part_checkpoint.cc).
+    /** The fields of the checkpoint, one list for save and load (@p self const when saving). */
+    template <typename Self, typename Archive>
+    static void transfer_state (Self &self, Archive &archive);
+
     io::PointsAndLines particle_grid (const std::vector<std::uint64_t> &fragment) const;
     io::PointsAndLines link_grid () const;
 
-    mesh::HostMesh *host;
-    parallel::LoadBalanceSettings balance;
+    const mesh::HostMesh *host;
     ParticleStore particles;
     GhostLayer ghosts;
     std::vector<Vec3> positions_at_build;
+    /** The owned DEs' velocities before the update of this step, for close_step. */
+    std::vector<Vec3> previous_velocity, previous_angular_velocity;
     double skin = 0., max_radius = 0., mean_radius = 0.;
-    std::size_t n_global = 0, redistributions = 0, repartitions = 0, migrations = 0;
+    std::size_t n_global = 0, redistributions = 0, migrations = 0;
     /** Redistributions because a DE moved by half the skin (serial: contact rebuilds). */
     std::size_t skin_rebuilds = 0;
-    /** This rank's load right after the last repartition (none yet: -1). */
-    double load_after_repartition = -1.;
     /** Reach of the ghost layer at its last build. */
     double built_reach = 0.;
-    bool partition_frozen = false;
     base::PhaseTimer distribution_time;
     /** Wall time of the link and contact forces. */
     base::PhaseTimer kernel_time;
@@ -169,6 +185,6 @@ namespace spall::dem
     bool is_root, write_links = false, rotations_blocked = false;
     /** Time of the last force evaluation: the time of the state the outputs describe. */
     double force_time = 0.;
-    std::unique_ptr<io::PvdRecord> particles_pvd, links_pvd;
+    io::FrameSeries particle_frames{"particles"}, link_frames{"links"};
   };
 } // namespace spall::dem

@@ -41,6 +41,12 @@ namespace spall::dem
      * steps and the DE may change rank in between.
      */
     std::vector<Vec3> reaction, reaction_moment;
+    /**
+     * The host-mesh cell that holds an owned DE's centre, as the cell's
+     * active_cell_index on this rank (-1 for a ghost or a DE outside the mesh); set by
+     * the part after each redistribution, not sent with a migrating DE.
+     */
+    std::vector<std::int32_t> host_cell;
 
     std::size_t n_owned = 0;
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <spall/base/time_function.h>
+#include <spall/dem/frictional_contact.h>
 #include <spall/dem/micro_macro.h>
 #include <spall/io/archive.h>
 #include <spall/dem/particle_store.h>
@@ -77,7 +78,8 @@ namespace spall::dem
     bool by_displacement = false;
     base::TimeFunction function;
     MicroMacro law;
-    double tan_friction = 0., stiffness_factor = 1.;
+    FrictionalContactLaw friction;
+    double stiffness_factor = 1.;
     /** The shear force of a DE in contact. */
     struct Contact
     {

@@ -8,7 +8,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/matrix_free/matrix_free.h>
 
-#include <spall/fem/elastic_material.h>
+#include <spall/base/elastic_material.h>
 #include <spall/fem/shared_cell_matrices.h>
 
 namespace spall::fem
@@ -40,7 +40,7 @@ namespace spall::fem
       cell_matrices
     };
 
-    void reinit (const dealii::DoFHandler<3> &dofs, unsigned int degree, const ElasticMaterial &material,
+    void reinit (const dealii::DoFHandler<3> &dofs, unsigned int degree, const base::ElasticMaterial &material,
                  Kind kind = Kind::automatic);
     /** What reinit chose. */
     Kind kind () const { return chosen; }
@@ -58,7 +58,7 @@ namespace spall::fem
     void cell_loop (const dealii::MatrixFree<3, double> &data, Vector &y, const Vector &x,
                     const std::pair<unsigned int, unsigned int> &cells) const;
 
-    void assemble (const dealii::DoFHandler<3> &dofs, const ElasticMaterial &material);
+    void assemble (const dealii::DoFHandler<3> &dofs, const base::ElasticMaterial &material);
 
     dealii::MappingQ1<3> mapping;
     dealii::MatrixFree<3, double> data;

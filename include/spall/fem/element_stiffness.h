@@ -3,7 +3,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
 
-#include <spall/fem/elastic_material.h>
+#include <spall/base/elastic_material.h>
 
 namespace spall::fem
 {
@@ -13,6 +13,6 @@ namespace spall::fem
    * from @p values reinitialised on the cell (gradients and JxW). With phi_i = N_i e_c
    * this is lambda g_i[c_i] g_j[c_j] + mu (delta_{c_i c_j} g_i.g_j + g_i[c_j] g_j[c_i]).
    */
-  void element_stiffness_matrix (const dealii::FEValues<3> &values, const ElasticMaterial &material,
+  void element_stiffness_matrix (const dealii::FEValues<3> &values, const base::ElasticMaterial &material,
                                  dealii::FullMatrix<double> &k);
 } // namespace spall::fem

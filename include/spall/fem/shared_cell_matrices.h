@@ -3,7 +3,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/la_parallel_vector.h>
 
-#include <spall/fem/elastic_material.h>
+#include <spall/base/elastic_material.h>
 
 #include <cstdint>
 #include <vector>
@@ -29,7 +29,7 @@ namespace spall::fem
      * (Gauss quadrature of @p degree + 1 points). @p layout gives the local numbering
      * (owned and ghost dofs) of the vectors vmult will see.
      */
-    void reinit (const dealii::DoFHandler<3> &dofs, unsigned int degree, const ElasticMaterial &material,
+    void reinit (const dealii::DoFHandler<3> &dofs, unsigned int degree, const base::ElasticMaterial &material,
                  const Vector &layout);
     /** Few shapes against cells: the stored matrices cost little memory. */
     bool worthwhile () const { return n_shapes () * 16 <= n_cells () || n_shapes () <= 64; }

@@ -3,6 +3,8 @@
 #include <spall/base/time_function.h>
 #include <spall/base/vec3.h>
 #include <spall/fem/dof_group.h>
+#include <spall/time/imposed_reaction.h>
+#include <spall/time/load_work.h>
 
 #include <string>
 #include <vector>
@@ -28,15 +30,13 @@ namespace spall::fem
       return function.value (time) * velocity[component];
     }
 
-    std::string name, region;
+    std::string name, region, where;
     base::Vec3 velocity;
     base::TimeFunction function;
+    /** This rank's dofs in the region (chosen anew after a repartition). */
     DofGroup group;
-    /** This rank's share of the reaction, and the work of the reactions so far (this rank). */
-    base::Vec3 reaction;
-    /** Reaction of each dof at the last step, for the trapezoidal work; the work so far (this rank). */
-    std::vector<double> last_reaction;
-    double work = 0.;
+    /** The reaction of this rank's dofs and its work. */
+    time::ReactionRecord reaction;
   };
 
   /**
@@ -49,15 +49,14 @@ namespace spall::fem
     static void declare_parameters (dealii::ParameterHandler &prm);
     void parse_parameters (dealii::ParameterHandler &prm, const std::string &where);
 
-    std::string name, region;
+    std::string name, region, where;
     base::Vec3 force;
     base::TimeFunction function;
     DofGroup group;
     /** Nodes of the group per component, over the ranks (each shares F_c / count). */
     double count[3] = {0., 0., 0.};
-    /** Force per node at the last step, for the trapezoidal work; the work so far (this rank). */
-    double last[3] = {0., 0., 0.};
-    double work = 0.;
+    /** Its work on this rank's dofs. */
+    time::LoadWork work;
   };
 
   /**
@@ -71,14 +70,14 @@ namespace spall::fem
     static void declare_parameters (dealii::ParameterHandler &prm);
     void parse_parameters (dealii::ParameterHandler &prm, const std::string &where);
 
-    std::string name, region;
+    std::string name, region, where;
     base::Vec3 traction;
     double pressure = 0.;
     base::TimeFunction function;
     /** The owned dofs loaded and their nodal forces at g = 1. */
     std::vector<dealii::types::global_dof_index> dofs;
     std::vector<double> nodal_force;
-    /** g at the last step, for the trapezoidal work; the work so far (this rank). */
-    double last_factor = 0., work = 0.;
+    /** Its work on this rank's dofs. */
+    time::LoadWork work;
   };
 } // namespace spall::fem

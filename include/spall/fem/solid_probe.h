@@ -26,7 +26,7 @@ namespace spall::fem
     /** This rank's sum and count, to be reduced by the caller. */
     std::pair<double, double> local_sum (const Vector &u, const Vector &v) const;
 
-    std::string name, region;
+    std::string name, region, where;
     bool of_velocity = false;
     unsigned int component = 0;
     DofGroup group;

@@ -2,7 +2,7 @@
 
 #include <deal.II/numerics/data_postprocessor.h>
 
-#include <spall/fem/elastic_material.h>
+#include <spall/base/elastic_material.h>
 
 namespace spall::fem
 {
@@ -13,7 +13,7 @@ namespace spall::fem
   class StressPostprocessor : public dealii::DataPostprocessor<3>
   {
   public:
-    explicit StressPostprocessor (const ElasticMaterial &material);
+    explicit StressPostprocessor (const base::ElasticMaterial &material);
     void evaluate_vector_field (const dealii::DataPostprocessorInputs::Vector<3> &inputs,
                                 std::vector<dealii::Vector<double>> &computed) const override;
     std::vector<std::string> get_names () const override;

@@ -46,6 +46,19 @@ namespace spall::io
     /** Starts a section: its name is checked on reading. */
     void section (const std::string &name) { put (name); }
 
+    /**
+     * put() for a list of fields that ArchiveReader::field() reads back: a part writes
+     * its checkpoint fields once, in a template over the archive (io::ArchiveWriter with
+     * the part const, io::ArchiveReader), and saves and loads from that one list.
+     */
+    template <typename T>
+    ArchiveWriter &
+    field (const T &value)
+    {
+      put (value);
+      return *this;
+    }
+
     const std::string &bytes () const { return data; }
 
   private:
@@ -80,6 +93,15 @@ namespace spall::io
 
     /** Reads a section name and throws unless it is @p name. */
     void section (const std::string &name);
+
+    /** get(), for the field lists of ArchiveWriter::field(). */
+    template <typename T>
+    ArchiveReader &
+    field (T &value)
+    {
+      get (value);
+      return *this;
+    }
 
     bool at_end () const { return position == data.size (); }
     const std::string &source () const { return origin; }

@@ -51,30 +51,11 @@ namespace spall::io
   void write_pvtu (const std::string &filename, const std::vector<std::string> &piece_files,
                    const PointsAndLines &layout);
 
-  /** A ParaView collection (.pvd): one dataset per output time. */
-  class PvdRecord
-  {
-  public:
-    explicit PvdRecord (std::string filename);
-    /** Adds (time, file relative to the .pvd) and rewrites the .pvd. */
-    void add (double time, const std::string &file);
-
-  private:
-    void write () const;
-    friend void save_pvd (ArchiveWriter &, const std::unique_ptr<PvdRecord> &);
-    friend void load_pvd (ArchiveReader &, std::unique_ptr<PvdRecord> &, const std::string &);
-
-    std::string filename;
-    std::vector<std::pair<double, std::string>> entries;
-  };
-
-  /** Checkpoint of a collection that may not exist yet (no frame written). */
-  void save_pvd (ArchiveWriter &out, const std::unique_ptr<PvdRecord> &pvd);
   /**
-   * Reads what save_pvd() wrote and rewrites the .pvd in @p directory, so that it lists
-   * the frames up to the checkpoint only (those written after it are written again).
+   * Writes the ParaView collection (.pvd) @p filename: one dataset per output time, the
+   * files relative to it.
    */
-  void load_pvd (ArchiveReader &in, std::unique_ptr<PvdRecord> &pvd, const std::string &directory);
+  void write_pvd (const std::string &filename, const std::vector<std::pair<double, std::string>> &entries);
 
   /** Writes @p text to @p filename atomically (temporary file, then rename). */
   void write_file_atomically (const std::string &filename, const std::string &text);

@@ -72,21 +72,29 @@ namespace spall::mesh
     static constexpr unsigned int outside = static_cast<unsigned int> (-1);
 
     /**
-     * Repartitions the cells among the ranks so that each gets the same total cost,
-     * where a cell costs the sum of @p cost over the @p points (this rank's) inside
-     * it, plus @p cell_cost. Collective.
+     * The locally owned active cell that holds each point, as its active_cell_index
+     * (the smallest CellId where a point lies on a face, an edge or a vertex of several),
+     * or -1 where none of this rank's cells holds it. Local.
      */
-    void repartition (const std::vector<base::Vec3> &points, const std::vector<unsigned int> &cost,
-                      unsigned int cell_cost);
+    std::vector<int> owned_cells_of (const std::vector<base::Vec3> &points) const;
+
+    /**
+     * Repartitions the cells among the ranks so that each gets the same total weight,
+     * @p weight given per active cell (this rank's owned cells are read), and records
+     * the weights for the checkpoint. The parts move their data themselves
+     * (scene::LoadBalancer). Collective.
+     */
+    void repartition (const std::vector<unsigned int> &weight);
 
     /** Checkpoint: the weights of this rank's cells at the last repartition. */
     void save_partition (io::ArchiveWriter &out) const;
     /**
-     * Reads what save_partition() wrote on every rank and, if @p apply, repartitions
-     * with those weights: a weighted partition depends only on the cells' weights, so
-     * this restores the partition of the run that wrote them. Collective.
+     * Reads what save_partition() wrote on every rank: the weights per active cell that
+     * restore, by repartition(), the partition of the run that wrote them (a weighted
+     * partition depends only on the cells' weights); empty if that run never
+     * repartitioned. Collective.
      */
-    void load_partition (io::ArchiveReader &in, bool apply);
+    std::vector<unsigned int> read_partition (io::ArchiveReader &in) const;
 
     base::Vec3 lower_corner () const { return lower; }
     base::Vec3 upper_corner () const { return upper; }
@@ -103,8 +111,6 @@ namespace spall::mesh
     void check_cell_count (double coarse_cells, unsigned int refinements, const std::string &where) const;
 
     double max_cells = 1e300;
-    /** Repartitions with @p weight per active cell (this rank's are used) and records them. Collective. */
-    void repartition_with (const std::vector<unsigned int> &weight);
 
     /** A cell (CellId in binary) and its weight at the last repartition. */
     struct CellWeight

@@ -2,6 +2,7 @@
 
 #include <spall/io/archive.h>
 #include <spall/io/history_writer.h>
+#include <spall/scene/part_registry.h>
 #include <spall/time/explicit_integrator.h>
 
 #include <memory>
@@ -31,12 +32,11 @@ namespace spall::scene
     double interval, next = 0.;
   };
 
-  /** history.csv: time, step, energies, and every part's probe columns. */
+  /** history.csv: time, step, energies, and every part's and interaction's columns. */
   class HistoryObserver : public time::StepObserver
   {
   public:
-    HistoryObserver (const std::string &filename, double interval,
-                     const std::vector<std::unique_ptr<time::Part>> &parts, bool active);
+    HistoryObserver (const std::string &filename, double interval, const PartRegistry &registry, bool active);
     bool wants (const time::StepState &s) const override { return clock.due (s); }
     void observe (const time::StepState &s, const time::EnergyLedger &ledger) override;
     /** Checkpoint: the clock, the initial energy and the length of the file. */
@@ -46,7 +46,7 @@ namespace spall::scene
 
   private:
     IntervalClock clock;
-    const std::vector<std::unique_ptr<time::Part>> &parts;
+    const PartRegistry &registry;
     std::string filename;
     std::vector<std::string> columns;
     bool active;
@@ -56,12 +56,13 @@ namespace spall::scene
     std::vector<double> row;
   };
 
-  /** VTU frames of every part, at an interval of simulated time. */
+  /** VTU frames of every part and interaction, at an interval of simulated time. */
   class FrameObserver : public time::StepObserver
   {
   public:
-    FrameObserver (std::string directory, double interval,
-                   const std::vector<std::unique_ptr<time::Part>> &parts);
+    FrameObserver (std::string directory, double interval, PartRegistry &registry);
+    /** Frame @p index of every part and interaction at @p time. Collective. */
+    void write (unsigned int index, double time);
     bool wants (const time::StepState &s) const override;
     void observe (const time::StepState &s, const time::EnergyLedger &) override;
     unsigned int n_frames () const { return frames; }
@@ -72,7 +73,7 @@ namespace spall::scene
     std::string directory;
     double interval;
     IntervalClock clock;
-    const std::vector<std::unique_ptr<time::Part>> &parts;
+    PartRegistry &registry;
     unsigned int frames = 0;
   };
 } // namespace spall::scene

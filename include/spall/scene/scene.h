@@ -1,10 +1,14 @@
 #pragma once
 
-#include <spall/mesh/host_mesh.h>
+#include <spall/base/elastic_material.h>
+#include <spall/mesh/meshes.h>
 #include <spall/scene/checkpoint.h>
+#include <spall/scene/load_balancer.h>
 #include <spall/scene/output_estimate.h>
 #include <spall/scene/output_observers.h>
 #include <spall/scene/output_settings.h>
+#include <spall/scene/part_registry.h>
+#include <spall/scene/problem_size.h>
 #include <spall/scene/scene_file.h>
 #include <spall/time/explicit_integrator.h>
 #include <spall/time/part.h>
@@ -30,9 +34,9 @@ namespace spall::scene
   };
 
   /**
-   * A scene built from its .prm file: the host mesh, the parts and interactions the
-   * file asks for (and no others), the integrator and the outputs (VTU frames,
-   * history.csv, summary.json).
+   * A scene built from its .prm file: the host mesh and its partition, the concrete,
+   * the parts and interactions the file asks for (and no others, as the wiring table
+   * says), the integrator and the outputs (VTU frames, history.csv, summary.json).
    */
   class Scene
   {
@@ -63,12 +67,21 @@ namespace spall::scene
     Outcome run (const std::string &restart_from = "");
 
     const time::ExplicitIntegrator &integrator () const { return *stepper; }
-    const std::vector<std::unique_ptr<time::Part>> &parts () const { return all_parts; }
-    const std::vector<std::unique_ptr<time::Interaction>> &interactions () const { return all_interactions; }
+    const std::vector<std::unique_ptr<time::Part>> &parts () const { return registry.parts (); }
+    const std::vector<std::unique_ptr<time::Interaction>> &interactions () const { return registry.interactions (); }
+    /** The one part or interaction of type @p T (for tests); throws std::logic_error if there is none. */
+    template <typename T>
+    const T &
+    find_part () const
+    {
+      return registry.find_one<T> ();
+    }
     const std::string &output_directory () const { return settings.directory; }
     double wall_time () const { return wall_seconds; }
 
   private:
+    /** The parts and interactions of the wiring table that the file has, with the partition between them. */
+    void build_parts (dealii::ParameterHandler &prm, const SceneFile &file, const ProblemSizeLimit &size_limit);
     void write_summary (const std::string &status, const std::string &message) const;
     /** Writes the checkpoint folder @p name of the output directory. Collective. */
     void write_checkpoint_folder (const std::string &name);
@@ -87,9 +100,10 @@ namespace spall::scene
     std::string scene_file;
     OutputSettings settings;
     time::IntegratorSettings simulation;
-    std::unique_ptr<mesh::HostMesh> host;
-    std::vector<std::unique_ptr<time::Part>> all_parts;
-    std::vector<std::unique_ptr<time::Interaction>> all_interactions;
+    mesh::Meshes meshes;
+    base::ElasticMaterial concrete;
+    PartRegistry registry;
+    std::unique_ptr<LoadBalancer> balancer;
     std::unique_ptr<time::ExplicitIntegrator> stepper;
     std::string scene_text;
     /** The --set settings it was built with (in scene_text too). */

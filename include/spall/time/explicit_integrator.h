@@ -3,6 +3,7 @@
 #include <spall/base/phase_timer.h>
 #include <spall/time/eigenfrequency_estimate.h>
 #include <spall/time/integrator_settings.h>
+#include <spall/time/interaction.h>
 #include <spall/time/part.h>
 #include <spall/time/watchdog.h>
 
@@ -47,6 +48,18 @@ namespace spall::time
   };
 
   /**
+   * Decides, in the prepare phase of a step (after the parts', before the
+   * interactions'), whether the mesh the parts share is repartitioned among the ranks
+   * (scene::LoadBalancer). Collective.
+   */
+  class PartitionControl
+  {
+  public:
+    virtual ~PartitionControl () = default;
+    virtual void rebalance () = 0;
+  };
+
+  /**
    * The one explicit central-difference loop of MODEL §1 over every part and
    * interaction of the scene, with the global step dt = c_stab × min dt_crit, the
    * energy ledger, the stability watchdog, observers, progress line and phase timers.
@@ -61,6 +74,7 @@ namespace spall::time
 
     void add_observer (StepObserver &observer) { observers.push_back (&observer); }
     void set_run_control (RunControl &c) { control = &c; }
+    void set_partition_control (PartitionControl &c) { partition = &c; }
 
     /** Computes dt, the forces at t = 0 and the half-step start; optional eigen check. */
     void initialize ();
@@ -92,7 +106,12 @@ namespace spall::time
     EnergyLedger ledger () const;
 
   private:
-    void compute_forces (double time, double dt_increment);
+    /** One step of the loop, every phase of it (part.h): predict to close. */
+    void advance ();
+    /** The phases of one step after the prediction (part.h): prepare to close. */
+    void prepare (const StepTime &step);
+    void compute_forces (const StepTime &step);
+    void update_velocities (const StepTime &step);
     void notify_observers (const StepState &state);
 
     IntegratorSettings settings;
@@ -100,6 +119,7 @@ namespace spall::time
     std::vector<std::unique_ptr<Interaction>> &interactions;
     std::vector<StepObserver *> observers;
     RunControl *control = nullptr;
+    PartitionControl *partition = nullptr;
     std::ostream &log;
     bool log_active;
     double dt = 0., dt_crit = 0.;

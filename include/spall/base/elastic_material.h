@@ -1,13 +1,27 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 
-namespace spall::fem
+namespace dealii
 {
-  /** Isotropic linear elasticity (MODEL §5): density, Young's modulus, Poisson's ratio. */
+  class ParameterHandler;
+}
+
+namespace spall::base
+{
+  /**
+   * Isotropic linear elasticity (MODEL §5): density, Young's modulus, Poisson's ratio.
+   * The scene's concrete (subsection `Concrete`) is one, read once and used by the DEs
+   * and the FE far field alike; an FE solid of another material reads its own.
+   */
   struct ElasticMaterial
   {
     double density = 2400., youngs_modulus = 30e9, poisson_ratio = 0.2;
+
+    /** Declares `Density`, `Young's modulus` and `Poisson's ratio` in the current subsection, of @p what. */
+    static void declare_parameters (dealii::ParameterHandler &prm, const std::string &what);
+    void parse_parameters (const dealii::ParameterHandler &prm);
 
     double lame_lambda () const
     {
@@ -19,4 +33,4 @@ namespace spall::fem
     /** Speed of a compression wave in a thin bar, sqrt(E / rho). */
     double bar_wave_speed () const { return std::sqrt (youngs_modulus / density); }
   };
-} // namespace spall::fem
+} // namespace spall::base
