@@ -188,6 +188,7 @@ namespace spall::dem
     view.inverse_mass = p.inv_mass.data ();
     view.inertia = p.inertia.data ();
     view.inverse_inertia = p.inv_inertia.data ();
+    view.host_cell = p.host_cell.data ();
     return view;
   }
 

@@ -45,6 +45,12 @@ namespace spall::time
      */
     std::uint8_t *slaved = nullptr;
     static constexpr std::uint8_t translation = 1, rotation = 2;
+    /**
+     * The host-mesh cell of each owned point, as its active_cell_index on this rank (-1
+     * outside the mesh), where the part lays its points out on the host mesh (the DEs);
+     * null elsewhere. What an interaction works cell by cell with (the coupling's band).
+     */
+    const std::int32_t *host_cell = nullptr;
   };
 
   /**
