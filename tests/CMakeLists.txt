@@ -60,8 +60,9 @@ add_test(NAME mpi/distribution
 set_tests_properties(mpi/distribution PROPERTIES LABELS mpi TIMEOUT 120
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
-# np = 2 (or the --ranks given first, e.g. 2,3) against np = 1 (label mpi): same history
-# to 1e-10, same counts (compare_runs.py).
+# np = 2 and np = 3 (or the --ranks given first) against np = 1 (label mpi): same history
+# to 1e-10, same counts (compare_runs.py). Three ranks see the sums whose result depends
+# on the order of the ranks, which two cannot.
 function(add_mpi_comparison name scene)
   add_test(NAME "mpi/same_result/${name}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_history.sh $<TARGET_FILE:spall>
@@ -91,7 +92,9 @@ add_mpi_comparison(rc_cube tests/mpi/rc_cube_spin.prm)
 add_mpi_comparison(bar_weld tests/verification/bar_welded_cantilever.prm --tolerance 1e-5)
 # DEs and an FE solid on one partition, repartitioned by their summed weights mid-run
 # ([design]): np = 2 and np = 3 against np = 1, and the load of both parts balanced.
-add_mpi_comparison(dem_and_solid tests/mpi/dem_and_solid.prm --ranks 2,3 --min-repartitions 3 --max-imbalance 1.1)
+add_mpi_comparison(dem_and_solid tests/mpi/dem_and_solid.prm --min-repartitions 3 --max-imbalance 1.1)
+# Bars and bond in a cracking slab: the bond's shares on the bars summed exactly ([mpi]).
+add_mpi_comparison(rc_slab_impact tests/mpi/rc_slab_impact.prm)
 
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite

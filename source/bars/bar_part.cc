@@ -130,8 +130,7 @@ namespace spall::bars
         }
     initial_position = position = network.nodes;
     const std::size_t n = position.size ();
-    for (auto *w : {&velocity, &angular_velocity, &previous_velocity, &previous_angular_velocity, &own_force,
-                    &own_moment, &force, &moment})
+    for (auto *w : {&velocity, &angular_velocity, &previous_velocity, &previous_angular_velocity, &force, &moment})
       w->assign (n, {});
     orientation.assign (n, Quaternion{});
     for (std::size_t e = 0; e < elements.size (); ++e)

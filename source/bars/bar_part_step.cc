@@ -34,10 +34,10 @@ namespace spall::bars
         BeamResponse response;
         const BeamNodalForces nodal = element_forces (e, position, orientation, deformation, response,
                                                       commit ? fibres.data () + fibre_offset[e] : nullptr);
-        own_force[a] += nodal.force_a;
-        own_force[b] += nodal.force_b;
-        own_moment[a] += nodal.moment_a;
-        own_moment[b] += nodal.moment_b;
+        force[a] += nodal.force_a;
+        force[b] += nodal.force_b;
+        moment[a] += nodal.moment_a;
+        moment[b] += nodal.moment_b;
         if (commit)
           {
             // Trapezoidal work of the generalised forces over the step: the elastic
@@ -68,8 +68,10 @@ namespace spall::bars
   void
   BarPart::zero_forces ()
   {
-    for (auto *w : {&own_force, &own_moment, &force, &moment})
+    for (auto *w : {&force, &moment})
       std::fill (w->begin (), w->end (), base::Vec3{});
+    for (auto *w : {&shared_force, &shared_moment})
+      std::fill (w->begin (), w->end (), base::ExactVec3{});
   }
 
   void
@@ -87,8 +89,8 @@ namespace spall::bars
         double unit_power = 0.;
         for (const auto node : load.nodes)
           {
-            own_force[node] += g * share * load.force;
-            own_moment[node] += g * share * load.moment;
+            force[node] += g * share * load.force;
+            moment[node] += g * share * load.moment;
             unit_power +=
               share * (base::dot (load.force, velocity[node]) + base::dot (load.moment, angular_velocity[node]));
           }
@@ -100,15 +102,19 @@ namespace spall::bars
   BarPart::finish_forces ()
   {
     // Each rank added the interactions of its share (the bond's of its DEs): sum them,
-    // identically everywhere, and add the elements' and loads', which every rank has.
-    Assert (force.size () == own_force.size (), dealii::ExcInternalError ());
-    if (receiving && parallel::n_ranks () > 1)
-      for (auto *w : {&force, &moment})
-        parallel::sum_in_place (reinterpret_cast<double *> (w->data ()), 3 * w->size ());
+    // exactly, and add them to the elements' and loads', which every rank has.
+    if (!receiving)
+      return;
+    Assert (shared_force.size () == force.size (), dealii::ExcInternalError ());
+    if (parallel::n_ranks () > 1)
+      {
+        parallel::sum_in_place (shared_force);
+        parallel::sum_in_place (shared_moment);
+      }
     for (std::size_t i = 0; i < force.size (); ++i)
       {
-        force[i] += own_force[i];
-        moment[i] += own_moment[i];
+        force[i] += shared_force[i].value ();
+        moment[i] += shared_moment[i].value ();
       }
   }
 
@@ -326,6 +332,14 @@ namespace spall::bars
         }
   }
 
+  void
+  BarPart::receive_point_forces ()
+  {
+    receiving = true;
+    shared_force.assign (position.size (), {});
+    shared_moment.assign (position.size (), {});
+  }
+
   time::PointView
   BarPart::points ()
   {
@@ -338,6 +352,8 @@ namespace spall::bars
     view.angular_velocity = angular_velocity.data ();
     view.force = force.data ();
     view.moment = moment.data ();
+    view.shared_force = shared_force.empty () ? nullptr : shared_force.data ();
+    view.shared_moment = shared_moment.empty () ? nullptr : shared_moment.data ();
     view.mass = mass.data ();
     view.inverse_mass = inverse_mass.data ();
     view.inertia = inertia.data ();

@@ -58,7 +58,8 @@ namespace spall::bond
   BondInteraction::create_links (const BondSettings &settings)
   {
     const time::PointView de = des.points ();
-    base::check_input (de.radius != nullptr, "subsection 'Bond': the part it bonds to the bars has no radii");
+    // A rank without DEs has empty arrays, and null pointers in its view.
+    Assert (de.radius != nullptr || de.n_held == 0, dealii::ExcMessage ("the bond needs points with radii"));
     double smallest_radius = std::numeric_limits<double>::max ();
     for (std::size_t i = 0; i < de.n_owned; ++i)
       smallest_radius = std::min (smallest_radius, de.radius[i]);
@@ -346,10 +347,10 @@ namespace spall::bond
         const BondForces tangential = bond_forces (anchor, s, 0., f_s);
         const BondForces normal = bond_forces (foot, s, f_n, 0.);
         de.force[i] += tangential.on_c + normal.on_c;
-        bar.force[a] += tangential.on_a;
-        bar.force[b] += tangential.on_b;
-        bar.force[an] += normal.on_a;
-        bar.force[bn] += normal.on_b;
+        time::add_point_force (bar, a, tangential.on_a);
+        time::add_point_force (bar, b, tangential.on_b);
+        time::add_point_force (bar, an, normal.on_a);
+        time::add_point_force (bar, bn, normal.on_b);
       }
   }
 

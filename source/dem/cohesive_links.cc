@@ -5,6 +5,7 @@
 #include <spall/dem/shear_rotation.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -32,7 +33,7 @@ namespace spall::dem
                         Vec3{}, Vec3{}, Vec3{}, LinkState::intact});
     });
     append (found);
-    localize (p);
+    localize (p, std::numeric_limits<double>::max ());
     for (std::size_t l = 0; l < size (); ++l)
       {
         previous_normal[l] = link_geometry (p, first[l], second[l]).normal;
@@ -92,7 +93,7 @@ namespace spall::dem
   }
 
   void
-  CohesiveLinks::localize (const ParticleStore &p)
+  CohesiveLinks::localize (const ParticleStore &p, const double reach)
   {
     std::unordered_map<std::uint64_t, std::uint32_t> local;
     local.reserve (2 * p.size ());
@@ -115,6 +116,13 @@ namespace spall::dem
         const bool b_owned = b != local.end () && b->second < p.n_owned;
         if (!a_owned && !b_owned)
           continue;
+        if (!bonds (r.state) && (a == local.end () || b == local.end () ||
+                                 norm (p.position[b->second] - p.position[a->second]) > reach))
+          {
+            // Within reach of an owned DE every DE is here, so a missing end is beyond it.
+            n_separated += a_owned ? 1 : 0;
+            continue;
+          }
         if (a == local.end () || b == local.end ())
           throw std::runtime_error ("cohesive link between DEs " + std::to_string (r.key >> 32) + " and " +
                                     std::to_string (r.key & 0xffffffffULL) +
@@ -154,6 +162,7 @@ namespace spall::dem
       all[l] = record (l);
     out.put (all);
     out.put (slip_work);
+    out.put (n_separated);
   }
 
   void
@@ -162,6 +171,7 @@ namespace spall::dem
     std::vector<Record> all;
     in.get (all);
     in.get (slip_work);
+    in.get (n_separated);
     clear_records ();
     first.clear ();
     second.clear ();
@@ -383,6 +393,7 @@ namespace spall::dem
     for (std::size_t l = 0; l < size (); ++l)
       if (first[l] < p.n_owned)
         ++n[static_cast<std::size_t> (state[l])];
+    n[static_cast<std::size_t> (LinkState::broken)] += n_separated;
     return n;
   }
 

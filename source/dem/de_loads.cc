@@ -176,15 +176,17 @@ namespace spall::dem
   void
   ImposedMotion::advance_free_velocity (const ParticleStore &p, const double time, const double dt)
   {
-    // Force on the group and its mass, over the ranks.
-    std::vector<double> sums (4, 0.);
+    // Force on the group and its mass, over the ranks, in exact sums: the platen moves
+    // the same for any number of ranks.
+    std::vector<base::ExactSum> exact (4);
     for (const std::uint32_t i : group.members)
       {
         for (unsigned int c = 0; c < 3; ++c)
-          sums[c] += p.force[i][c];
-        sums[3] += p.mass[i];
+          exact[c].add (p.force[i][c]);
+        exact[3].add (p.mass[i]);
       }
-    parallel::sum_in_place (sums);
+    parallel::sum_in_place (exact);
+    const double sums[4] = {exact[0].value (), exact[1].value (), exact[2].value (), exact[3].value ()};
     const Vec3 load = force_function.value (time) * applied_force;
     for (unsigned int c = 0; c < 3; ++c)
       if (free[c])

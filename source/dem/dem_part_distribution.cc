@@ -125,7 +125,7 @@ namespace spall::dem
     built_reach = reach;
     locate_host_cells ();
     ghosts.build (particles, reach + extra_reach);
-    cohesive.localize (particles);
+    cohesive.localize (particles, reach);
     bonded_keys = cohesive.bonded_pair_keys ();
     localize_groups ();
     if (contacts)

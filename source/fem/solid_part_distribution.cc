@@ -11,7 +11,9 @@
 #include <spall/mesh/host_mesh.h>
 #include <spall/parallel/reductions.h>
 
+#include <algorithm>
 #include <set>
+#include <tuple>
 
 namespace spall::fem
 {
@@ -79,7 +81,8 @@ namespace spall::fem
     const dealii::MappingQ1<3> mapping;
     std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
     // Every rank packs the shape functions of its cells around each point, for all
-    // their dofs (point, dof, component, N, grad N); the owner of each dof takes them.
+    // their dofs (point, dof, component, N, grad N, the cell's id); the owner of each
+    // dof takes them.
     std::vector<double> packed;
     n_cells.assign (points.size (), 0);
     for (std::size_t k = 0; k < points.size (); ++k)
@@ -102,13 +105,15 @@ namespace spall::fem
                                           dealii::update_values | dealii::update_gradients);
               values.reinit (cell);
               cell->get_dof_indices (cell_dofs);
+              const auto id = cell->id ().template to_binary<3> ();
               for (unsigned int j = 0; j < cell_dofs.size (); ++j)
                 {
                   const unsigned int c = fe->system_to_component_index (j).first;
                   const dealii::Tensor<1, 3> g = values.shape_grad_component (j, 0, c);
                   packed.insert (packed.end (), {static_cast<double> (k), static_cast<double> (cell_dofs[j]),
                                                  static_cast<double> (c), values.shape_value_component (j, 0, c),
-                                                 g[0], g[1], g[2]});
+                                                 g[0], g[1], g[2], double (id[0]), double (id[1]), double (id[2]),
+                                                 double (id[3])});
                 }
             }
       }
@@ -116,21 +121,30 @@ namespace spall::fem
     parallel::sum_in_place (counts);
     for (std::size_t k = 0; k < counts.size (); ++k)
       n_cells[k] = static_cast<unsigned int> (counts[k]);
+    // This rank's dofs' entries, in an order of global numbers (dof, point, cell), so
+    // that a dof's forces from several entries add up the same way on any ranks.
+    constexpr std::size_t width = 11;
     const dealii::IndexSet &owned = dof_handler.locally_owned_dofs ();
-    std::vector<time::PointShape> shapes;
+    std::vector<std::vector<double>> mine;
     for (const auto &from_rank : dealii::Utilities::MPI::all_gather (MPI_COMM_WORLD, packed))
-      for (std::size_t j = 0; j + 6 < from_rank.size (); j += 7)
-        {
-          const auto point = static_cast<std::uint32_t> (from_rank[j]);
-          const auto dof = static_cast<dealii::types::global_dof_index> (from_rank[j + 1]);
-          if (!owned.is_element (dof))
-            continue;
-          // A point on a face, an edge or a vertex takes the mean over its cells.
-          const double share = 1. / static_cast<double> (n_cells[point]);
-          shapes.push_back ({point, static_cast<std::uint32_t> (owned.index_within_set (dof)),
-                             static_cast<unsigned int> (from_rank[j + 2]), share * from_rank[j + 3],
-                             share * base::Vec3{from_rank[j + 4], from_rank[j + 5], from_rank[j + 6]}});
-        }
+      for (std::size_t j = 0; j + width <= from_rank.size (); j += width)
+        if (owned.is_element (static_cast<dealii::types::global_dof_index> (from_rank[j + 1])))
+          mine.emplace_back (from_rank.begin () + j, from_rank.begin () + j + width);
+    auto order = [] (const std::vector<double> &e) {
+      return std::make_tuple (e[1], e[0], e[7], e[8], e[9], e[10]);
+    };
+    std::sort (mine.begin (), mine.end (),
+               [&order] (const std::vector<double> &a, const std::vector<double> &b) { return order (a) < order (b); });
+    std::vector<time::PointShape> shapes;
+    for (const std::vector<double> &e : mine)
+      {
+        const auto point = static_cast<std::uint32_t> (e[0]);
+        const auto dof = static_cast<dealii::types::global_dof_index> (e[1]);
+        // A point on a face, an edge or a vertex takes the mean over its cells.
+        const double share = 1. / static_cast<double> (n_cells[point]);
+        shapes.push_back ({point, static_cast<std::uint32_t> (owned.index_within_set (dof)),
+                           static_cast<unsigned int> (e[2]), share * e[3], share * base::Vec3{e[4], e[5], e[6]}});
+      }
     return shapes;
   }
 } // namespace spall::fem

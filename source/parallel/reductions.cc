@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace spall::parallel
 {
@@ -43,6 +44,56 @@ namespace spall::parallel
   sum_in_place (double *values, const std::size_t n)
   {
     MPI_Allreduce (MPI_IN_PLACE, values, static_cast<int> (n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  }
+
+  namespace
+  {
+    /** MPI's sum of ExactSum records: integer adds, associative and commutative. */
+    void
+    add_exact_sums (void *in, void *inout, int *length, MPI_Datatype *)
+    {
+      // MPI's buffers need not be aligned for 128-bit integers: copy each record.
+      const auto *a = static_cast<const char *> (in);
+      auto *b = static_cast<char *> (inout);
+      for (int k = 0; k < *length; ++k)
+        {
+          base::ExactSum x, y;
+          std::memcpy (&x, a + k * sizeof (base::ExactSum), sizeof x);
+          std::memcpy (&y, b + k * sizeof (base::ExactSum), sizeof y);
+          y += x;
+          std::memcpy (b + k * sizeof (base::ExactSum), &y, sizeof y);
+        }
+    }
+
+    void
+    sum_exact_in_place (base::ExactSum *values, const std::size_t n)
+    {
+      static MPI_Datatype record = [] {
+        MPI_Datatype type;
+        MPI_Type_contiguous (sizeof (base::ExactSum), MPI_BYTE, &type);
+        MPI_Type_commit (&type);
+        return type;
+      }();
+      static MPI_Op add = [] {
+        MPI_Op op;
+        MPI_Op_create (add_exact_sums, 1, &op);
+        return op;
+      }();
+      MPI_Allreduce (MPI_IN_PLACE, values, static_cast<int> (n), record, add, MPI_COMM_WORLD);
+    }
+  } // namespace
+
+  void
+  sum_in_place (std::vector<base::ExactSum> &values)
+  {
+    sum_exact_in_place (values.data (), values.size ());
+  }
+
+  void
+  sum_in_place (std::vector<base::ExactVec3> &values)
+  {
+    static_assert (sizeof (base::ExactVec3) == 3 * sizeof (base::ExactSum));
+    sum_exact_in_place (reinterpret_cast<base::ExactSum *> (values.data ()), 3 * values.size ());
   }
 
   void

@@ -43,7 +43,7 @@ namespace spall::tie
     : solid (solid), nodes (nodes)
   {
     const time::PointView points = nodes.points ();
-    base::check_input (points.slaved != nullptr, scene_file + ": subsection 'Tie': the part '" + nodes.name () +
+    base::check_input (points.slaved != nullptr || points.n_held == 0, scene_file + ": subsection 'Tie': the part '" + nodes.name () +
                                                    "' cannot hand its points to another part");
     base::for_each_instance (
       prm, contents, "", "Tie", scene_file, [&] (const std::string &, const std::string &where) {
@@ -138,23 +138,17 @@ namespace spall::tie
     // The nodes follow the solid: v = sum N_k v_k, w = ½ curl v, summed over the ranks.
     const time::PointView points = nodes.points ();
     const time::DofView dofs = solid.dofs ();
-    std::fill (velocity.begin (), velocity.end (), base::Vec3{});
-    std::fill (spin.begin (), spin.end (), base::Vec3{});
+    std::fill (velocity.begin (), velocity.end (), base::ExactVec3{});
+    std::fill (spin.begin (), spin.end (), base::ExactVec3{});
     time::add_interpolated (shapes, dofs.velocity, velocity, &spin);
-    buffer.resize (6 * tied.size ());
-    for (std::size_t t = 0; t < tied.size (); ++t)
-      for (unsigned int d = 0; d < 3; ++d)
-        {
-          buffer[6 * t + d] = velocity[t][d];
-          buffer[6 * t + 3 + d] = spin[t][d];
-        }
-    parallel::sum_in_place (buffer);
+    motion = velocity;
+    motion.insert (motion.end (), spin.begin (), spin.end ());
+    parallel::sum_in_place (motion);
     for (std::size_t t = 0; t < tied.size (); ++t)
       {
-        const double *vw = &buffer[6 * t];
-        points.velocity[tied[t]] = {vw[0], vw[1], vw[2]};
+        points.velocity[tied[t]] = motion[t].value ();
         if (rotations[t])
-          points.angular_velocity[tied[t]] = {vw[3], vw[4], vw[5]};
+          points.angular_velocity[tied[t]] = motion[tied.size () + t].value ();
       }
   }
 

@@ -15,22 +15,20 @@ namespace spall::time
   }
 
   void
-  add_interpolated (const std::vector<PointShape> &shapes, const double *dof_values, std::vector<base::Vec3> &value,
-                    std::vector<base::Vec3> *half_curl)
+  add_interpolated (const std::vector<PointShape> &shapes, const double *dof_values,
+                    std::vector<base::ExactVec3> &value, std::vector<base::ExactVec3> *half_curl)
   {
     for (const PointShape &s : shapes)
       {
         AssertIndexRange (s.point, value.size ());
         AssertIndexRange (s.component, 3);
         const double v = dof_values[s.dof];
-        value[s.point][s.component] += s.value * v;
+        base::Vec3 unit;
+        unit[s.component] = 1.;
+        value[s.point].add ((s.value * v) * unit);
+        // ½ ∇N × e_c v: the local rotation a unit velocity of component c gives.
         if (half_curl)
-          {
-            // ½ ∇N × e_c v: the local rotation a unit velocity of component c gives.
-            base::Vec3 unit;
-            unit[s.component] = 1.;
-            (*half_curl)[s.point] += (0.5 * v) * base::cross (s.gradient, unit);
-          }
+          (*half_curl)[s.point].add ((0.5 * v) * base::cross (s.gradient, unit));
       }
   }
 } // namespace spall::time

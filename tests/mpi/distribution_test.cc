@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -122,7 +124,7 @@ namespace
     std::vector<dem::ContactLinks::State> states;
     dem::migrate (p, destination, links, nullptr, states);
     ghosts.build (p, 2.5);
-    links.localize (p);
+    links.localize (p, std::numeric_limits<double>::max ());
     EXPECT_EQ (parallel::sum (p.n_owned), 40u);
     EXPECT_EQ (parallel::sum (links.n_counted (p)), n_links);
     for (std::size_t l = 0; l < links.size (); ++l)
@@ -146,7 +148,7 @@ namespace
         kept.push_back (links.record (l));
     dem::CohesiveLinks cut;
     cut.append (kept);
-    cut.localize (p);
+    cut.localize (p, std::numeric_limits<double>::max ());
     const auto labels = dem::fragment_labels (p, cut, ghosts);
     for (std::size_t i = 0; i < p.n_owned; ++i)
       {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs a scene with np = 1 and np = 2 (or the rank counts of --ranks, e.g. 2,3) and
+# Runs a scene with np = 1, np = 2 and np = 3 (or the rank counts of --ranks) and
 # requires the same result from each: histories equal to 1e-10 relative, the same
 # counts of DEs, links and fragments (compare_runs.py). A sum over two ranks is the
 # same in either order; over three it is not, so np = 3 sees order-dependent sums.
@@ -7,7 +7,7 @@
 set -euo pipefail
 spall=$1 scene=$2 work=$3
 shift 3
-ranks=2
+ranks=2,3
 if [ "${1:-}" = "--ranks" ]; then
   ranks=$2
   shift 2

@@ -116,3 +116,43 @@ namespace
     EXPECT_LT (worst, 1e-5 * scale);
   }
 } // namespace
+
+namespace
+{
+  using namespace spall::dem;
+
+  // A broken link whose DEs flew apart beyond the ghost reach is dropped at the next
+  // redistribution, on every rank alike (a rank may miss one of its DEs), and stays in
+  // the count of broken links; a bonding link without one of its DEs is an error (the
+  // ghost layer would be too thin). Found on an RC slab hit at 20 m/s on 2 ranks,
+  // where a broken link's far DE was not a ghost any more.
+  TEST (CohesiveLinks, BrokenLinksFlownApartAreDroppedAndStillCounted)
+  {
+    ParticleStore p;
+    p.add (0, {0., 0., 0.}, 0.5);
+    p.add (1, {1., 0., 0.}, 0.5);
+    p.add (2, {0., 1., 0.}, 0.5);
+    p.set_material (2400., 1.);
+    CohesiveLinks links;
+    links.create (p, 1.05, MicroMacro ());
+    ASSERT_EQ (links.size (), 2u);
+    std::vector<CohesiveLinks::Record> records = {links.record (0), links.record (1)};
+    records[0].state = LinkState::broken; // the pair (0, 1)
+    // DE 1 has flown 10 m away: beyond a reach of 3.
+    p.position[1] = {10., 0., 0.};
+    CohesiveLinks moved;
+    moved.append (records);
+    moved.localize (p, 3.);
+    EXPECT_EQ (moved.size (), 1u);
+    EXPECT_EQ (moved.count_states (p)[static_cast<std::size_t> (LinkState::broken)], 1u);
+    EXPECT_EQ (moved.n_counted (p), 1u);
+    // Without DE 2, the bonding link (0, 2) cannot be computed: refused.
+    ParticleStore without;
+    without.add (0, {0., 0., 0.}, 0.5);
+    without.add (1, {1., 0., 0.}, 0.5);
+    without.set_material (2400., 1.);
+    CohesiveLinks lost;
+    lost.append (records);
+    EXPECT_THROW (lost.localize (without, 3.), std::runtime_error);
+  }
+} // namespace

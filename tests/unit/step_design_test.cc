@@ -48,8 +48,14 @@ namespace
     std::vector<double> v (8);
     for (double &value : v)
       value = unit (random);
+    std::vector<spall::base::ExactVec3> exact_at (3), exact_curl (3);
+    spall::time::add_interpolated (shapes, v.data (), exact_at, &exact_curl);
     std::vector<Vec3> at (3), half_curl (3), force (3), moment (3);
-    spall::time::add_interpolated (shapes, v.data (), at, &half_curl);
+    for (unsigned int p = 0; p < 3; ++p)
+      {
+        at[p] = exact_at[p].value ();
+        half_curl[p] = exact_curl[p].value ();
+      }
     for (unsigned int p = 0; p < 3; ++p)
       {
         force[p] = {unit (random), unit (random), unit (random)};

@@ -47,8 +47,9 @@ namespace spall::bars
    * few against the DEs (Meppen: 30,180 beams for 305,071 DEs), so this costs less than
    * exchanging them. Its points are `replicated` (time::PointView): the elements' forces
    * and the loads are the same on every rank, while the interactions (the bond) add
-   * each rank's share of theirs to the view's forces, which finish_forces sums over the
-   * ranks. Energies, degrees of freedom and the fastest point are counted on rank 0 only.
+   * each rank's share of theirs to the view's shared forces, exact sums that
+   * finish_forces sums over the ranks, so that the network moves the same for any
+   * number of ranks. Energies, degrees of freedom and the fastest point are counted on rank 0 only.
    * A node another part carries (a tie: PointView::slaved) is neither integrated nor
    * counted here.
    */
@@ -87,7 +88,7 @@ namespace spall::bars
                            std::vector<double> &y) const override;
 
     time::PointView points () override;
-    void receive_point_forces () override { receiving = true; }
+    void receive_point_forces () override;
 
     void write_output (const std::string &directory, unsigned int index, double time) override;
     std::vector<std::string> history_columns () const override;
@@ -167,11 +168,14 @@ namespace spall::bars
     /** The nodes' velocities before the update of this step, for close_step. */
     std::vector<base::Vec3> previous_velocity, previous_angular_velocity;
     /**
-     * The forces of the elements and loads, the same on every rank, and the view's:
-     * the interactions' shares during the force phase, the totals after finish_forces.
+     * The forces on the nodes: the elements' and loads', the same on every rank, and
+     * after finish_forces the interactions' too, whose shares each rank adds to
+     * `shared_force` and `shared_moment` (exact sums, summed over the ranks: the same
+     * totals for any number of ranks).
      */
-    std::vector<base::Vec3> own_force, own_moment, force, moment;
-    /** An interaction adds forces to the nodes: their shares are summed over the ranks. */
+    std::vector<base::Vec3> force, moment;
+    std::vector<base::ExactVec3> shared_force, shared_moment;
+    /** An interaction adds forces to the nodes (receive_point_forces): the shares exist. */
     bool receiving = false;
     std::vector<Quaternion> orientation;
     /** Lumped masses and isotropic inertias; their inverses are 0 where held. */

@@ -95,9 +95,14 @@ namespace spall::dem
     /**
      * After migration and ghost rebuild: sorts the links by key, drops duplicates and
      * links without an owned end, and points first/second at the DEs' new local
-     * indices. Throws if a DE of a kept link is missing (ghost layer too thin).
+     * indices. A broken link whose DEs are farther apart than @p reach (the ghost
+     * layer's, the same on every rank) is dropped too: its DEs have flown apart, and the
+     * ghost layer does not follow them (a rank may miss one of them). Every rank and a
+     * serial run drop it at the same redistribution; it stays in the count of broken
+     * links (count_states). Throws if a DE of a bonding link is missing (ghost layer too
+     * thin).
      */
-    void localize (const ParticleStore &particles);
+    void localize (const ParticleStore &particles, double reach);
 
     std::size_t size () const { return first.size (); }
 
@@ -224,6 +229,8 @@ namespace spall::dem
     std::optional<RollingResistance> rolling;
     /** Slip and plastic rolling work, and released shear and rolling energy, of the links counted here. */
     double slip_work = 0.;
+    /** Broken links dropped by localize() once their DEs flew apart, counted by the owner of the first DE. */
+    std::size_t n_separated = 0;
     std::vector<KeyedPair> broken_now;
   };
 } // namespace spall::dem

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/base/exact_sum.h>
 #include <spall/base/vec3.h>
 
 #include <cstddef>
@@ -18,6 +19,12 @@ namespace spall::parallel
   /** Element-wise sum of @p values over the ranks, in place. */
   void sum_in_place (std::vector<double> &values);
   void sum_in_place (double *values, std::size_t n);
+  /**
+   * Element-wise sum over the ranks of exact sums, in place: the same bits for any
+   * number of ranks and any order (base::ExactSum).
+   */
+  void sum_in_place (std::vector<base::ExactSum> &values);
+  void sum_in_place (std::vector<base::ExactVec3> &values);
   /** Element-wise maximum over the ranks, in place. */
   void max_in_place (std::vector<double> &values);
   std::size_t sum (std::size_t local);

@@ -41,7 +41,8 @@ namespace spall::tie
    * solid moves and its imposed dofs react as if the nodes were its own, and sets the
    * nodes' velocities from the solid's once its own are final (constrain_velocities).
    * Under MPI each rank passes the forces to the dofs it owns and sums its dofs' share
-   * of each node's velocity: one reduction per step. When the solid is repartitioned
+   * of each node's velocity, exactly (base::ExactSum): one reduction per step, and the
+   * same velocities for any number of ranks. When the solid is repartitioned
    * (its layout() changes) the nodes are located anew.
    */
   class BarSolidTie : public time::Interaction
@@ -79,9 +80,11 @@ namespace spall::tie
     /** The solid's layout() the shapes were located for. */
     std::size_t located_layout = 0;
     std::size_t n_ties = 0;
-    /** Velocity and angular velocity of each tied node (reused). */
-    std::vector<base::Vec3> velocity, spin;
-    std::vector<double> buffer;
+    /**
+     * This rank's share of each tied node's velocity and of its spin, exact sums; then
+     * both, velocities first, summed over the ranks in one reduction (reused).
+     */
+    std::vector<base::ExactVec3> velocity, spin, motion;
     base::Vec3 total_force;
   };
 } // namespace spall::tie

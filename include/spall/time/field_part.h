@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/base/exact_sum.h>
 #include <spall/base/vec3.h>
 #include <spall/time/part.h>
 
@@ -46,7 +47,9 @@ namespace spall::time
      * the dofs this rank owns, averaged over the cells that hold the point (one on a
      * face, an edge or a vertex lies in several), whichever ranks own those cells, so
      * that the result does not depend on the partition. @p n_cells gets the number of
-     * those cells over all ranks (0: the point is outside the part). Collective.
+     * those cells over all ranks (0: the point is outside the part). The shapes come
+     * sorted by dof, point and cell, an order that does not depend on the ranks either.
+     * Collective.
      */
     virtual std::vector<PointShape> locate (const std::vector<base::Vec3> &points,
                                             std::vector<unsigned int> &n_cells) const = 0;
@@ -55,10 +58,11 @@ namespace spall::time
   /**
    * This rank's share of the field at the located points: v(p) = Σ N_k v_k, and with
    * @p half_curl its local rotation ½ curl v = ½ Σ_k ∇N_k × e_c v_k. Adds to @p value
-   * (and @p half_curl), sized by the caller; the sum over the ranks is the field.
+   * (and @p half_curl), sized by the caller, term by term in exact sums: their sum over
+   * the ranks (parallel::sum_in_place) is the field, the same for any number of ranks.
    */
-  void add_interpolated (const std::vector<PointShape> &shapes, const double *dof_values, std::vector<base::Vec3> &value,
-                         std::vector<base::Vec3> *half_curl);
+  void add_interpolated (const std::vector<PointShape> &shapes, const double *dof_values,
+                         std::vector<base::ExactVec3> &value, std::vector<base::ExactVec3> *half_curl);
 
   /**
    * The nodal force f_k = N_k F_c + ½ (M × ∇N_k)_c of the forces F and moments M at the

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/base/exact_sum.h>
 #include <spall/base/vec3.h>
 #include <spall/time/part.h>
 
@@ -18,10 +19,12 @@ namespace spall::time
    * The view is valid until the part's layout() changes; an interaction takes it anew
    * each time it uses it (a call, no copy). Positions are the part's to change;
    * velocities are written by constraints. Forces and moments are added to in the force
-   * phase, each contribution once: at a point this rank owns, or, for a replicated
-   * part, at any point, this rank's share of it; the part makes the totals in its
-   * finish_forces (a replicated part sums the shares over the ranks), after which they
-   * hold the total force on every point this rank owns. Masses and inertias may be
+   * phase, each contribution once, at a point this rank owns; a replicated part (whose
+   * points every rank holds) takes instead each rank's share of a force at any point in
+   * `shared_force` and `shared_moment`, exact sums, so that their total, which
+   * finish_forces adds, does not depend on how the terms fall among the ranks
+   * (time::add_point_force). After finish_forces, `force` and `moment` hold the total
+   * force on every point this rank owns. Masses and inertias may be
    * changed at set-up (a coupling's weights), their inverses with them; an inverse of 0
    * marks a degree of freedom that a constraint sets. `angular_velocity`, `moment`,
    * `radius` and `slaved` are null where the points have none; `global_id` is null where
@@ -35,6 +38,7 @@ namespace spall::time
     const base::Vec3 *position = nullptr, *initial_position = nullptr;
     base::Vec3 *velocity = nullptr, *angular_velocity = nullptr;
     base::Vec3 *force = nullptr, *moment = nullptr;
+    base::ExactVec3 *shared_force = nullptr, *shared_moment = nullptr;
     const double *radius = nullptr;
     double *mass = nullptr, *inverse_mass = nullptr, *inertia = nullptr, *inverse_inertia = nullptr;
     /**
@@ -52,6 +56,16 @@ namespace spall::time
      */
     const std::int32_t *host_cell = nullptr;
   };
+
+  /** Adds an interaction's force @p f on point @p i of @p view: its share, where the part is replicated. */
+  inline void
+  add_point_force (const PointView &view, const std::size_t i, const base::Vec3 &f)
+  {
+    if (view.shared_force)
+      view.shared_force[i].add (f);
+    else
+      view.force[i] += f;
+  }
 
   /**
    * A part made of points with mass (PointView). Besides the view it gives the power
