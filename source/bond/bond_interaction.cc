@@ -347,10 +347,20 @@ namespace spall::bond
         const BondForces tangential = bond_forces (anchor, s, 0., f_s);
         const BondForces normal = bond_forces (foot, s, f_n, 0.);
         de.force[i] += tangential.on_c + normal.on_c;
-        time::add_point_force (bar, a, tangential.on_a);
-        time::add_point_force (bar, b, tangential.on_b);
-        time::add_point_force (bar, an, normal.on_a);
-        time::add_point_force (bar, bn, normal.on_b);
+        // Each link's forces on a node in one term where both springs act on the same
+        // element (the usual case): a sum that does not depend on the ranks either.
+        if (an == a && bn == b)
+          {
+            time::add_point_force (bar, a, tangential.on_a + normal.on_a);
+            time::add_point_force (bar, b, tangential.on_b + normal.on_b);
+          }
+        else
+          {
+            time::add_point_force (bar, a, tangential.on_a);
+            time::add_point_force (bar, b, tangential.on_b);
+            time::add_point_force (bar, an, normal.on_a);
+            time::add_point_force (bar, bn, normal.on_b);
+          }
       }
   }
 

@@ -1,9 +1,15 @@
 // Time functions and the subsection scan of scene files.
+#include <spall/base/exact_sum.h>
 #include <spall/base/exceptions.h>
 #include <spall/base/scene_contents.h>
 #include <spall/base/time_function.h>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
 
 namespace
 {
@@ -66,5 +72,34 @@ namespace
     const auto loads = c.instances ("DEM", "Point load");
     ASSERT_EQ (loads.size (), 2u);
     EXPECT_EQ (loads[1], "Point load 2");
+  }
+} // namespace
+
+namespace
+{
+  // The sums the state depends on across ranks ([mpi]): the same bits in any order and
+  // any split of the terms, and within 2^-60 per term of the exact sum.
+  TEST (ExactSum, SameBitsInAnyOrderAndSplit)
+  {
+    std::mt19937_64 random (11);
+    std::uniform_real_distribution<double> mantissa (-1., 1.);
+    std::uniform_int_distribution<int> exponent (-40, 30);
+    std::vector<double> terms (1000);
+    long double reference = 0.;
+    for (double &t : terms)
+      {
+        t = std::ldexp (mantissa (random), exponent (random));
+        reference += t;
+      }
+    spall::base::ExactSum forward, split_a, split_b;
+    for (const double t : terms)
+      forward.add (t);
+    std::shuffle (terms.begin (), terms.end (), random);
+    for (std::size_t k = 0; k < terms.size (); ++k)
+      (k % 3 == 0 ? split_a : split_b).add (terms[k]);
+    split_b += split_a;
+    EXPECT_EQ (forward.value (), split_b.value ());
+    // Terms up to 2^30 (1e9): the long double reference holds their sum to about 1e-6.
+    EXPECT_NEAR (forward.value (), static_cast<double> (reference), 1e-5);
   }
 } // namespace

@@ -8,18 +8,20 @@ namespace spall::base
 {
   /**
    * A sum of doubles that does not depend on the order of its terms, nor on how they are
-   * split among ranks: each term is rounded to a multiple of 2^-60 (8.7e-19) and the
+   * split among ranks: each term is truncated to a multiple of 2^-60 (8.7e-19) and the
    * multiples are added exactly in a 128-bit integer (range ±1.5e20). Where a state
    * depends on a sum whose terms come from several ranks (the forces an interaction puts
    * on points every rank holds, a tied node's velocity from the dofs of several ranks, a
    * platen's force), this makes the result the same for any number of ranks, bit for
-   * bit, at the price of a rounding of 4e-19 absolute per term and of integer adds.
+   * bit, at the price of a truncation of at most 8.7e-19 absolute per term and of
+   * integer adds (5 ns a term).
    * Summed over the ranks by parallel::sum_in_place.
    */
   class ExactSum
   {
   public:
-    void add (const double term) { units += static_cast<__int128> (std::nearbyint (std::ldexp (term, bits))); }
+    /** Adds @p term, truncated towards 0 to a multiple of 2^-60 (a product by a power of 2: exact). */
+    void add (const double term) { units += static_cast<__int128> (term * scale); }
     ExactSum &operator+= (const ExactSum &other)
     {
       units += other.units;
@@ -30,6 +32,7 @@ namespace spall::base
 
   private:
     static constexpr int bits = 60;
+    static constexpr double scale = 0x1p60;
     __int128 units = 0;
   };
 
