@@ -43,8 +43,11 @@ namespace spall::tie
     : solid (solid), nodes (nodes)
   {
     const time::PointView points = nodes.points ();
-    base::check_input (points.slaved != nullptr || points.n_held == 0, scene_file + ": subsection 'Tie': the part '" + nodes.name () +
+    base::check_input (points.slaved != nullptr, scene_file + ": subsection 'Tie': the part '" + nodes.name () +
                                                    "' cannot hand its points to another part");
+    // Every rank selects the same nodes and locates them together: a part every rank
+    // holds whole (the bar network today).
+    Assert (points.replicated, dealii::ExcMessage ("the tie needs a part every rank holds whole"));
     base::for_each_instance (
       prm, contents, "", "Tie", scene_file, [&] (const std::string &, const std::string &where) {
         const std::string region_text = prm.get ("Bar nodes");
