@@ -84,17 +84,17 @@ add_mpi_comparison(cantilever_pulse tests/mpi/cantilever_pulse.prm)
 add_mpi_comparison(wall_impact tests/verification/wall_impact.prm)
 add_mpi_comparison(bar_vibration tests/verification/bar_clamped_vibration.prm)
 add_mpi_comparison(rc_cube tests/mpi/rc_cube_spin.prm)
-# Its axial columns are second order (1e-3 of the load): a node coordinate rounded one
-# ulp apart (1e-16 m at x = 1 m) moves an element's axial force by E A ulp / l = 1e-7 N,
-# which the order of the ranks' sums decides (one rank summing in reverse order shows
-# the same step), and the axial waves it starts reach 1e-6 of the load; the deflection,
-# energies and bending reactions agree to 1e-13.
-add_mpi_comparison(bar_weld tests/verification/bar_welded_cantilever.prm --tolerance 1e-5)
+# Its axial columns are second order (1e-3 of the load): a node coordinate one ulp apart
+# moves an element's axial force by E A ulp / l = 1e-7 N, and the axial waves it starts
+# reach 1e-6 of the load. The solid's sums in the cells' global order
+# (fem/global_cell_order.h) make them agree to 1e-15 at np = 2, 3 and 4 ([mpi]).
+add_mpi_comparison(bar_weld tests/verification/bar_welded_cantilever.prm --ranks 2,3,4)
 # DEs and an FE solid on one partition, repartitioned by their summed weights mid-run
 # ([design]): np = 2 and np = 3 against np = 1, and the load of both parts balanced.
 add_mpi_comparison(dem_and_solid tests/mpi/dem_and_solid.prm --min-repartitions 3 --max-imbalance 1.1)
-# Bars and bond in a cracking slab: the bond's shares on the bars summed exactly ([mpi]).
-add_mpi_comparison(rc_slab_impact tests/mpi/rc_slab_impact.prm)
+# Bars and bond in a cracking slab: the bond's shares on the bars summed exactly ([mpi]);
+# big enough (4934 DEs) for np = 4 too.
+add_mpi_comparison(rc_slab_impact tests/mpi/rc_slab_impact.prm --ranks 2,3,4)
 
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite

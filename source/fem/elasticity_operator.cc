@@ -9,6 +9,7 @@
 
 #include <spall/fem/elasticity_operator.h>
 #include <spall/fem/element_stiffness.h>
+#include <spall/fem/ghost_traffic.h>
 
 #include <stdexcept>
 
@@ -31,9 +32,7 @@ namespace spall::fem
     data.reinit (mapping, dofs, no_constraints, dealii::QGauss<1> (degree + 1), settings);
     if (chosen == Kind::cell_matrices)
       {
-        Vector layout;
-        initialize_vector (layout);
-        cell_matrices.reinit (dofs, degree, material, layout);
+        cell_matrices.find_shapes (dofs);
         // Every rank takes the same kind (assembling is collective).
         const bool everywhere =
           dealii::Utilities::MPI::min (cell_matrices.worthwhile () ? 1 : 0, dofs.get_communicator ()) == 1;
@@ -42,6 +41,8 @@ namespace spall::fem
             cell_matrices = SharedCellMatrices ();
             chosen = degree == 1 ? Kind::assembled : Kind::matrix_free;
           }
+        else
+          cell_matrices.compute_matrices (dofs.get_fe (), degree, material);
       }
     if (chosen == Kind::assembled)
       assemble (dofs, material);
@@ -100,6 +101,8 @@ namespace spall::fem
   {
     if (chosen == Kind::assembled)
       {
+        // Trilinos imports x's ghost columns: about one ghost update.
+        count_ghost_update (*x.get_partitioner ());
         matrix.vmult (y, x);
         return;
       }
@@ -108,6 +111,9 @@ namespace spall::fem
         cell_matrices.vmult (y, x);
         return;
       }
+    // MatrixFree updates x's ghosts and compresses y.
+    count_ghost_update (*x.get_partitioner ());
+    count_compress (*y.get_partitioner ());
     switch (degree)
       {
         case 1:

@@ -1,12 +1,16 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/tria.h>
 
 #include <spall/base/cpu_clones.h>
 #include <spall/fem/cell_shape.h>
 #include <spall/fem/element_stiffness.h>
+#include <spall/fem/ghost_traffic.h>
+#include <spall/fem/global_cell_order.h>
 #include <spall/fem/shared_cell_matrices.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -15,38 +19,62 @@
 namespace spall::fem
 {
   void
-  SharedCellMatrices::reinit (const dealii::DoFHandler<3> &dofs, const unsigned int degree,
-                              const base::ElasticMaterial &material, const Vector &layout)
+  SharedCellMatrices::find_shapes (const dealii::DoFHandler<3> &dofs)
   {
-    const dealii::MappingQ1<3> mapping;
-    dealii::FEValues<3> values (mapping, dofs.get_fe (), dealii::QGauss<3> (degree + 1),
-                                dealii::update_gradients | dealii::update_JxW_values);
     dofs_per_cell = dofs.get_fe ().n_dofs_per_cell ();
     matrices.clear ();
     cell_shape.clear ();
     cell_dofs.clear ();
+    keys.clear ();
+    smallest_offsets.clear ();
+    initialize_relevant_vector (dofs, x_relevant);
+    initialize_relevant_vector (dofs, y_relevant);
     std::map<CellShapeKey, std::uint32_t> shapes;
-    dealii::FullMatrix<double> k;
     std::vector<dealii::types::global_dof_index> indices (dofs_per_cell);
-    const auto &partitioner = *layout.get_partitioner ();
-    for (const auto &cell : dofs.active_cell_iterators ())
-      if (cell->is_locally_owned ())
-        {
-          const auto [at, is_new] = shapes.emplace (cell_shape_key (cell), static_cast<std::uint32_t> (shapes.size ()));
-          if (is_new)
-            {
-              values.reinit (cell);
-              element_stiffness_matrix (values, material, k);
-              // Symmetric: row j is column j.
-              for (unsigned int j = 0; j < dofs_per_cell; ++j)
-                for (unsigned int i = 0; i < dofs_per_cell; ++i)
-                  matrices.push_back (k (i, j));
-            }
-          cell_shape.push_back (at->second);
-          cell->get_dof_indices (indices);
-          for (const auto dof : indices)
-            cell_dofs.push_back (partitioner.global_to_local (dof));
-        }
+    const auto &partitioner = *x_relevant.get_partitioner ();
+    // The owned and ghost cells in the order every rank takes (global_cell_order.h).
+    for (const auto &cell : cells_in_global_order (dofs))
+      {
+        const CellShapeKey key = cell_shape_key (cell);
+        const auto [at, is_new] = shapes.emplace (key, static_cast<std::uint32_t> (keys.size ()));
+        const VertexOffsets offsets = vertex_offsets (cell);
+        if (is_new)
+          {
+            keys.push_back (key);
+            smallest_offsets.push_back (offsets);
+          }
+        else if (offsets < smallest_offsets[at->second])
+          smallest_offsets[at->second] = offsets;
+        cell_shape.push_back (at->second);
+        cell->get_dof_indices (indices);
+        for (const auto dof : indices)
+          cell_dofs.push_back (partitioner.global_to_local (dof));
+      }
+  }
+
+  void
+  SharedCellMatrices::compute_matrices (const dealii::FiniteElement<3> &fe, const unsigned int degree,
+                                        const base::ElasticMaterial &material)
+  {
+    const dealii::MappingQ1<3> mapping;
+    const dealii::QGauss<3> gauss (degree + 1);
+    dealii::FullMatrix<double> k;
+    dealii::Triangulation<3> cell;
+    matrices.clear ();
+    // Each shape's matrix on the geometry every rank agrees on (cell_shape.h), with
+    // FEValues made anew: it would take the one cell of a remade triangulation for
+    // the cell it last saw and keep its Jacobians.
+    for (const VertexOffsets &offsets : agreed_offsets (keys, smallest_offsets))
+      {
+        shape_cell (offsets, cell);
+        dealii::FEValues<3> values (mapping, fe, gauss, dealii::update_gradients | dealii::update_JxW_values);
+        values.reinit (cell.begin_active ());
+        element_stiffness_matrix (values, material, k);
+        // Symmetric: row j is column j.
+        for (unsigned int j = 0; j < dofs_per_cell; ++j)
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            matrices.push_back (k (i, j));
+      }
   }
 
   namespace
@@ -136,25 +164,40 @@ namespace spall::fem
   void
   SharedCellMatrices::vmult (Vector &y, const Vector &x) const
   {
-    const bool had_ghosts = x.has_ghost_elements ();
-    if (!had_ghosts)
-      x.update_ghost_values ();
-    y = 0.;
+    // y's owned dofs get every cell's term here, in the cells' global order: no
+    // compress. Vectors of another layout (fewer ghosts) go through copies.
+    const bool own_layout = x.get_partitioner () == partitioner () && y.get_partitioner () == partitioner ();
+    const Vector &in = own_layout ? x : x_relevant;
+    Vector &out = own_layout ? y : y_relevant;
+    const bool had_ghosts = in.has_ghost_elements ();
+    if (!own_layout)
+      std::copy (x.begin (), x.begin () + x.locally_owned_size (), x_relevant.begin ());
+    if (!had_ghosts || !own_layout)
+      {
+        count_ghost_update (*in.get_partitioner ());
+        in.update_ghost_values ();
+      }
+    out = 0.;
     switch (dofs_per_cell)
       {
         case 24:
-          add_products_q1 (y.begin (), x.begin (), matrices.data (), cell_shape.data (), cell_dofs.data (),
+          add_products_q1 (out.begin (), in.begin (), matrices.data (), cell_shape.data (), cell_dofs.data (),
                            cell_shape.size ());
           break;
         case 81:
-          add_products_q2 (y.begin (), x.begin (), matrices.data (), cell_shape.data (), cell_dofs.data (),
+          add_products_q2 (out.begin (), in.begin (), matrices.data (), cell_shape.data (), cell_dofs.data (),
                            cell_shape.size ());
           break;
         default:
           throw std::logic_error ("SharedCellMatrices: FE_Q(1) or FE_Q(2) vector elements only");
       }
-    y.compress (dealii::VectorOperation::add);
-    if (!had_ghosts)
-      x.zero_out_ghost_values ();
+    if (own_layout)
+      {
+        out.zero_out_ghost_values ();
+        if (!had_ghosts)
+          x.zero_out_ghost_values ();
+      }
+    else
+      copy_owned (y_relevant, y);
   }
 } // namespace spall::fem

@@ -10,6 +10,7 @@
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
 #include <spall/fem/cell_shape.h>
+#include <spall/fem/global_cell_order.h>
 #include <spall/fem/element_stiffness.h>
 #include <spall/fem/solid_part.h>
 #include <spall/mesh/host_mesh.h>
@@ -207,21 +208,23 @@ namespace spall::fem
     const dealii::MappingQ1<3> mapping;
     dealii::FEValues<3> values (mapping, *fe, nodes, dealii::update_values | dealii::update_JxW_values);
     std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
-    mass = 0.;
-    for (const auto &cell : dof_handler.active_cell_iterators ())
-      if (cell->is_locally_owned ())
-        {
-          values.reinit (cell);
-          cell->get_dof_indices (cell_dofs);
-          for (unsigned int i = 0; i < cell_dofs.size (); ++i)
-            {
-              double m = 0.;
-              for (unsigned int q = 0; q < nodes.size (); ++q)
-                m += material.density * values.shape_value (i, q) * values.JxW (q);
-              mass[cell_dofs[i]] += m;
-            }
-        }
-    mass.compress (dealii::VectorOperation::add);
+    // Summed over the owned and ghost cells in their global order: the same masses for
+    // any partition (global_cell_order.h).
+    Vector sums;
+    initialize_relevant_vector (dof_handler, sums);
+    for (const auto &cell : cells_in_global_order (dof_handler))
+      {
+        values.reinit (cell);
+        cell->get_dof_indices (cell_dofs);
+        for (unsigned int i = 0; i < cell_dofs.size (); ++i)
+          {
+            double m = 0.;
+            for (unsigned int q = 0; q < nodes.size (); ++q)
+              m += material.density * values.shape_value (i, q) * values.JxW (q);
+            sums[cell_dofs[i]] += m;
+          }
+      }
+    copy_owned (sums, mass);
     for (unsigned int i = 0; i < mass.locally_owned_size (); ++i)
       inverse_mass.local_element (i) = 1. / mass.local_element (i);
   }
@@ -234,32 +237,31 @@ namespace spall::fem
     const dealii::MappingQ1<3> mapping;
     dealii::FEFaceValues<3> values (mapping, *fe, gauss,
                                     dealii::update_values | dealii::update_normal_vectors | dealii::update_JxW_values);
+    // Over the owned and ghost cells in their global order (global_cell_order.h).
     Vector nodal;
-    elasticity.initialize_vector (nodal);
+    initialize_relevant_vector (dof_handler, nodal);
     std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
     std::size_t n_faces = 0;
-    for (const auto &cell : dof_handler.active_cell_iterators ())
-      if (cell->is_locally_owned ())
-        for (const unsigned int f : cell->face_indices ())
-          if (cell->face (f)->at_boundary ())
-            {
-              const auto centre = cell->face (f)->center ();
-              if (!region.contains (base::Vec3{centre[0], centre[1], centre[2]}))
-                continue;
-              ++n_faces;
-              values.reinit (cell, f);
-              cell->get_dof_indices (cell_dofs);
-              for (unsigned int i = 0; i < cell_dofs.size (); ++i)
-                {
-                  const unsigned int c = fe->system_to_component_index (i).first;
-                  double sum = 0.;
-                  for (unsigned int q = 0; q < gauss.size (); ++q)
-                    sum += (load.traction[c] - load.pressure * values.normal_vector (q)[c]) *
-                           values.shape_value (i, q) * values.JxW (q);
-                  nodal[cell_dofs[i]] += sum;
-                }
-            }
-    nodal.compress (dealii::VectorOperation::add);
+    for (const auto &cell : cells_in_global_order (dof_handler))
+      for (const unsigned int f : cell->face_indices ())
+        if (cell->face (f)->at_boundary ())
+          {
+            const auto centre = cell->face (f)->center ();
+            if (!region.contains (base::Vec3{centre[0], centre[1], centre[2]}))
+              continue;
+            n_faces += cell->is_locally_owned () ? 1 : 0;
+            values.reinit (cell, f);
+            cell->get_dof_indices (cell_dofs);
+            for (unsigned int i = 0; i < cell_dofs.size (); ++i)
+              {
+                const unsigned int c = fe->system_to_component_index (i).first;
+                double sum = 0.;
+                for (unsigned int q = 0; q < gauss.size (); ++q)
+                  sum += (load.traction[c] - load.pressure * values.normal_vector (q)[c]) *
+                         values.shape_value (i, q) * values.JxW (q);
+                nodal[cell_dofs[i]] += sum;
+              }
+          }
     base::check_input (parallel::sum (n_faces) > 0,
                        load.where + ": region '" + load.region + "' holds the centre of no boundary face of the solid");
     load.dofs.clear ();
@@ -272,47 +274,60 @@ namespace spall::fem
         }
   }
 
+  namespace
+  {
+    /**
+     * 2 / omega_max of an element of shape @p key with its lumped mass, on the key's own
+     * geometry (within 1e-9 of the cell's diameter of each cell of the shape): the same
+     * on every rank, whichever of the shape's cells it meets first.
+     */
+    double
+    element_critical_step (const CellShapeKey &key, const dealii::FiniteElement<3> &fe, const unsigned int degree,
+                           const base::ElasticMaterial &material)
+    {
+      dealii::Triangulation<3> shape;
+      shape_cell (key_offsets (key), shape);
+      const dealii::QGauss<3> gauss (degree + 1);
+      const dealii::QGaussLobatto<3> nodes (degree + 1);
+      const dealii::MappingQ1<3> mapping;
+      dealii::FEValues<3> stiffness_values (mapping, fe, gauss, dealii::update_gradients | dealii::update_JxW_values);
+      dealii::FEValues<3> mass_values (mapping, fe, nodes, dealii::update_values | dealii::update_JxW_values);
+      stiffness_values.reinit (shape.begin_active ());
+      mass_values.reinit (shape.begin_active ());
+      const unsigned int n = fe.n_dofs_per_cell ();
+      std::vector<double> m (n, 0.);
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int q = 0; q < nodes.size (); ++q)
+          m[i] += material.density * mass_values.shape_value (i, q) * mass_values.JxW (q);
+      dealii::FullMatrix<double> k;
+      element_stiffness_matrix (stiffness_values, material, k);
+      dealii::LAPACKFullMatrix<double> scaled (n, n);
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < n; ++j)
+          scaled (i, j) = k (i, j) / std::sqrt (m[i] * m[j]);
+      scaled.compute_eigenvalues ();
+      double omega_square = 0.;
+      for (unsigned int i = 0; i < n; ++i)
+        omega_square = std::max (omega_square, scaled.eigenvalue (i).real ());
+      return 2. / std::sqrt (omega_square);
+    }
+  } // namespace
+
   double
   SolidPart::compute_element_time_step () const
   {
-    // 2 / omega_max of each element with its lumped mass, cached by the shape of the
-    // element (a generated mesh has few): the assembly's omega_max is below the
-    // largest element's (Irons' theorem).
-    const dealii::QGauss<3> gauss (degree + 1);
-    const dealii::QGaussLobatto<3> nodes (degree + 1);
-    const dealii::MappingQ1<3> mapping;
-    dealii::FEValues<3> stiffness_values (mapping, *fe, gauss,
-                                          dealii::update_gradients | dealii::update_JxW_values);
-    dealii::FEValues<3> mass_values (mapping, *fe, nodes,
-                                     dealii::update_values | dealii::update_JxW_values);
-    const unsigned int n = fe->n_dofs_per_cell ();
+    // The smallest over the elements, cached by the shape of the element (a generated
+    // mesh has few): the assembly's omega_max is below the largest element's (Irons'
+    // theorem).
     std::map<CellShapeKey, double> by_shape;
     double dt = 1e300;
     for (const auto &cell : dof_handler.active_cell_iterators ())
       if (cell->is_locally_owned ())
         {
-          const CellShapeKey shape = cell_shape_key (cell);
-          auto found = by_shape.find (shape);
+          const CellShapeKey key = cell_shape_key (cell);
+          auto found = by_shape.find (key);
           if (found == by_shape.end ())
-            {
-              stiffness_values.reinit (cell);
-              mass_values.reinit (cell);
-              std::vector<double> m (n, 0.);
-              for (unsigned int i = 0; i < n; ++i)
-                for (unsigned int q = 0; q < nodes.size (); ++q)
-                  m[i] += material.density * mass_values.shape_value (i, q) * mass_values.JxW (q);
-              dealii::FullMatrix<double> k;
-              element_stiffness_matrix (stiffness_values, material, k);
-              dealii::LAPACKFullMatrix<double> scaled (n, n);
-              for (unsigned int i = 0; i < n; ++i)
-                for (unsigned int j = 0; j < n; ++j)
-                  scaled (i, j) = k (i, j) / std::sqrt (m[i] * m[j]);
-              scaled.compute_eigenvalues ();
-              double omega_square = 0.;
-              for (unsigned int i = 0; i < n; ++i)
-                omega_square = std::max (omega_square, scaled.eigenvalue (i).real ());
-              found = by_shape.emplace (shape, 2. / std::sqrt (omega_square)).first;
-            }
+            found = by_shape.emplace (key, element_critical_step (key, *fe, degree, material)).first;
           dt = std::min (dt, found->second);
         }
     return dt;

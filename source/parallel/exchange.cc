@@ -1,5 +1,6 @@
 #include <stdexcept>
 #include <spall/parallel/exchange.h>
+#include <spall/parallel/traffic.h>
 
 #include <limits>
 
@@ -42,6 +43,7 @@ namespace spall::parallel
         send_counts[r] = static_cast<int> (outgoing[r].size ());
         send_offsets[r + 1] = checked_offset (send_offsets[r], outgoing[r].size ());
       }
+    count_collective (n * sizeof (int) + static_cast<std::size_t> (send_offsets[n]));
     MPI_Alltoall (send_counts.data (), 1, MPI_INT, recv_counts.data (), 1, MPI_INT, MPI_COMM_WORLD);
     for (unsigned int r = 0; r < n; ++r)
       recv_offsets[r + 1] = checked_offset (recv_offsets[r], static_cast<std::size_t> (recv_counts[r]));

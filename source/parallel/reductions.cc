@@ -1,4 +1,6 @@
+#include <spall/parallel/exchange.h>
 #include <spall/parallel/reductions.h>
+#include <spall/parallel/traffic.h>
 
 #include <mpi.h>
 
@@ -15,6 +17,7 @@ namespace spall::parallel
     reduce (T local, MPI_Datatype type, MPI_Op op)
     {
       T global = local;
+      count_collective (sizeof (T));
       MPI_Allreduce (&local, &global, 1, type, op, MPI_COMM_WORLD);
       return global;
     }
@@ -43,6 +46,7 @@ namespace spall::parallel
   void
   sum_in_place (double *values, const std::size_t n)
   {
+    count_collective (n * sizeof (double));
     MPI_Allreduce (MPI_IN_PLACE, values, static_cast<int> (n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   }
 
@@ -79,6 +83,7 @@ namespace spall::parallel
         MPI_Op_create (add_exact_sums, 1, &op);
         return op;
       }();
+      count_collective (n * sizeof (base::ExactSum));
       MPI_Allreduce (MPI_IN_PLACE, values, static_cast<int> (n), record, add, MPI_COMM_WORLD);
     }
   } // namespace
@@ -99,6 +104,7 @@ namespace spall::parallel
   void
   max_in_place (std::vector<double> &values)
   {
+    count_collective (values.size () * sizeof (double));
     MPI_Allreduce (MPI_IN_PLACE, values.data (), static_cast<int> (values.size ()), MPI_DOUBLE, MPI_MAX,
                    MPI_COMM_WORLD);
   }
@@ -144,6 +150,7 @@ namespace spall::parallel
       int rank;
     } mine{std::isnan (local) ? HUGE_VAL : local, 0}, best{0., 0};
     MPI_Comm_rank (MPI_COMM_WORLD, &mine.rank);
+    count_collective (sizeof (mine));
     MPI_Allreduce (&mine, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, MPI_COMM_WORLD);
     return static_cast<unsigned int> (best.rank);
   }
@@ -151,6 +158,7 @@ namespace spall::parallel
   void
   broadcast_bytes (void *data, const std::size_t n, const unsigned int root)
   {
+    count_collective (this_rank () == root ? n : 0);
     MPI_Bcast (data, static_cast<int> (n), MPI_BYTE, static_cast<int> (root), MPI_COMM_WORLD);
   }
 } // namespace spall::parallel

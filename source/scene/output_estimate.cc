@@ -13,19 +13,15 @@
 
 namespace spall::scene
 {
-  namespace
+  double
+  resident_memory ()
   {
-    /** Resident set of this process, from /proc/self/statm (Linux); 0 if unknown. */
-    double
-    resident_memory ()
-    {
-      std::ifstream statm ("/proc/self/statm");
-      double total_pages = 0., resident_pages = 0.;
-      if (!(statm >> total_pages >> resident_pages))
-        return 0.;
-      return resident_pages * static_cast<double> (sysconf (_SC_PAGESIZE));
-    }
-  } // namespace
+    std::ifstream statm ("/proc/self/statm");
+    double total_pages = 0., resident_pages = 0.;
+    if (!(statm >> total_pages >> resident_pages))
+      return 0.;
+    return resident_pages * static_cast<double> (sysconf (_SC_PAGESIZE));
+  }
 
   double
   peak_resident_bytes ()

@@ -155,6 +155,7 @@ namespace spall::scene
           }
         else
           resume_from (restart_from);
+        rank_figures.end_setup (std::chrono::duration<double> (std::chrono::steady_clock::now () - created).count ());
         stepper->run ();
       }
     catch (const base::UnstableRun &e)
@@ -254,8 +255,9 @@ namespace spall::scene
   }
 
   void
-  Scene::write_summary (const std::string &status, const std::string &message) const
+  Scene::write_summary (const std::string &status, const std::string &message)
   {
+    rank_figures.end_loop ();
     const time::EnergyLedger e = stepper->ledger ();
     const double steps = static_cast<double> (stepper->n_steps_done ());
     // This process's steps, for the throughput: a restart's timers start at its restart.
@@ -316,6 +318,7 @@ namespace spall::scene
     energy.set ("dissipated", e.dissipated);
     energy.set ("balance error", e.balance_error (stepper->watchdog ().initial_mechanical ()));
     energy.set ("worst relative balance error", stepper->watchdog ().worst_relative_error ());
+    rank_figures.add_summary (summary, steps_here);
     balancer->add_summary (summary);
     for (const auto &part : registry.parts ())
       part->add_summary (summary);

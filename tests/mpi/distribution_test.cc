@@ -7,6 +7,7 @@
 #include <spall/dem/ghost_layer.h>
 #include <spall/parallel/exchange.h>
 #include <spall/parallel/reductions.h>
+#include <spall/parallel/traffic.h>
 
 #include <gtest/gtest.h>
 
@@ -68,6 +69,18 @@ namespace
       }
   }
 
+  TEST (Traffic, CountsEachReductionWithTheBytesThisRankPutsIn)
+  {
+    std::vector<double> values (10, 1.);
+    const parallel::Traffic before = parallel::traffic ();
+    parallel::sum_in_place (values);
+    const parallel::Traffic after = parallel::traffic () - before;
+    EXPECT_EQ (after.collectives, 1u);
+    EXPECT_EQ (after.collective_bytes, 10u * sizeof (double));
+    EXPECT_EQ (after.messages, 0u);
+    EXPECT_EQ (values[3], static_cast<double> (parallel::n_ranks ()));
+  }
+
   TEST (GhostLayer, HoldsEveryForeignDeWithinReachAndRefreshesIt)
   {
     dem::ParticleStore p = owned_chain (40);
@@ -100,7 +113,15 @@ namespace
         p.position[i].y += 1e-3 * double (p.global_id[i]);
         p.velocity[i] = Vec3{1., 2., double (p.global_id[i])};
       }
+    const parallel::Traffic before = parallel::traffic ();
     ghosts.refresh (p);
+    // The refresh is one message to each neighbour, of 9 doubles (position, velocity,
+    // spin) per DE it holds as a ghost there (parallel::Traffic, [mpi]).
+    const parallel::Traffic refresh = parallel::traffic () - before;
+    EXPECT_EQ (refresh.messages, ghosts.n_neighbours ());
+    EXPECT_EQ (parallel::sum (static_cast<std::size_t> (refresh.message_bytes)),
+               parallel::sum (p.size () - p.n_owned) * 9 * sizeof (double));
+    EXPECT_EQ (refresh.collectives, 0u);
     for (std::size_t g = p.n_owned; g < p.size (); ++g)
       {
         const double k = double (p.global_id[g]);

@@ -95,7 +95,8 @@ namespace
     for (Vector *v : {&x, &y_assembled, &y_shared})
       assembled.initialize_vector (*v);
     SharedCellMatrices matrices;
-    matrices.reinit (dofs, 1, material, x);
+    matrices.find_shapes (dofs);
+    matrices.compute_matrices (fe, 1, material);
     for (unsigned int i = 0; i < x.locally_owned_size (); ++i)
       x.local_element (i) = std::sin (0.37 * (x.get_partitioner ()->local_to_global (i) + 1));
     assembled.vmult (y_assembled, x);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <spall/dem/particle_store.h>
+#include <spall/parallel/traffic.h>
 
 #include <mpi.h>
 
@@ -86,6 +87,7 @@ namespace spall::dem
         if (!nb.send.empty ())
           {
             requests.emplace_back ();
+            parallel::count_message (send_buffers[n].size ());
             MPI_Isend (send_buffers[n].data (), static_cast<int> (send_buffers[n].size ()), MPI_BYTE,
                        nb.rank, 17, MPI_COMM_WORLD, &requests.back ());
           }

@@ -49,7 +49,14 @@ namespace spall::fem
     void vmult (Vector &y, const Vector &x) const;
 
     /** A vector with this operator's parallel layout (owned and ghost dofs). */
-    void initialize_vector (Vector &v) const { data.initialize_dof_vector (v); }
+    void
+    initialize_vector (Vector &v) const
+    {
+      if (chosen == Kind::cell_matrices)
+        v.reinit (cell_matrices.partitioner ());
+      else
+        data.initialize_dof_vector (v);
+    }
 
     const dealii::MatrixFree<3, double> &matrix_free () const { return data; }
 

@@ -1,11 +1,14 @@
 #pragma once
 
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe.h>
 #include <deal.II/lac/la_parallel_vector.h>
 
 #include <spall/base/elastic_material.h>
+#include <spall/fem/cell_shape.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace spall::fem
@@ -17,28 +20,39 @@ namespace spall::fem
    * local indices (about 100 bytes for FE_Q(1), against some 3 kB per dof for an
    * assembled matrix), and y += K_e x_e runs from cache, column by column so that the
    * compiler vectorises it. On a mesh whose cells all differ it would store a matrix
-   * per cell: worthwhile() tells.
+   * per cell: worthwhile() tells. Its cells are the owned and the ghost ones, in their
+   * global order (global_cell_order.h), and each shape's matrix is computed on one
+   * geometry all ranks agree on: K x is the same, bit for bit, for any number of ranks.
    */
   class SharedCellMatrices
   {
   public:
     using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
 
+    /** Finds the distinct shapes (cell_shape.h) of the owned and ghost cells. */
+    void find_shapes (const dealii::DoFHandler<3> &dofs);
     /**
-     * Finds the distinct shapes of the locally owned cells and their element matrices
-     * (Gauss quadrature of @p degree + 1 points). @p layout gives the local numbering
-     * (owned and ghost dofs) of the vectors vmult will see.
+     * The shapes' element matrices (Gauss quadrature of @p degree + 1 points), each on
+     * the geometry every rank takes for it. Collective.
      */
-    void reinit (const dealii::DoFHandler<3> &dofs, unsigned int degree, const base::ElasticMaterial &material,
-                 const Vector &layout);
+    void compute_matrices (const dealii::FiniteElement<3> &fe, unsigned int degree,
+                           const base::ElasticMaterial &material);
     /** Few shapes against cells: the stored matrices cost little memory. */
     bool worthwhile () const { return n_shapes () * 16 <= n_cells () || n_shapes () <= 64; }
 
-    /** y = K x; updates x's ghost values if they are not, and compresses y. */
+    /**
+     * y = K x on the owned dofs (y's ghosts cleared); x's ghost values need not be set.
+     * Fastest with vectors of partitioner()'s layout.
+     */
     void vmult (Vector &y, const Vector &x) const;
 
     std::size_t n_cells () const { return cell_shape.size (); }
-    std::size_t n_shapes () const { return dofs_per_cell == 0 ? 0 : matrices.size () / (dofs_per_cell * dofs_per_cell); }
+    /** The layout of vectors vmult takes without copies: owned dofs and the ghost cells'. */
+    const std::shared_ptr<const dealii::Utilities::MPI::Partitioner> &partitioner () const
+    {
+      return x_relevant.get_partitioner ();
+    }
+    std::size_t n_shapes () const { return keys.size (); }
 
   private:
     unsigned int dofs_per_cell = 0;
@@ -47,5 +61,10 @@ namespace spall::fem
     std::vector<std::uint32_t> cell_shape;
     /** dofs_per_cell local indices per cell, in the element matrix's order. */
     std::vector<std::uint32_t> cell_dofs;
+    /** Each shape's key and the smallest vertex offsets of this rank's cells of it. */
+    std::vector<CellShapeKey> keys;
+    std::vector<VertexOffsets> smallest_offsets;
+    /** x and K x over the owned dofs and the ghost cells' (scratch of vmult). */
+    mutable Vector x_relevant, y_relevant;
   };
 } // namespace spall::fem

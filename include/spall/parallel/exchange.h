@@ -1,5 +1,7 @@
 #pragma once
 
+#include <spall/parallel/traffic.h>
+
 #include <mpi.h>
 
 #include <cstring>
@@ -83,6 +85,7 @@ namespace spall::parallel
     for (unsigned int r = 0; r < n; ++r)
       displacements[r + 1] = checked_offset (displacements[r], static_cast<std::size_t> (counts[r]));
     std::vector<T> all (static_cast<std::size_t> (displacements[n]) / sizeof (T));
+    count_collective (sizeof (int) + static_cast<std::size_t> (bytes));
     MPI_Allgatherv (local.data (), bytes, MPI_BYTE, all.data (), counts.data (), displacements.data (),
                     MPI_BYTE, MPI_COMM_WORLD);
     if (offsets)

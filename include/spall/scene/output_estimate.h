@@ -24,6 +24,8 @@ namespace spall::scene
   OutputEstimate estimate_output (const std::string &directory, double frame_interval, double history_interval,
                                   double end_time, double dt);
 
+  /** The resident set of this process now, from /proc/self/statm (Linux); 0 if unknown. */
+  double resident_memory ();
   /** The peak resident memory of all ranks so far (getrusage's high-water mark, summed). Collective. */
   double peak_resident_bytes ();
 

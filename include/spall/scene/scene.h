@@ -9,6 +9,7 @@
 #include <spall/scene/output_settings.h>
 #include <spall/scene/part_registry.h>
 #include <spall/scene/problem_size.h>
+#include <spall/scene/rank_figures.h>
 #include <spall/scene/scene_file.h>
 #include <spall/time/explicit_integrator.h>
 #include <spall/time/part.h>
@@ -82,7 +83,7 @@ namespace spall::scene
   private:
     /** The parts and interactions of the wiring table that the file has, with the partition between them. */
     void build_parts (dealii::ParameterHandler &prm, const SceneFile &file, const ProblemSizeLimit &size_limit);
-    void write_summary (const std::string &status, const std::string &message) const;
+    void write_summary (const std::string &status, const std::string &message);
     /** Writes the checkpoint folder @p name of the output directory. Collective. */
     void write_checkpoint_folder (const std::string &name);
     /** Reads the state of every part, the integrator and the outputs from @p checkpoint. Collective. */
@@ -117,6 +118,9 @@ namespace spall::scene
     /** Wall time of this process's run, and of the runs before a restart. */
     double wall_seconds = 0., earlier_wall_seconds = 0.;
     std::chrono::steady_clock::time_point started;
+    /** When the scene began to be built: the set-up time of RankFigures counts from here. */
+    std::chrono::steady_clock::time_point created = std::chrono::steady_clock::now ();
+    RankFigures rank_figures;
     /** The step a restart resumed at (0: none). */
     unsigned long restart_step = 0;
     OutputEstimate estimate;
