@@ -37,7 +37,7 @@ set_source_files_properties(source/fem/shared_cell_matrices.cc PROPERTIES COMPIL
 set_source_files_properties(source/dem/cohesive_link_batches.cc PROPERTIES
                             COMPILE_OPTIONS "-O3;-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 
-add_executable(spall source/app/main.cc)
+add_executable(spall source/app/main.cc source/app/command_help.cc)
 target_link_libraries(spall spall_lib)
 deal_ii_setup_target(spall)
 

@@ -96,6 +96,11 @@ add_mpi_comparison(dem_and_solid tests/mpi/dem_and_solid.prm --min-repartitions 
 # big enough (4934 DEs) for np = 4 too.
 add_mpi_comparison(rc_slab_impact tests/mpi/rc_slab_impact.prm --ranks 2,3,4)
 
+# The command line (label unit): every command's --help on standard output, status 0;
+# defaults in their shortest exact form ([ux]).
+add_test(NAME cli/help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh $<TARGET_FILE:spall>)
+set_tests_properties(cli/help PROPERTIES LABELS unit)
+
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_overwrite.sh $<TARGET_FILE:spall>

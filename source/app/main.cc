@@ -13,6 +13,8 @@
 #include <spall/study/sweep_report.h>
 #include <spall/study/sweep_runner.h>
 
+#include "command_help.h"
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -23,42 +25,15 @@
 
 namespace
 {
-  const char *usage =
-    "usage:\n"
-    "  spall run SCENE.prm [--output DIR] [--force] [--set PATH=VALUE]...\n"
-    "                                       run a scene (also under mpirun -np N); --force\n"
-    "                                       overwrites the results of an earlier run; --set\n"
-    "                                       changes an entry, e.g. --set 'Simulation/Time step\n"
-    "                                       factor=0.1', without editing the file\n"
-    "  spall run --restart DIR [--end-time T]\n"
-    "                                       resume the run whose output is DIR from its last\n"
-    "                                       checkpoint (same scene, same number of ranks),\n"
-    "                                       up to its end time or to T\n"
-    "  spall check SCENE.prm [--set PATH=VALUE]...\n"
-    "                                       parse and build a scene without running it\n"
-    "  spall pack SCENE.prm --output FILE [--set PATH=VALUE]...\n"
-    "                                       pack the scene's DEM zone into a packing file\n"
-    "                                       (read back with DEM/Packing/Type = file)\n"
-    "  spall calibrate elastic FILE.prm --output DIR\n"
-    "                                       identify the micro-macro constants of the\n"
-    "                                       dense packings (writes DIR/calibration.prm)\n"
-    "  spall calibrate fracture FILE.prm --output DIR\n"
-    "                                       identify T, C0 (and zeta) of the cohesive law\n"
-    "                                       from f_t, f_c (and G_F) (writes DIR/fracture.prm)\n"
-    "  spall study stability SCENE.prm --output DIR [--tolerance T] [--largest-factor C]\n"
-    "                                       the largest stable time step factor of the scene\n"
-    "                                       (bisection over runs), against the power iteration\n"
-    "  spall study sweep SCENE.prm --output DIR --vary PATH=V1,V2,... --result SPEC\n"
-    "                  [--reference LABEL=VALUE|finest] [--jobs N] [--ranks R]\n"
-    "                                       run the scene over a grid of values (several runs\n"
-    "                                       at once) and tabulate and plot results against\n"
-    "                                       wall time and memory, with errors against the\n"
-    "                                       reference and a Richardson estimate\n"
-    "  spall info --parameters              every scene parameter: documentation, type,\n"
-    "                                       range and default\n"
-    "  spall --help | --version\n"
-    "exit status: 0 done, 1 internal error, 2 bad input, 3 unstable run,\n"
-    "             4 interrupted (SIGTERM, SIGINT) after writing a checkpoint\n";
+  /** The usage of command @p name (commands ()), for an error message. */
+  std::string
+  usage_of (const std::string &name)
+  {
+    for (const auto &command : spall::app::commands ())
+      if (command.name == name)
+        return "usage: " + command.synopsis + "\n(spall " + name + " --help: what it does, with an example)";
+    return spall::app::general_usage ();
+  }
 
   int
   print_parameters ()
@@ -105,13 +80,14 @@ namespace
         else if (arg.rfind ("--", 0) != 0 && options.scene.empty ())
           options.scene = arg;
         else
-          throw spall::base::InputError ("unknown or incomplete option '" + arg + "'\n" + usage);
+          throw spall::base::InputError ("unknown or incomplete option '" + arg + "'\n" +
+                                         usage_of (only_check ? "check" : "run"));
       }
     const bool restart = !options.restart.empty ();
     spall::base::check_input (restart != !options.scene.empty (),
                               restart ? std::string ("--restart DIR takes the scene from the checkpoint: give no "
-                                                     "scene file\n") + usage
-                                      : std::string ("missing scene file\n") + usage);
+                                                     "scene file\n") + usage_of ("run --restart")
+                                      : std::string ("missing scene file\n") + usage_of (only_check ? "check" : "run"));
     spall::base::check_input (!restart || (options.output.empty () && !options.force),
                               "--restart DIR goes on in DIR: --output and --force do not apply");
     spall::base::check_input (!restart || options.settings.empty (),
@@ -209,22 +185,34 @@ namespace
 int
 main (int argc, char **argv)
 {
-  if (argc > 2 && std::string (argv[1]) == "study" && std::string (argv[2]) == "sweep")
-    return sweep_without_mpi (std::vector<std::string> (argv + 1, argv + argc), argv[0]);
+  const std::vector<std::string> args (argv + 1, argv + argc);
+  if (args.size () > 1 && args[0] == "study" && args[1] == "sweep" && !spall::app::asks_for_help (args))
+    return sweep_without_mpi (args, argv[0]);
   dealii::Utilities::MPI::MPI_InitFinalize mpi (argc, argv, 1);
   const bool root = dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0;
   const bool parallel_run = dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD) > 1;
-  const std::vector<std::string> args (argv + 1, argv + argc);
+  const std::string about = std::string ("spall ") + SPALL_VERSION +
+                            ": bonded discrete elements and finite elements for reinforced concrete under impact\n";
   try
     {
-      if (args.empty () || args[0] == "--help" || args[0] == "-h")
+      // Help is asked for, not a mistake: standard output and status 0. No command is.
+      if (args.empty ())
         {
           if (root)
-            std::cout << "spall " << SPALL_VERSION
-                      << ": bonded discrete elements and finite elements for reinforced "
-                         "concrete under impact\n"
-                      << usage;
-          return args.empty () ? 2 : 0;
+            std::cerr << about << spall::app::general_usage ();
+          return 2;
+        }
+      if (args[0] == "--help" || args[0] == "-h")
+        {
+          if (root)
+            std::cout << about << spall::app::general_usage ();
+          return 0;
+        }
+      if (spall::app::asks_for_help (args) && spall::app::find_command (args))
+        {
+          if (root)
+            spall::app::print_command_help (args, std::cout);
+          return 0;
         }
       if (args[0] == "--version")
         {
@@ -234,15 +222,14 @@ main (int argc, char **argv)
         }
       if (args[0] == "info")
         {
-          spall::base::check_input (args.size () == 2 && args[1] == "--parameters",
-                                    std::string ("usage: spall info --parameters\n"));
+          spall::base::check_input (args.size () == 2 && args[1] == "--parameters", usage_of ("info"));
           return root ? print_parameters () : 0;
         }
       if (args[0] == "pack")
         {
-          const std::string pack_usage = "usage: spall pack SCENE.prm --output FILE [--set PATH=VALUE]...\n";
+          const std::string pack_usage = usage_of ("pack");
           spall::base::check_input (args.size () >= 4 && args.size () % 2 == 0 && args[2] == "--output",
-                                    pack_usage + usage);
+                                    pack_usage);
           std::vector<std::string> settings;
           for (std::size_t a = 4; a < args.size (); a += 2)
             {
@@ -256,8 +243,7 @@ main (int argc, char **argv)
         {
           spall::base::check_input (args.size () == 5 && (args[1] == "elastic" || args[1] == "fracture") &&
                                       args[3] == "--output",
-                                    std::string ("usage: spall calibrate elastic|fracture FILE.prm --output DIR\n") +
-                                      usage);
+                                    usage_of ("calibrate elastic") + "\n" + usage_of ("calibrate fracture"));
           if (args[1] == "elastic")
             spall::calibration::calibrate_elastic_command (args[2], args[4], std::cout);
           else
@@ -267,14 +253,13 @@ main (int argc, char **argv)
       if (args[0] == "study")
         {
           spall::base::check_input (args.size () >= 2 && args[1] == "stability",
-                                    std::string ("usage: spall study stability|sweep SCENE.prm --output DIR ...\n") +
-                                      usage);
+                                    usage_of ("study stability") + "\n" + usage_of ("study sweep"));
           spall::study::stability_command (args, std::cout);
           return 0;
         }
       if (args[0] == "run" || args[0] == "check")
         return run_scene (args, args[0] == "check");
-      throw spall::base::InputError ("unknown command '" + args[0] + "'\n" + usage);
+      throw spall::base::InputError ("unknown command '" + args[0] + "'\n" + spall::app::general_usage ());
     }
   catch (const spall::base::InputError &e)
     {

@@ -2,17 +2,21 @@
 #include <spall/base/exact_sum.h>
 #include <spall/base/exceptions.h>
 #include <spall/base/scene_contents.h>
+#include <spall/base/text.h>
 #include <spall/base/time_function.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace
 {
+  using spall::base::exact_text;
   using spall::base::TimeFunction;
 
   TEST (TimeFunction, IntegralIsExact)
@@ -79,6 +83,26 @@ namespace
 {
   // The sums the state depends on across ranks ([mpi]): the same bits in any order and
   // any split of the terms, and within 2^-60 per term of the exact sum.
+  TEST (ExactText, ShortestFormThatReadsBackTheSameDouble)
+  {
+    EXPECT_EQ (exact_text (1e-6), "1e-06");
+    EXPECT_EQ (exact_text (0.05), "0.05");
+    EXPECT_EQ (exact_text (0.1 + 0.2), "0.30000000000000004");
+    EXPECT_EQ (exact_text (210e9), "2.1e+11");
+    EXPECT_EQ (exact_text (0.), "0");
+    // Random doubles of every magnitude, subnormals included, read back bit for bit.
+    std::mt19937_64 random (5);
+    std::uniform_real_distribution<double> mantissa (1., 2.);
+    std::uniform_int_distribution<int> exponent (-1070, 1000);
+    for (int k = 0; k < 20000; ++k)
+      {
+        const double x = std::ldexp (mantissa (random), exponent (random)) * (k % 2 ? -1. : 1.);
+        const std::string text = exact_text (x);
+        EXPECT_EQ (std::strtod (text.c_str (), nullptr), x) << text;
+        EXPECT_LE (text.size (), 24u);
+      }
+  }
+
   TEST (ExactSum, SameBitsInAnyOrderAndSplit)
   {
     std::mt19937_64 random (11);

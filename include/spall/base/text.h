@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -35,13 +36,20 @@ namespace spall::base
     return used > 0 && trim (text.substr (used)).empty () && std::isfinite (value);
   }
 
-  /** @p x with 17 significant digits: reads back as the same double. */
+  /**
+   * @p x in the fewest significant digits that read back as the same double (at most
+   * 17): 1e-06 and 0.05, not 9.9999999999999995e-07 and 0.050000000000000003.
+   */
   inline std::string
   exact_text (const double x)
   {
-    std::ostringstream s;
-    s.precision (17);
-    s << x;
-    return s.str ();
+    for (int digits = 1;; ++digits)
+      {
+        std::ostringstream s;
+        s.precision (digits);
+        s << x;
+        if (digits >= 17 || !std::isfinite (x) || std::strtod (s.str ().c_str (), nullptr) == x)
+          return s.str ();
+      }
   }
 } // namespace spall::base
