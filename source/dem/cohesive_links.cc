@@ -13,6 +13,41 @@
 
 namespace spall::dem
 {
+  namespace
+  {
+    /**
+     * Calls @p visit (i, j, D0) for every pair of DEs of @p p, one of them owned, that
+     * the gap criterion D0 <= @p lambda (R_I + R_J) links at creation.
+     */
+    template <typename Visitor>
+    void
+    for_each_pair_to_link (const ParticleStore &p, const double lambda, Visitor &&visit)
+    {
+      if (p.size () == 0)
+        return; // a rank whose cells hold no DE
+      CellGrid grid;
+      grid.build (p.position, p.size (), 2. * lambda * p.max_radius ());
+      grid.for_each_candidate_pair ([&] (const std::size_t i, const std::size_t j) {
+        if (i >= p.n_owned && j >= p.n_owned)
+          return;
+        const double d0 = norm (p.position[j] - p.position[i]);
+        if (d0 <= lambda * (p.radius[i] + p.radius[j]))
+          visit (i, j, d0);
+      });
+    }
+  } // namespace
+
+  std::vector<std::uint32_t>
+  CohesiveLinks::count_partners (const ParticleStore &p, const double lambda)
+  {
+    std::vector<std::uint32_t> partners (p.size (), 0);
+    for_each_pair_to_link (p, lambda, [&] (const std::size_t i, const std::size_t j, double) {
+      ++partners[i];
+      ++partners[j];
+    });
+    return partners;
+  }
+
   void
   CohesiveLinks::create (ParticleStore &p, const double lambda, const MicroMacro &law)
   {
@@ -20,14 +55,7 @@ namespace spall::dem
     std::vector<Record> found;
     if (p.size () == 0)
       return; // a rank whose cells hold no DE
-    CellGrid grid;
-    grid.build (p.position, p.size (), 2. * lambda * p.max_radius ());
-    grid.for_each_candidate_pair ([&] (const std::size_t i, const std::size_t j) {
-      if (i >= p.n_owned && j >= p.n_owned)
-        return;
-      const double d0 = norm (p.position[j] - p.position[i]);
-      if (d0 > lambda * (p.radius[i] + p.radius[j]))
-        return;
+    for_each_pair_to_link (p, lambda, [&] (const std::size_t i, const std::size_t j, const double d0) {
       const double k_n = law.normal_stiffness (p.radius[i], p.radius[j], d0);
       found.push_back ({pair_key (p.global_id[i], p.global_id[j]), d0, k_n, r_ratio * k_n, 0., 0., 1., 0.,
                         Vec3{}, Vec3{}, Vec3{}, LinkState::intact});

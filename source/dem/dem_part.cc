@@ -283,11 +283,16 @@ namespace spall::dem
     ParticleStore trial;
     for (std::size_t s = 0; s < spheres.size (); ++s)
       trial.add (s, spheres[s].centre, spheres[s].radius);
-    CohesiveLinks trial_links;
-    trial_links.create (trial, lambda, law);
+    std::vector<std::uint32_t> partners;
     std::vector<double> factors;
-    if (surface_correction.exponent > 0.)
+    if (surface_correction.exponent == 0.)
+      partners = CohesiveLinks::count_partners (trial, lambda); // no link stored ([mpi])
+    else
       {
+        // The correction weighs each DE's links: they are made, over the whole zone.
+        CohesiveLinks trial_links;
+        trial_links.create (trial, lambda, law);
+        partners = trial.n_initial_links;
         base::check_input (static_cast<bool> (packing.signed_distance),
                            where + ", entry 'Surface stiffness correction': it needs the surface of the "
                                    "DEM zone, which a gmsh mesh has only for a 'Zone' of boxes, spheres "
@@ -300,7 +305,7 @@ namespace spall::dem
       }
     std::vector<Sphere> kept;
     for (std::size_t s = 0; s < spheres.size (); ++s)
-      if (trial.n_initial_links[s] > 0 || spheres.size () == 1)
+      if (partners[s] > 0 || spheres.size () == 1)
         {
           kept.push_back (spheres[s]);
           if (!factors.empty ())

@@ -42,6 +42,31 @@ namespace
     EXPECT_EQ (found.size (), expected);
   }
 
+  TEST (CohesiveLinks, CountedPartnersAreTheLinksCreateMakes)
+  {
+    // A random loose assembly with isolated DEs: the count without storing links
+    // (the set-up's check of the whole zone, [mpi]) gives create()'s links per DE.
+    std::mt19937_64 random (3);
+    std::uniform_real_distribution<double> unit (0., 1.), radius (0.01, 0.03);
+    ParticleStore p;
+    for (std::uint64_t k = 0; k < 600; ++k)
+      p.add (k, {unit (random), unit (random), 0.4 * unit (random)}, radius (random));
+    const double lambda = 1.4;
+    const std::vector<std::uint32_t> partners = CohesiveLinks::count_partners (p, lambda);
+    CohesiveLinks links;
+    links.create (p, lambda, MicroMacro ());
+    std::size_t isolated = 0, total = 0;
+    for (std::size_t i = 0; i < p.size (); ++i)
+      {
+        EXPECT_EQ (partners[i], p.n_initial_links[i]) << "DE " << i;
+        isolated += partners[i] == 0 ? 1 : 0;
+        total += partners[i];
+      }
+    EXPECT_EQ (total, 2 * links.size ());
+    EXPECT_GT (isolated, 0u);
+    EXPECT_GT (links.size (), 100u);
+  }
+
   TEST (MicroMacro, InversionReproducesPoissonRatioAndModulus)
   {
     MicroMacro law;

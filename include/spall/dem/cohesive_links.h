@@ -59,6 +59,13 @@ namespace spall::dem
      */
     void create (ParticleStore &particles, double lambda, const MicroMacro &law);
     /**
+     * The number of links create() would give each DE of @p particles, counted pair by
+     * pair without storing one: the check of the whole zone for DEs without a link,
+     * which every rank makes at set-up, then costs 4 bytes a DE instead of a link
+     * record (144 bytes) a link.
+     */
+    static std::vector<std::uint32_t> count_partners (const ParticleStore &particles, double lambda);
+    /**
      * Multiplies K_N and K_S of every link by (g_I + g_J) / 2, @p factor_by_id indexed by
      * the DEs' global ids (the surface correction, surface_correction.h).
      */
