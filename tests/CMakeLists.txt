@@ -95,6 +95,9 @@ add_mpi_comparison(dem_and_solid tests/mpi/dem_and_solid.prm --min-repartitions 
 # Bars and bond in a cracking slab: the bond's shares on the bars summed exactly ([mpi]);
 # big enough (4934 DEs) for np = 4 too.
 add_mpi_comparison(rc_slab_impact tests/mpi/rc_slab_impact.prm --ranks 2,3,4)
+# The same slab repartitioned at every check: the bar nodes change owners and their new
+# owners take their states over (BarPart::take_over), the bond links follow their DEs.
+add_mpi_comparison(rc_slab_repartition tests/mpi/rc_slab_repartition.prm --ranks 2,3,4 --min-repartitions 3)
 
 # The command line (label unit): every command's --help on standard output, status 0;
 # defaults in their shortest exact form ([ux]).
@@ -128,6 +131,9 @@ add_restart_test(pull_out examples/rebar/pull_out.prm 1 verification)
 add_restart_test(pull_out examples/rebar/pull_out.prm 2 mpi)
 # A weld: the bar nodes that follow the FE block.
 add_restart_test(bar_weld tests/verification/bar_welded_cantilever.prm 2 mpi)
+# Bars, bond and DEs on three ranks whose cells are repartitioned at every check: each
+# rank's file holds its share, and the restart finds the same owners ([mpi]).
+add_restart_test(rc_slab_repartition tests/mpi/rc_slab_repartition.prm 3 mpi)
 # spall study stability on the one-link oscillator: its limit is c_stab = 1 (label unit).
 add_test(NAME cli/study_stability
          COMMAND spall study stability ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.prm

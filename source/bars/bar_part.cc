@@ -46,6 +46,7 @@ namespace spall::bars
 
   BarPart::BarPart (dealii::ParameterHandler &prm, const base::SceneContents &contents, const mesh::HostMesh &mesh,
                     const std::string &scene_file)
+    : host (mesh)
   {
     prm.enter_subsection ("Bars");
     mass_damping = prm.get_double ("Mass damping");
@@ -56,6 +57,7 @@ namespace spall::bars
                           base::get_vec3 (prm, "Rotation centre"));
     prm.leave_subsection ();
     element_time_step = compute_element_time_step ();
+    distribute ();
   }
 
   BarPart::~BarPart () = default;
@@ -130,7 +132,8 @@ namespace spall::bars
         }
     initial_position = position = network.nodes;
     const std::size_t n = position.size ();
-    for (auto *w : {&velocity, &angular_velocity, &previous_velocity, &previous_angular_velocity, &force, &moment})
+    for (auto *w : {&velocity, &angular_velocity, &previous_velocity, &previous_angular_velocity, &force, &moment,
+                    &last_reaction})
       w->assign (n, {});
     orientation.assign (n, Quaternion{});
     for (std::size_t e = 0; e < elements.size (); ++e)
@@ -208,7 +211,6 @@ namespace spall::bars
                                motion.name = name;
                                motion.parse_parameters (prm, where);
                                motion.nodes = select_nodes (motion.region, where);
-                               motion.last_reaction.assign (motion.nodes.size (), {});
                                for (const auto node : motion.nodes)
                                  {
                                    base::check_input (inverse_mass[node] > 0.,

@@ -13,42 +13,76 @@
 
 namespace spall::bars
 {
+  namespace
+  {
+    /** What the output shows of a node, sent by its owner. */
+    struct NodeOutput
+    {
+      std::uint32_t id;
+      base::Vec3 position, velocity, rotation;
+    };
+    /** What the output shows of an element, sent by the rank counting it. */
+    struct ElementOutput
+    {
+      std::uint32_t id;
+      double axial, largest_plastic_strain;
+      bool cut;
+    };
+  } // namespace
+
   void
   BarPart::write_output (const std::string &directory, const unsigned int index, const double time)
   {
-    // Every rank holds the same network: rank 0 writes it, as one piece.
+    // The ranks' nodes and elements go to rank 0, which writes the network as one
+    // piece: a gather per frame, not per step.
+    std::vector<NodeOutput> nodes;
+    for (const std::uint32_t i : shares.owned_nodes ())
+      nodes.push_back ({i, position[i], velocity[i], rotation_vector (rotation_matrix (orientation[i]))});
+    std::vector<ElementOutput> counted;
+    for (const std::uint32_t e : shares.computed_elements ())
+      if (shares.counts (elements[e]))
+        {
+          double largest = 0.;
+          for (std::size_t f = 0; f < n_fibres (e); ++f)
+            largest = std::max (largest, fibres[fibre_offset[e] + f].accumulated_plastic_strain);
+          counted.push_back ({e, last_response[e].axial, largest, last_response[e].cut});
+        }
+    if (parallel::n_ranks () > 1)
+      {
+        nodes = parallel::all_gather (nodes);
+        counted = parallel::all_gather (counted);
+      }
     if (parallel::this_rank () != 0)
       return;
     io::PointsAndLines grid;
     grid.with_vertex_cells = false;
-    grid.points = position;
-    io::DataArray displacement{"displacement", 3, {}}, speed{"velocity", 3, {}}, rotation{"rotation", 3, {}};
-    for (std::size_t i = 0; i < position.size (); ++i)
+    grid.points.resize (position.size ());
+    io::DataArray displacement{"displacement", 3, std::vector<double> (3 * position.size ())},
+      speed{"velocity", 3, std::vector<double> (3 * position.size ())},
+      rotation{"rotation", 3, std::vector<double> (3 * position.size ())};
+    for (const NodeOutput &node : nodes)
       {
-        const base::Vec3 u = position[i] - initial_position[i];
-        const base::Vec3 r = rotation_vector (rotation_matrix (orientation[i]));
+        grid.points[node.id] = node.position;
+        const base::Vec3 u = node.position - initial_position[node.id];
         for (unsigned int d = 0; d < 3; ++d)
           {
-            displacement.values.push_back (u[d]);
-            speed.values.push_back (velocity[i][d]);
-            rotation.values.push_back (r[d]);
+            displacement.values[3 * node.id + d] = u[d];
+            speed.values[3 * node.id + d] = node.velocity[d];
+            rotation.values[3 * node.id + d] = node.rotation[d];
           }
       }
     grid.point_data = {displacement, speed, rotation};
-    io::DataArray axial{"axial force", 1, {}}, stress{"axial stress", 1, {}}, plastic{"plastic strain", 1, {}},
-      cut{"cut", 1, {}};
-    for (std::size_t e = 0; e < elements.size (); ++e)
+    const std::size_t n = elements.size ();
+    io::DataArray axial{"axial force", 1, std::vector<double> (n)}, stress{"axial stress", 1, std::vector<double> (n)},
+      plastic{"plastic strain", 1, std::vector<double> (n)}, cut{"cut", 1, std::vector<double> (n)};
+    for (const auto &element : elements)
+      grid.lines.emplace_back (element[0], element[1]);
+    for (const ElementOutput &element : counted)
       {
-        grid.lines.emplace_back (elements[e][0], elements[e][1]);
-        const BarKind &kind = kinds[element_kind[e]];
-        axial.values.push_back (last_response[e].axial);
-        stress.values.push_back (last_response[e].axial / kind.section.area);
-        const std::size_t n = n_section_points * kind.section.fibres.size ();
-        double largest = 0.;
-        for (std::size_t f = 0; f < n; ++f)
-          largest = std::max (largest, fibres[fibre_offset[e] + f].accumulated_plastic_strain);
-        plastic.values.push_back (largest);
-        cut.values.push_back (last_response[e].cut ? 1. : 0.);
+        axial.values[element.id] = element.axial;
+        stress.values[element.id] = element.axial / kinds[element_kind[element.id]].section.area;
+        plastic.values[element.id] = element.largest_plastic_strain;
+        cut.values[element.id] = element.cut ? 1. : 0.;
       }
     grid.cell_data = {axial, stress, plastic, cut};
     io::write_whole_frame (frames, directory, index, time, grid);
@@ -70,6 +104,9 @@ namespace spall::bars
   double
   BarPart::probe_value (const BarProbe &probe) const
   {
+    // Read where it is current: at the node's owner, or the rank counting the element.
+    if (probe.at_node () ? !shares.owns (probe.index) : !shares.counts (elements[probe.index]))
+      return 0.;
     switch (probe.quantity)
       {
         case BarProbe::Quantity::displacement:
@@ -90,7 +127,7 @@ namespace spall::bars
     // As the DEs': at the half step, about the origin, orbital plus spin; a tied node's
     // mass is the solid's, and so is its spin when its rotation is tied.
     base::Vec3 momentum, angular;
-    for (std::size_t i = 0; i < position.size (); ++i)
+    for (const std::uint32_t i : shares.owned_nodes ())
       {
         if (!translation_slaved (i))
           {
@@ -100,13 +137,18 @@ namespace spall::bars
         if (!rotation_slaved (i))
           angular += inertia[i] * angular_velocity[i];
       }
+    // Each rank's sums, and each probe from one rank (0 elsewhere), summed over the ranks.
+    std::vector<double> sums;
     for (const base::Vec3 *sum : {&momentum, &angular})
-      values.insert (values.end (), {sum->x, sum->y, sum->z});
+      sums.insert (sums.end (), {sum->x, sum->y, sum->z});
     for (const auto &motion : imposed)
       for (unsigned int d = 0; d < 3; ++d)
-        values.push_back (motion.reaction.total ()[d]);
+        sums.push_back (motion.reaction.total ()[d]);
     for (const auto &probe : probes)
-      values.push_back (probe_value (probe));
+      sums.push_back (probe_value (probe));
+    if (parallel::n_ranks () > 1)
+      parallel::sum_in_place (sums);
+    values.insert (values.end (), sums.begin (), sums.end ());
   }
 
   void
@@ -118,14 +160,25 @@ namespace spall::bars
     double steel_mass = 0., largest_plastic = 0., n_cut = 0.;
     for (const double m : mass)
       steel_mass += m;
-    for (const auto &fibre : fibres)
-      largest_plastic = std::max (largest_plastic, fibre.accumulated_plastic_strain);
-    for (const auto &response : last_response)
-      n_cut += response.cut ? 1. : 0.;
+    for (const std::uint32_t e : shares.computed_elements ())
+      if (shares.counts (elements[e]))
+        {
+          for (std::size_t f = 0; f < n_fibres (e); ++f)
+            largest_plastic = std::max (largest_plastic, fibres[fibre_offset[e] + f].accumulated_plastic_strain);
+          n_cut += last_response[e].cut ? 1. : 0.;
+        }
     s.set ("steel mass", steel_mass);
-    s.set ("largest plastic strain", largest_plastic);
-    s.set ("cut elements", n_cut);
+    s.set ("largest plastic strain", parallel::max (largest_plastic));
+    s.set ("cut elements", parallel::sum (n_cut));
     s.set ("element critical time step", element_time_step);
+    // How the network is shared out: what the busiest rank integrates, computes and holds.
+    const auto owned = static_cast<double> (shares.owned_nodes ().size ());
+    io::JsonObject &p = s.child ("parallel");
+    p.set ("owned nodes, smallest", parallel::min (owned));
+    p.set ("owned nodes, largest", parallel::max (owned));
+    p.set ("computed elements, largest", parallel::max (static_cast<double> (shares.computed_elements ().size ())));
+    p.set ("held copies, largest", parallel::max (static_cast<double> (shares.copies ().n_held ())));
+    p.set ("neighbour ranks, largest", parallel::max (static_cast<double> (shares.copies ().n_neighbours ())));
   }
 
   void
@@ -147,13 +200,10 @@ namespace spall::bars
   {
     archive.field (self.position).field (self.velocity).field (self.angular_velocity).field (self.orientation);
     archive.field (self.fibres).field (self.last_response).field (self.last_deformation);
-    archive.field (self.damped).field (self.internal_work);
+    archive.field (self.last_reaction).field (self.damped).field (self.internal_work);
     archive.field (self.kinetic_translational).field (self.kinetic_rotational);
     for (auto &motion : self.imposed)
-      {
-        archive.field (motion.last_reaction);
-        time::ReactionRecord::transfer (motion.reaction, archive);
-      }
+      time::ReactionRecord::transfer (motion.reaction, archive);
     for (auto &load : self.point_loads)
       time::LoadWork::transfer (load.work, archive);
     self.frames.transfer (archive);

@@ -27,7 +27,9 @@ namespace spall::bars
   void
   BarPart::add_element_forces (const bool commit)
   {
-    for (std::size_t e = 0; e < elements.size (); ++e)
+    // Every rank with a node of the element computes it, each node's forces summed over
+    // its elements in id order: a serial run's sums. Its work is counted once.
+    for (const std::uint32_t e : shares.computed_elements ())
       {
         const auto [a, b] = elements[e];
         BeamDeformation deformation;
@@ -38,7 +40,7 @@ namespace spall::bars
         force[b] += nodal.force_b;
         moment[a] += nodal.moment_a;
         moment[b] += nodal.moment_b;
-        if (commit)
+        if (commit && shares.counts (elements[e]))
           {
             // Trapezoidal work of the generalised forces over the step: the elastic
             // energy, plus what plasticity and rupture took.
@@ -58,7 +60,7 @@ namespace spall::bars
   void
   BarPart::predict_positions (const double dt)
   {
-    for (std::size_t i = 0; i < position.size (); ++i)
+    for (const std::uint32_t i : shares.owned_nodes ())
       {
         position[i] += dt * velocity[i];
         orientation[i] = normalised (quaternion_from_rotation_vector (dt * angular_velocity[i]) * orientation[i]);
@@ -68,15 +70,20 @@ namespace spall::bars
   void
   BarPart::zero_forces ()
   {
-    for (auto *w : {&force, &moment})
-      std::fill (w->begin (), w->end (), base::Vec3{});
-    for (auto *w : {&shared_force, &shared_moment})
-      std::fill (w->begin (), w->end (), base::ExactVec3{});
+    for (const std::uint32_t i : shares.current_nodes ())
+      {
+        force[i] = moment[i] = base::Vec3{};
+        if (receiving)
+          shared_force[i] = shared_moment[i] = base::ExactVec3{};
+      }
   }
 
   void
   BarPart::add_internal_forces (const time::StepTime &step)
   {
+    // Every part has predicted its positions and the interactions have prepared: the
+    // held nodes are made current here, before the elements and the bond read them.
+    refresh_copies ();
     add_element_forces (step.advancing);
   }
 
@@ -88,12 +95,13 @@ namespace spall::bars
         const double g = load.function.value (step.time), share = 1. / static_cast<double> (load.nodes.size ());
         double unit_power = 0.;
         for (const auto node : load.nodes)
-          {
-            force[node] += g * share * load.force;
-            moment[node] += g * share * load.moment;
-            unit_power +=
-              share * (base::dot (load.force, velocity[node]) + base::dot (load.moment, angular_velocity[node]));
-          }
+          if (shares.owns (node))
+            {
+              force[node] += g * share * load.force;
+              moment[node] += g * share * load.moment;
+              unit_power +=
+                share * (base::dot (load.force, velocity[node]) + base::dot (load.moment, angular_velocity[node]));
+            }
         load.work.add (g, unit_power, step.increment ());
       }
   }
@@ -101,17 +109,23 @@ namespace spall::bars
   void
   BarPart::finish_forces ()
   {
-    // Each rank added the interactions of its share (the bond's of its DEs): sum them,
-    // exactly, and add them to the elements' and loads', which every rank has.
+    // Each rank added the interactions of its share (the bond's of its DEs) at the nodes
+    // it holds: the holders' exact sums go to the owners, which add them up (in any
+    // order: exact) and to the elements' and loads'.
     if (!receiving)
       return;
     Assert (shared_force.size () == force.size (), dealii::ExcInternalError ());
-    if (parallel::n_ranks () > 1)
-      {
-        parallel::sum_in_place (shared_force);
-        parallel::sum_in_place (shared_moment);
-      }
-    for (std::size_t i = 0; i < force.size (); ++i)
+    struct Shares
+    {
+      base::ExactVec3 force, moment;
+    };
+    shares.copies ().backward<Shares> (
+      [this] (const std::uint32_t i) { return Shares{shared_force[i], shared_moment[i]}; },
+      [this] (const std::uint32_t i, const Shares &s) {
+        shared_force[i] += s.force;
+        shared_moment[i] += s.moment;
+      });
+    for (const std::uint32_t i : shares.owned_nodes ())
       {
         force[i] += shared_force[i].value ();
         moment[i] += shared_moment[i].value ();
@@ -123,10 +137,10 @@ namespace spall::bars
   {
     // The damping force -alpha m v uses the half-step velocity, explicitly. A held
     // rotation's spin is 0; a held translation keeps its velocity for its constraint.
-    previous_velocity = velocity;
-    previous_angular_velocity = angular_velocity;
-    for (std::size_t i = 0; i < position.size (); ++i)
+    for (const std::uint32_t i : shares.owned_nodes ())
       {
+        previous_velocity[i] = velocity[i];
+        previous_angular_velocity[i] = angular_velocity[i];
         if (inverse_mass[i] > 0.)
           velocity[i] += dt * inverse_mass[i] * (force[i] - mass_damping * mass[i] * velocity[i]);
         angular_velocity[i] =
@@ -141,7 +155,8 @@ namespace spall::bars
   {
     for (const auto &motion : imposed)
       for (const auto node : motion.nodes)
-        velocity[node] = imposed_velocity (motion, step.middle ());
+        if (shares.owns (node))
+          velocity[node] = imposed_velocity (motion, step.middle ());
   }
 
   void
@@ -150,7 +165,7 @@ namespace spall::bars
     // ½ m v_old·v_new, the kinetic energy central differences conserve, of what this
     // part carries; the damping's work over the step.
     double twice_translational = 0., twice_rotational = 0., damping_power = 0.;
-    for (std::size_t i = 0; i < position.size (); ++i)
+    for (const std::uint32_t i : shares.owned_nodes ())
       {
         const base::Vec3 &v_old = previous_velocity[i], &w_old = previous_angular_velocity[i];
         if (inverse_mass[i] > 0.)
@@ -168,13 +183,11 @@ namespace spall::bars
     for (auto &motion : imposed)
       {
         motion.reaction.start ();
-        for (std::size_t k = 0; k < motion.nodes.size (); ++k)
-          {
-            const auto node = motion.nodes[k];
+        for (const auto node : motion.nodes)
+          if (shares.owns (node))
             motion.reaction.add (time::imposed_reaction (mass[node], previous_velocity[node], velocity[node],
                                                          force[node], step.increment ()),
-                                 motion.last_reaction[k], previous_velocity[node]);
-          }
+                                 last_reaction[node], previous_velocity[node]);
         motion.reaction.finish (step.increment ());
       }
   }
@@ -182,7 +195,7 @@ namespace spall::bars
   void
   BarPart::start_half_step (const double dt)
   {
-    for (std::size_t i = 0; i < position.size (); ++i)
+    for (const std::uint32_t i : shares.owned_nodes ())
       {
         velocity[i] -= 0.5 * dt * inverse_mass[i] * force[i];
         angular_velocity[i] -= 0.5 * dt * inverse_inertia[i] * moment[i];
@@ -197,12 +210,11 @@ namespace spall::bars
   void
   BarPart::add_energies (time::EnergyLedger &ledger) const
   {
-    // Every rank holds the whole network: rank 0 counts it.
-    if (parallel::this_rank () != 0)
-      return;
+    // Each rank its own nodes and the elements it counts.
     double elastic = 0.;
-    for (const auto &response : last_response)
-      elastic += response.elastic_energy;
+    for (const std::uint32_t e : shares.computed_elements ())
+      if (shares.counts (elements[e]))
+        elastic += last_response[e].elastic_energy;
     ledger.kinetic_translational += kinetic_translational;
     ledger.kinetic_rotational += kinetic_rotational;
     ledger.elastic += elastic;
@@ -216,7 +228,7 @@ namespace spall::bars
   bool
   BarPart::state_is_finite () const
   {
-    for (std::size_t i = 0; i < position.size (); ++i)
+    for (const std::uint32_t i : shares.owned_nodes ())
       for (unsigned int d = 0; d < 3; ++d)
         if (!std::isfinite (position[i][d]) || !std::isfinite (velocity[i][d]) ||
             !std::isfinite (angular_velocity[i][d]))
@@ -345,7 +357,8 @@ namespace spall::bars
   {
     time::PointView view;
     view.n_owned = view.n_held = position.size ();
-    view.replicated = true;
+    view.whole_arrays = true;
+    view.owner = shares.owner_ranks ();
     view.position = position.data ();
     view.initial_position = initial_position.data ();
     view.velocity = velocity.data ();
@@ -366,10 +379,10 @@ namespace spall::bars
   BarPart::fastest_point () const
   {
     time::FastestPoint fastest;
-    if (parallel::this_rank () != 0)
-      return fastest;
-    for (std::size_t i = 0; i < position.size () && std::isfinite (fastest.kinetic_energy); ++i)
+    for (const std::uint32_t i : shares.owned_nodes ())
       {
+        if (!std::isfinite (fastest.kinetic_energy))
+          break;
         // A node another part carries moves with it: its speed is that part's.
         const double energy = translation_slaved (i) ? 0. : 0.5 * mass[i] * base::norm_square (velocity[i]);
         if (fastest.is_exceeded_by (energy))

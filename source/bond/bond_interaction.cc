@@ -37,8 +37,8 @@ namespace spall::bond
       write_links (settings.write_links)
   {
     create_links (settings);
-    // Every rank holds every link: the check is the same everywhere.
-    base::check_input (!links.empty (),
+    n_links = static_cast<std::size_t> (parallel::sum (static_cast<double> (links.size ())));
+    base::check_input (n_links > 0,
                        scene_file + ", subsection 'Bond': no DE lies within the creation distance of a bar; "
                                     "check that the bars run through the DEM zone");
     bars.receive_point_forces ();
@@ -133,7 +133,7 @@ namespace spall::bond
             mine.push_back (link);
           }
       }
-    links = parallel::all_gather (mine);
+    links = std::move (mine);
     std::sort (links.begin (), links.end (), link_order);
     share_bar_surface (settings.share_bar_surface);
   }
@@ -144,53 +144,85 @@ namespace spall::bond
     std::vector<double> diameters (bars.element_nodes ().size ());
     for (std::size_t e = 0; e < diameters.size (); ++e)
       diameters[e] = bars.element_diameter (e);
-    const std::vector<double> factor = bar_surface_factors (
-      links, {bars.positions (), bars.element_nodes (), bars.element_neighbours (), diameters});
+    // An element's factor depends on the links of every rank around it: at set-up
+    // each rank takes every link (at t = 0 the bar positions are whole everywhere) and
+    // finds the same factors and ratio, summed in the same order.
+    std::vector<BondLink> all = parallel::n_ranks () > 1 ? parallel::all_gather (links) : links;
+    std::sort (all.begin (), all.end (), link_order);
+    const std::vector<double> factor =
+      bar_surface_factors (all, {bars.positions (), bars.element_nodes (), bars.element_neighbours (), diameters});
     double sampled = 0., shared = 0.;
-    for (auto &link : links)
+    for (const auto &link : all)
       {
-        const double f = factor[link.element];
         sampled += link.surface;
-        shared += f * link.surface;
-        if (!apply)
-          continue;
-        // Both stiffnesses and strengths are proportional to S_int.
-        link.surface *= f;
-        link.k_n *= f;
-        link.k_s *= f;
+        shared += factor[link.element] * link.surface;
       }
+    if (apply)
+      for (auto &link : links)
+        {
+          // Both stiffnesses and strengths are proportional to S_int.
+          const double f = factor[link.element];
+          link.surface *= f;
+          link.k_n *= f;
+          link.k_s *= f;
+        }
     surface_ratio = shared > 0. ? sampled / shared : 0.;
     surface_shared = apply;
   }
 
-  void
-  BondInteraction::index_owned_des ()
+  std::unordered_map<std::uint64_t, std::uint32_t>
+  BondInteraction::owned_des () const
   {
     const time::PointView de = des.points ();
     std::unordered_map<std::uint64_t, std::uint32_t> owned;
     owned.reserve (de.n_owned);
     for (std::size_t i = 0; i < de.n_owned; ++i)
       owned.emplace (de.global_id[i], static_cast<std::uint32_t> (i));
+    return owned;
+  }
+
+  void
+  BondInteraction::index_owned_des ()
+  {
+    const std::unordered_map<std::uint64_t, std::uint32_t> owned = owned_des ();
     local_de.assign (links.size (), not_here);
+    // The nodes of each link's element and of its neighbours, where the normal spring
+    // may go (normal_element_of).
+    const auto &nodes = bars.element_nodes ();
+    const auto &next = bars.element_neighbours ();
+    std::vector<std::uint32_t> read;
     for (std::size_t l = 0; l < links.size (); ++l)
       {
         const auto found = owned.find (links[l].de_id);
-        if (found != owned.end ())
-          local_de[l] = found->second;
+        Assert (found != owned.end (), dealii::ExcMessage ("a bond link is kept by a rank not owning its DE"));
+        local_de[l] = found->second;
+        const std::uint32_t e = links[l].element;
+        for (const std::uint32_t near : {e, next[e][0], next[e][1]})
+          if (near != bars::BarPart::no_element)
+            read.insert (read.end (), nodes[near].begin (), nodes[near].end ());
       }
+    std::sort (read.begin (), read.end ());
+    read.erase (std::unique (read.begin (), read.end ()), read.end ());
+    bars.read_nodes (std::move (read));
     indexed_layout = des.layout ();
   }
 
   void
-  BondInteraction::share_states ()
+  BondInteraction::follow_des ()
   {
-    // The links are sorted by DE id, so each finds its place by a binary search.
-    std::vector<BondLink> mine;
-    for (std::size_t l = 0; l < links.size (); ++l)
-      if (local_de[l] != not_here)
-        mine.push_back (links[l]);
-    for (const BondLink &link : parallel::all_gather (mine))
-      *std::lower_bound (links.begin (), links.end (), link, link_order) = link;
+    // The links whose DE this rank no longer owns go to every rank, which keeps those
+    // of the DEs it owns now: a message the size of what moved.
+    const std::unordered_map<std::uint64_t, std::uint32_t> owned = owned_des ();
+    std::vector<BondLink> kept, leaving;
+    for (const BondLink &link : links)
+      (owned.count (link.de_id) ? kept : leaving).push_back (link);
+    for (const BondLink &link : parallel::all_gather (leaving))
+      if (owned.count (link.de_id))
+        kept.push_back (link);
+    std::sort (kept.begin (), kept.end (), link_order);
+    links = std::move (kept);
+    Assert (static_cast<std::size_t> (parallel::sum (static_cast<double> (links.size ()))) == n_links,
+            dealii::ExcMessage ("bond links were lost in a redistribution of the DEs"));
   }
 
   void
@@ -203,20 +235,19 @@ namespace spall::bond
     const auto &nodes = bars.element_nodes ();
     link_time_step = std::numeric_limits<double>::max ();
     for (std::size_t l = 0; l < links.size (); ++l)
-      if (local_de[l] != not_here)
-        {
-          BondLink &link = links[l];
-          const double m_c = de.mass[local_de[l]];
-          const double m_a = m[nodes[link.element][0]], m_b = m[nodes[link.element][1]];
-          const double w = link.s0 / link.d0;
-          const double normal_side = bond_bar_mass (m_a, m_b, w);
-          const double tangential_side = bond_bar_mass (m_a, m_b, w, link.h0 / link.d0);
-          link_time_step = std::min ({link_time_step, bond_critical_step (link.k_n, m_c, normal_side),
-                                      bond_critical_step (link.k_s, m_c, tangential_side)});
-          // 2 sqrt(k m_eff), times xi in the constructor.
-          link.c_n = 2. * std::sqrt (link.k_n / (1. / m_c + 1. / normal_side));
-          link.c_s = 2. * std::sqrt (link.k_s / (1. / m_c + 1. / tangential_side));
-        }
+      {
+        BondLink &link = links[l];
+        const double m_c = de.mass[local_de[l]];
+        const double m_a = m[nodes[link.element][0]], m_b = m[nodes[link.element][1]];
+        const double w = link.s0 / link.d0;
+        const double normal_side = bond_bar_mass (m_a, m_b, w);
+        const double tangential_side = bond_bar_mass (m_a, m_b, w, link.h0 / link.d0);
+        link_time_step = std::min ({link_time_step, bond_critical_step (link.k_n, m_c, normal_side),
+                                    bond_critical_step (link.k_s, m_c, tangential_side)});
+        // 2 sqrt(k m_eff), times xi in the constructor.
+        link.c_n = 2. * std::sqrt (link.k_n / (1. / m_c + 1. / normal_side));
+        link.c_s = 2. * std::sqrt (link.k_s / (1. / m_c + 1. / tangential_side));
+      }
   }
 
   std::uint32_t
@@ -285,7 +316,7 @@ namespace spall::bond
     // The DEs were redistributed: their former owners hold the links' current states.
     if (des.layout () != indexed_layout)
       {
-        share_states ();
+        follow_des ();
         index_owned_des ();
       }
   }
@@ -301,7 +332,7 @@ namespace spall::bond
     for (std::size_t l = 0; l < links.size (); ++l)
       {
         const std::uint32_t i = local_de[l];
-        if (i == not_here || links[l].detached)
+        if (links[l].detached)
           continue;
         Assert (i < de.n_owned, dealii::ExcMessage ("a bond link indexes a DE this rank does not own"));
         // At t = 0 (no increment) the forces are evaluated on a copy: the states stay.
@@ -367,17 +398,15 @@ namespace spall::bond
   void
   BondInteraction::add_energies (time::EnergyLedger &ledger) const
   {
-    for (std::size_t l = 0; l < links.size (); ++l)
-      if (local_de[l] != not_here)
-        {
-          const BondLink &link = links[l];
-          const double elastic = normal_law.elastic_energy (link.k_n, link.normal) +
-                                 tangential_law.elastic_energy (link.surface, link.tangential);
-          const double work = link.normal.work + link.tangential.work;
-          // A detached link let go of what it held: all its work is spent.
-          ledger.elastic += link.detached ? 0. : elastic;
-          ledger.dissipated += link.detached ? work : work - elastic;
-        }
+    for (const BondLink &link : links)
+      {
+        const double elastic = normal_law.elastic_energy (link.k_n, link.normal) +
+                               tangential_law.elastic_energy (link.surface, link.tangential);
+        const double work = link.normal.work + link.tangential.work;
+        // A detached link let go of what it held: all its work is spent.
+        ledger.elastic += link.detached ? 0. : elastic;
+        ledger.dissipated += link.detached ? work : work - elastic;
+      }
     ledger.dissipated += damped;
   }
 
@@ -387,13 +416,12 @@ namespace spall::bond
     io::JsonObject &s = summary.child ("bond");
     double detached = 0., ruptured = 0., largest_slip = 0.;
     for (std::size_t l = 0; l < links.size (); ++l)
-      if (local_de[l] != not_here)
-        {
-          detached += links[l].detached ? 1. : 0.;
-          ruptured += links[l].normal.broken ? 1. : 0.;
-          largest_slip = std::max (largest_slip, links[l].tangential.max_slip);
-        }
-    s.set ("links", static_cast<double> (links.size ()));
+      {
+        detached += links[l].detached ? 1. : 0.;
+        ruptured += links[l].normal.broken ? 1. : 0.;
+        largest_slip = std::max (largest_slip, links[l].tangential.max_slip);
+      }
+    s.set ("links", static_cast<double> (n_links));
     s.set ("normal springs broken", parallel::sum (ruptured));
     s.set ("detached", parallel::sum (detached));
     s.set ("largest slip", parallel::max (largest_slip));
@@ -406,19 +434,20 @@ namespace spall::bond
   BondInteraction::describe (std::ostream &out) const
   {
     const double dt = parallel::min (link_time_step);
-    if (parallel::this_rank () != 0)
-      return;
-    out << "bond: " << links.size () << " steel-concrete links (lambda_a = " << lambda_used
-        << "), bonded pi R^2 " << surface_ratio << " times the bar surface they cover"
-        << (surface_shared ? " (shared out to it: 'Bond surface = bar surface')" : "")
-        << ", K_S from the first point of the bond-slip curve (" << tangential_law.curve ().elastic_slip ()
-        << " m, " << tangential_law.curve ().elastic_stress () << " Pa); critical step " << dt << " s\n";
     // A bar that no DE holds is likely misplaced (outside the DEM zone, or a typo in its ends).
-    std::vector<std::size_t> per_bar;
+    std::vector<double> per_bar;
     for (const std::uint32_t bar : bars.element_bars ())
       per_bar.resize (std::max<std::size_t> (per_bar.size (), bar + 1));
     for (const auto &link : links)
       ++per_bar[bars.element_bars ()[link.element]];
+    parallel::sum_in_place (per_bar);
+    if (parallel::this_rank () != 0)
+      return;
+    out << "bond: " << n_links << " steel-concrete links (lambda_a = " << lambda_used
+        << "), bonded pi R^2 " << surface_ratio << " times the bar surface they cover"
+        << (surface_shared ? " (shared out to it: 'Bond surface = bar surface')" : "")
+        << ", K_S from the first point of the bond-slip curve (" << tangential_law.curve ().elastic_slip ()
+        << " m, " << tangential_law.curve ().elastic_stress () << " Pa); critical step " << dt << " s\n";
     for (std::size_t bar = 0; bar < per_bar.size (); ++bar)
       if (per_bar[bar] == 0)
         out << "bond: warning: bar '" << bars.bar_name (bar) << "' has no bond link: no DE lies within the "
@@ -446,7 +475,7 @@ namespace spall::bond
       f_b[b] -= (k * stretch) * g.on_b;
     };
     for (std::size_t l = 0; l < links.size (); ++l)
-      if (local_de[l] != not_here && !links[l].detached)
+      if (!links[l].detached)
         {
           const BondLink &link = links[l];
           const std::uint32_t i = local_de[l];
@@ -473,23 +502,22 @@ namespace spall::bond
     io::DataArray slip{"slip", 1, {}}, opening{"opening", 1, {}}, shear{"tangential force", 1, {}},
       normal{"normal force", 1, {}}, state{"state", 1, {}};
     for (std::size_t l = 0; l < links.size (); ++l)
-      if (local_de[l] != not_here)
-        {
-          const BondLink &link = links[l];
-          const base::Vec3 c = de.position[local_de[l]];
-          const auto [a, b] = nodes[link.element];
-          const BondKinematics anchor = bond_kinematics (x[a], x[b], c);
-          const auto first = static_cast<std::uint32_t> (grid.points.size ());
-          grid.points.push_back (c);
-          grid.points.push_back (x[a] + anchor_coordinate (anchor, link.s0, link.d0) * anchor.e_t);
-          grid.lines.emplace_back (first, first + 1);
-          slip.values.push_back (link.tangential.slip);
-          opening.values.push_back (link.normal.opening);
-          shear.values.push_back (link.tangential.force);
-          normal.values.push_back (link.normal.force);
-          // 0 bonded, 1 normal spring broken, 2 detached (past the neighbours of its element).
-          state.values.push_back (link.detached ? 2. : (link.normal.broken ? 1. : 0.));
-        }
+      {
+        const BondLink &link = links[l];
+        const base::Vec3 c = de.position[local_de[l]];
+        const auto [a, b] = nodes[link.element];
+        const BondKinematics anchor = bond_kinematics (x[a], x[b], c);
+        const auto first = static_cast<std::uint32_t> (grid.points.size ());
+        grid.points.push_back (c);
+        grid.points.push_back (x[a] + anchor_coordinate (anchor, link.s0, link.d0) * anchor.e_t);
+        grid.lines.emplace_back (first, first + 1);
+        slip.values.push_back (link.tangential.slip);
+        opening.values.push_back (link.normal.opening);
+        shear.values.push_back (link.tangential.force);
+        normal.values.push_back (link.normal.force);
+        // 0 bonded, 1 normal spring broken, 2 detached (past the neighbours of its element).
+        state.values.push_back (link.detached ? 2. : (link.normal.broken ? 1. : 0.));
+      }
     grid.cell_data = {slip, opening, shear, normal, state};
     return grid;
   }
@@ -514,13 +542,12 @@ namespace spall::bond
     std::vector<double> counts = {0., 0.};
     double largest_slip = 0.;
     for (std::size_t l = 0; l < links.size (); ++l)
-      if (local_de[l] != not_here)
-        {
-          counts[0] += links[l].detached ? 1. : 0.;
-          counts[1] += links[l].normal.broken ? 1. : 0.;
-          if (!links[l].detached)
-            largest_slip = std::max (largest_slip, std::abs (links[l].tangential.slip));
-        }
+      {
+        counts[0] += links[l].detached ? 1. : 0.;
+        counts[1] += links[l].normal.broken ? 1. : 0.;
+        if (!links[l].detached)
+          largest_slip = std::max (largest_slip, std::abs (links[l].tangential.slip));
+      }
     parallel::sum_in_place (counts);
     values.insert (values.end (), {counts[0], counts[1], parallel::max (largest_slip)});
   }
@@ -538,11 +565,10 @@ namespace spall::bond
   BondInteraction::load_state (io::ArchiveReader &in, const std::string &output_directory)
   {
     in.section ("bond");
-    const std::size_t n = links.size ();
     in.get (links);
-    base::check_input (links.size () == n, "checkpoint file '" + in.source () + "' holds " +
-                                             std::to_string (links.size ()) + " bond links, the scene " +
-                                             std::to_string (n));
+    const auto saved = static_cast<std::size_t> (parallel::sum (static_cast<double> (links.size ())));
+    base::check_input (saved == n_links, "checkpoint file '" + in.source () + "' holds " + std::to_string (saved) +
+                                           " bond links over the ranks, the scene " + std::to_string (n_links));
     in.get (damped);
     frames.transfer (in);
     frames.rewrite (output_directory);

@@ -45,9 +45,9 @@ namespace spall::tie
     const time::PointView points = nodes.points ();
     base::check_input (points.slaved != nullptr, scene_file + ": subsection 'Tie': the part '" + nodes.name () +
                                                    "' cannot hand its points to another part");
-    // Every rank selects the same nodes and locates them together: a part every rank
-    // holds whole (the bar network today).
-    Assert (points.replicated, dealii::ExcMessage ("the tie needs a part every rank holds whole"));
+    // Every rank selects the same nodes and locates them together: a part whose arrays
+    // every rank holds whole (the bar network), each node's force at its owner.
+    Assert (points.whole_arrays && points.owner, dealii::ExcMessage ("the tie needs a part with whole arrays"));
     base::for_each_instance (
       prm, contents, "", "Tie", scene_file, [&] (const std::string &, const std::string &where) {
         const std::string region_text = prm.get ("Bar nodes");
@@ -116,22 +116,36 @@ namespace spall::tie
   }
 
   void
+  BarSolidTie::gather_node_forces ()
+  {
+    // Each tied node's total force is complete at its owner: the owners hand theirs to
+    // every rank, one record per tied node (the same bits everywhere).
+    const time::PointView points = nodes.points ();
+    const unsigned int me = parallel::this_rank ();
+    std::vector<TiedForce> mine;
+    for (std::uint32_t t = 0; t < tied.size (); ++t)
+      if (points.owner[tied[t]] == me)
+        mine.push_back ({t, points.force[tied[t]], points.moment ? points.moment[tied[t]] : base::Vec3{}});
+    node_force.resize (tied.size ());
+    for (const TiedForce &f : parallel::n_ranks () > 1 ? parallel::all_gather (mine) : mine)
+      node_force[f.tied] = f;
+  }
+
+  void
   BarSolidTie::carry_forces (const time::StepTime &)
   {
-    // The nodes' total forces, the same on every rank (their part holds them whole),
-    // go to the solid's owned dofs before its velocity update: the solid moves, and its
-    // imposed dofs react, as if the nodes were its own.
-    const time::PointView points = nodes.points ();
+    // The nodes' total forces go to the solid's owned dofs before its velocity update:
+    // the solid moves, and its imposed dofs react, as if the nodes were its own.
+    gather_node_forces ();
     const time::DofView dofs = solid.dofs ();
     total_force = base::Vec3{};
-    for (const std::uint32_t i : tied)
-      total_force += points.force[i];
+    for (const TiedForce &f : node_force)
+      total_force += f.force;
     for (const time::PointShape &s : shapes)
       {
         AssertIndexRange (s.dof, dofs.n_owned);
-        const std::uint32_t i = tied[s.point];
-        dofs.force[s.dof] +=
-          time::distributed_force (s, points.force[i], rotations[s.point] && points.moment ? &points.moment[i] : nullptr);
+        const TiedForce &f = node_force[s.point];
+        dofs.force[s.dof] += time::distributed_force (s, f.force, rotations[s.point] ? &f.moment : nullptr);
       }
   }
 

@@ -5,7 +5,10 @@
 #include <spall/dem/de_migration.h>
 #include <spall/dem/fragments.h>
 #include <spall/dem/ghost_layer.h>
+#include <spall/bars/network_distribution.h>
+#include <spall/base/exact_sum.h>
 #include <spall/parallel/exchange.h>
+#include <spall/parallel/index_exchange.h>
 #include <spall/parallel/reductions.h>
 #include <spall/parallel/traffic.h>
 
@@ -79,6 +82,83 @@ namespace
     EXPECT_EQ (after.collective_bytes, 10u * sizeof (double));
     EXPECT_EQ (after.messages, 0u);
     EXPECT_EQ (values[3], static_cast<double> (parallel::n_ranks ()));
+  }
+
+  TEST (IndexExchange, CopiesOwnersValuesAndReturnsHoldersSharesExactly)
+  {
+    // 12 entries dealt round the ranks; each rank holds every entry next to one of its own.
+    const unsigned int n = 12, ranks = parallel::n_ranks (), me = parallel::this_rank ();
+    auto owner = [ranks] (const std::uint32_t i) { return i % ranks; };
+    std::vector<std::vector<std::uint32_t>> held_from (ranks);
+    std::set<std::uint32_t> held;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (owner (i) == me)
+        for (const std::uint32_t j : {(i + n - 1) % n, (i + 1) % n})
+          if (owner (j) != me && held.insert (j).second)
+            held_from[owner (j)].push_back (j);
+    for (auto &from : held_from)
+      std::sort (from.begin (), from.end ());
+    parallel::IndexExchange exchange;
+    exchange.build (held_from);
+    EXPECT_EQ (exchange.n_held (), held.size ());
+
+    std::vector<double> value (n, -1.);
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (owner (i) == me)
+        value[i] = 10. * i + 0.1;
+    exchange.forward<double> ([&] (const std::uint32_t i) { return value[i]; },
+                              [&] (const std::uint32_t i, const double v) { value[i] = v; });
+    for (const std::uint32_t i : held)
+      EXPECT_EQ (value[i], 10. * i + 0.1) << "held entry " << i;
+
+    // Each holder adds 1/3 of a unit at the entries it holds: the owner gets them all.
+    std::vector<base::ExactSum> share (n);
+    for (const std::uint32_t i : held)
+      share[i].add (1. / 3.);
+    exchange.backward<base::ExactSum> ([&] (const std::uint32_t i) { return share[i]; },
+                                       [&] (const std::uint32_t i, const base::ExactSum &s) { share[i] += s; });
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (owner (i) == me && ranks > 1)
+        {
+          base::ExactSum expected;
+          // Entry i is held by the owners of its two neighbours, where they are not its own.
+          const unsigned int holders = (owner ((i + n - 1) % n) != me) + (owner ((i + 1) % n) != me &&
+                                                                         owner ((i + 1) % n) != owner ((i + n - 1) % n));
+          for (unsigned int h = 0; h < holders; ++h)
+            expected.add (1. / 3.);
+          EXPECT_EQ (share[i].value (), expected.value ()) << "owned entry " << i;
+        }
+  }
+
+  TEST (NetworkDistribution, ComputesEachElementWhereItHasANodeAndHoldsItsOtherNode)
+  {
+    // A chain of 9 nodes, nodes dealt in blocks of 3 round the ranks.
+    const unsigned int ranks = parallel::n_ranks (), me = parallel::this_rank ();
+    std::vector<unsigned int> owner (9);
+    for (unsigned int i = 0; i < 9; ++i)
+      owner[i] = (i / 3) % ranks;
+    std::vector<std::array<std::uint32_t, 2>> elements;
+    for (std::uint32_t i = 0; i + 1 < 9; ++i)
+      elements.push_back ({i, i + 1});
+    bars::NetworkDistribution shares;
+    // Rank 0's interactions also read node 8.
+    shares.assign (owner, elements, me == 0 ? std::vector<std::uint32_t>{8} : std::vector<std::uint32_t>{});
+    std::size_t counted = 0;
+    for (std::uint32_t e = 0; e < elements.size (); ++e)
+      {
+        const bool computed = std::count (shares.computed_elements ().begin (), shares.computed_elements ().end (), e);
+        EXPECT_EQ (computed, owner[e] == me || owner[e + 1] == me) << "element " << e;
+        counted += shares.counts (elements[e]) ? 1 : 0;
+      }
+    const std::vector<std::uint32_t> &current = shares.current_nodes ();
+    for (std::uint32_t i = 0; i < 9; ++i)
+      {
+        const bool next_to_mine = (i > 0 && owner[i - 1] == me) || (i + 1 < 9 && owner[i + 1] == me);
+        const bool wanted = owner[i] == me || next_to_mine || (me == 0 && i == 8);
+        EXPECT_EQ (std::count (current.begin (), current.end (), i), wanted ? 1 : 0) << "node " << i;
+      }
+    // Each element counted by one rank.
+    EXPECT_EQ (parallel::sum (static_cast<double> (counted)), 8.);
   }
 
   TEST (GhostLayer, HoldsEveryForeignDeWithinReachAndRefreshesIt)

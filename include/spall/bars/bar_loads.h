@@ -31,8 +31,7 @@ namespace spall::bars
     base::TimeFunction function;
     bool hold_rotations = false;
     std::vector<std::uint32_t> nodes;
-    /** Each node's reaction at the last step (for the trapezoidal work), their sum and its work. */
-    std::vector<base::Vec3> last_reaction;
+    /** The sum of the reactions at this rank's nodes and its work (the part keeps each node's last one). */
     time::ReactionRecord reaction;
   };
 
@@ -49,7 +48,7 @@ namespace spall::bars
     base::Vec3 force, moment;
     base::TimeFunction function;
     std::vector<std::uint32_t> nodes;
-    /** Its work (rank 0 counts it: every rank holds the network). */
+    /** Its work at this rank's nodes. */
     time::LoadWork work;
   };
 

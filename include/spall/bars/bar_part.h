@@ -5,6 +5,7 @@
 #include <spall/bars/beam_response.h>
 #include <spall/bars/beam_section.h>
 #include <spall/bars/corotational_beam.h>
+#include <spall/bars/network_distribution.h>
 #include <spall/bars/rotation.h>
 #include <spall/bars/steel.h>
 #include <spall/base/scene_contents.h>
@@ -43,13 +44,15 @@ namespace spall::bars
    * exp(dt omega). Its critical step is the smallest over the elements of 2 / omega_e
    * of the element with its lumped masses (an upper bound of the network's frequency).
    *
-   * Under MPI every rank holds and advances the whole network, identically: bars are
-   * few against the DEs (Meppen: 30,180 beams for 305,071 DEs), so this costs less than
-   * exchanging them. Its points are `replicated` (time::PointView): the elements' forces
-   * and the loads are the same on every rank, while the interactions (the bond) add
-   * each rank's share of theirs to the view's shared forces, exact sums that
-   * finish_forces sums over the ranks, so that the network moves the same for any
-   * number of ranks. Energies, degrees of freedom and the fastest point are counted on rank 0 only.
+   * Under MPI the network is shared out like the DEs (NetworkDistribution): each rank
+   * integrates the nodes in its cells, computes the elements at them and holds copies of
+   * the nodes next to them and of those its bond links read, refreshed from their owners
+   * once per step (before the elements' forces). The interactions add their forces at
+   * any node this rank holds to the view's `shared_force`, exact sums that
+   * finish_forces brings to the nodes' owners: the same totals, and the same motion, for
+   * any number of ranks, with messages only between ranks that share nodes. The arrays
+   * stay whole on every rank (their entries current where NetworkDistribution says), so
+   * that ids index them everywhere.
    * A node another part carries (a tie: PointView::slaved) is neither integrated nor
    * counted here.
    */
@@ -74,6 +77,8 @@ namespace spall::bars
     void constrain_velocities (const time::StepTime &step) override;
     void close_step (const time::StepTime &step) override;
     void start_half_step (double dt) override;
+    /** The nodes change owners with the cells: the new owners take their states over. Collective. */
+    void after_repartition () override;
 
     void add_energies (time::EnergyLedger &ledger) const override;
     bool state_is_finite () const override;
@@ -89,6 +94,13 @@ namespace spall::bars
 
     time::PointView points () override;
     void receive_point_forces () override;
+    /**
+     * The nodes that this rank's interactions read (the bond: its links' elements and
+     * their neighbours): held here, current at every force phase, from now on (until the
+     * next call). Collective.
+     */
+    void read_nodes (std::vector<std::uint32_t> nodes);
+    const NetworkDistribution &distribution () const { return shares; }
 
     void write_output (const std::string &directory, unsigned int index, double time) override;
     std::vector<std::string> history_columns () const override;
@@ -138,11 +150,22 @@ namespace spall::bars
                                     BeamDeformation &deformation, BeamResponse &response, FibreState *advanced) const;
     /** Adds the elements' forces to the nodes; commits the fibres and the work when @p commit. */
     void add_element_forces (bool commit);
+    /** The nodes' owners by the host cells of their reference positions, and the shares they make. Collective. */
+    void distribute ();
+    /** Copies the owners' positions, orientations and velocities into the held nodes. Collective. */
+    void refresh_copies ();
+    /** Gives the nodes and elements new here under @p before's shares their states from their former owners. */
+    void take_over (const NetworkDistribution &before);
     base::Vec3 imposed_velocity (const BarImposedVelocity &motion, double time) const
     {
       return motion.function.value (time) * motion.velocity;
     }
     double probe_value (const BarProbe &probe) const;
+    /** The fibres of element @p e (n_section_points sections of its kind's). */
+    std::size_t n_fibres (const std::size_t e) const
+    {
+      return n_section_points * kinds[element_kind[e]].section.fibres.size ();
+    }
     /** Whether node @p i's translation (rotation) is another part's (PointView::slaved). */
     bool translation_slaved (std::size_t i) const { return slaved[i] & time::PointView::translation; }
     bool rotation_slaved (std::size_t i) const { return slaved[i] & time::PointView::rotation; }
@@ -151,6 +174,10 @@ namespace spall::bars
     template <typename Self, typename Archive>
     static void transfer_state (Self &self, Archive &archive);
 
+    const mesh::HostMesh &host;
+    NetworkDistribution shares;
+    /** The nodes this rank's interactions read (read_nodes). */
+    std::vector<std::uint32_t> interaction_nodes;
     std::vector<BarKind> kinds;
     std::vector<std::array<std::uint32_t, 2>> elements;
     std::vector<std::uint32_t> element_kind, element_bar;
@@ -168,9 +195,9 @@ namespace spall::bars
     /** The nodes' velocities before the update of this step, for close_step. */
     std::vector<base::Vec3> previous_velocity, previous_angular_velocity;
     /**
-     * The forces on the nodes: the elements' and loads', the same on every rank, and
-     * after finish_forces the interactions' too, whose shares each rank adds to
-     * `shared_force` and `shared_moment` (exact sums, summed over the ranks: the same
+     * The forces on the nodes: the elements' and loads', and after finish_forces the
+     * interactions' too, whose shares each rank adds to `shared_force` and
+     * `shared_moment` at the nodes it holds (exact sums, brought to the owners: the same
      * totals for any number of ranks).
      */
     std::vector<base::Vec3> force, moment;
@@ -180,6 +207,8 @@ namespace spall::bars
     std::vector<Quaternion> orientation;
     /** Lumped masses and isotropic inertias; their inverses are 0 where held. */
     std::vector<double> mass, inertia, inverse_mass, inverse_inertia;
+    /** Each node's imposed-motion reaction at the last step (for the trapezoidal work). */
+    std::vector<base::Vec3> last_reaction;
     /** PointView::slaved: what of each node another part carries. */
     std::vector<std::uint8_t> slaved;
 

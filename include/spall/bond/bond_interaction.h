@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -60,9 +61,11 @@ namespace spall::bond
    *
    * It reads and moves the DEs and the bar nodes through their point views: any part
    * of points with radii (the DEs, time::PointPart) against the bar network's elements.
-   * Under MPI every rank holds every link; the rank owning the DE advances it. When the
-   * DEs are redistributed (their layout() changes), the owners send their links'
-   * states to all, so that a DE's new owner goes on from its current state.
+   * Under MPI a link lives on the rank owning its DE, which advances it; when the DEs
+   * are redistributed (their layout() changes) the links of the DEs that left go to
+   * their new owners, states and all. Each rank tells the bar network which nodes its
+   * links read (BarPart::read_nodes), so that they are current here, and its forces at
+   * them reach their owners as exact sums.
    */
   class BondInteraction : public time::Interaction
   {
@@ -86,6 +89,7 @@ namespace spall::bond
     void save_state (io::ArchiveWriter &out) const override;
     void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
 
+    /** The links of this rank's DEs. */
     const std::vector<BondLink> &bond_links () const { return links; }
     /** tau_1 / u_1 of the bond-slip curve: K_S per unit of interaction surface [Pa/m]. */
     double tangential_slope () const { return tangential_law.curve ().elastic_slope (); }
@@ -95,14 +99,16 @@ namespace spall::bond
     double sampled_surface_ratio () const { return surface_ratio; }
 
   private:
-    /** The links of this rank's DEs at t = 0, then every rank's, sorted by DE and element. */
+    /** The links of this rank's DEs at t = 0, sorted by DE and element. */
     void create_links (const BondSettings &settings);
     /** Measures the bonded surface against the bar's and, for `Bond surface = bar surface`, scales it to it. */
     void share_bar_surface (bool apply);
-    /** Local index of each link's DE if this rank owns it, else `not_here`. */
+    /** The local index of each DE this rank owns, by global id. */
+    std::unordered_map<std::uint64_t, std::uint32_t> owned_des () const;
+    /** The local index of each link's DE, and the bar nodes the links read. Collective. */
     void index_owned_des ();
-    /** Sends the states of this rank's links to every rank (after a redistribution). */
-    void share_states ();
+    /** Sends the links whose DEs left this rank to their new owners (after a redistribution). Collective. */
+    void follow_des ();
     /** The element among @p link's element and its neighbours that the DE projects on now, or not_here. */
     std::uint32_t normal_element_of (const BondLink &link, const base::Vec3 &c) const;
     void compute_time_step ();
@@ -120,8 +126,11 @@ namespace spall::bond
     bars::BarPart &bars;
     NormalBondLaw normal_law;
     TangentialBondLaw tangential_law;
+    /** The links of this rank's DEs, sorted by DE and element. */
     std::vector<BondLink> links;
     std::vector<std::uint32_t> local_de;
+    /** The links of every rank, counted once at set-up. */
+    std::size_t n_links = 0;
     /** The DEs' layout() the indices were made for. */
     std::size_t indexed_layout = 0;
     double lambda_used = 0., link_time_step = 0., surface_ratio = 0.;

@@ -35,14 +35,15 @@ namespace spall::tie
    * (the node gains mass). A tied rotation drops the node's small rotational inertia.
    *
    * It works on the views only: the points of any part (the bar network's nodes,
-   * time::PointPart, replicated on every rank) and the dofs and located shape functions
+   * time::PointPart, with whole arrays on every rank) and the dofs and located shape functions
    * of any FE part (time::FieldPart). In the step it carries the nodes' total forces
    * (carry_forces, once every part's are complete) into the solid's force, so that the
    * solid moves and its imposed dofs react as if the nodes were its own, and sets the
    * nodes' velocities from the solid's once its own are final (constrain_velocities).
-   * Under MPI each rank passes the forces to the dofs it owns and sums its dofs' share
-   * of each node's velocity, exactly (base::ExactSum): one reduction per step, and the
-   * same velocities for any number of ranks. When the solid is repartitioned
+   * Under MPI the owners of the tied nodes hand their forces to every rank (a gather of
+   * the tied nodes only), each rank passes them to the dofs it owns and sums its dofs'
+   * share of each node's velocity, exactly (base::ExactSum): one reduction per step over
+   * the tied nodes, and the same velocities for any number of ranks. When the solid is repartitioned
    * (its layout() changes) the nodes are located anew.
    */
   class BarSolidTie : public time::Interaction
@@ -69,6 +70,8 @@ namespace spall::tie
   private:
     /** The tied nodes' shape functions in the solid, and their masses added to it. Collective. */
     void locate ();
+    /** Each tied node's force and moment, from its owner. Collective. */
+    void gather_node_forces ();
 
     time::FieldPart &solid;
     time::PointPart &nodes;
@@ -85,6 +88,13 @@ namespace spall::tie
      * both, velocities first, summed over the ranks in one reduction (reused).
      */
     std::vector<base::ExactVec3> velocity, spin, motion;
+    /** A tied node's force and moment (its index in `tied`), as its owner has them. */
+    struct TiedForce
+    {
+      std::uint32_t tied = 0;
+      base::Vec3 force, moment;
+    };
+    std::vector<TiedForce> node_force;
     base::Vec3 total_force;
   };
 } // namespace spall::tie

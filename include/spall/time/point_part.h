@@ -13,27 +13,30 @@ namespace spall::time
   /**
    * The points of a part (DEs, bar nodes, later rigid bodies) as an interaction sees
    * them: arrays indexed by the part's local point index, the points this rank owns
-   * first, then those it holds for others (ghost DEs; or, for a network every rank
-   * holds whole, all of them: `replicated`).
+   * first, then those it holds for others (ghost DEs). A part may instead keep its
+   * arrays whole on every rank, indexed by point id (`whole_arrays`: the bar network),
+   * with the `owner` rank of each point; their entries are then current only at the
+   * points this rank owns or holds for its interactions.
    *
    * The view is valid until the part's layout() changes; an interaction takes it anew
    * each time it uses it (a call, no copy). Positions are the part's to change;
    * velocities are written by constraints. Forces and moments are added to in the force
-   * phase, each contribution once, at a point this rank owns; a replicated part (whose
-   * points every rank holds) takes instead each rank's share of a force at any point in
-   * `shared_force` and `shared_moment`, exact sums, so that their total, which
-   * finish_forces adds, does not depend on how the terms fall among the ranks
+   * phase, each contribution once, at a point this rank owns; a part that takes forces
+   * at points it holds for others (the bar network) has `shared_force` and
+   * `shared_moment` instead, exact sums, which finish_forces brings to the owners, so
+   * that the totals do not depend on how the terms fall among the ranks
    * (time::add_point_force). After finish_forces, `force` and `moment` hold the total
    * force on every point this rank owns. Masses and inertias may be
    * changed at set-up (a coupling's weights), their inverses with them; an inverse of 0
    * marks a degree of freedom that a constraint sets. `angular_velocity`, `moment`,
    * `radius` and `slaved` are null where the points have none; `global_id` is null where
-   * the index is the id (a replicated part).
+   * the index is the id (`whole_arrays`).
    */
   struct PointView
   {
     std::size_t n_owned = 0, n_held = 0;
-    bool replicated = false;
+    bool whole_arrays = false;
+    const unsigned int *owner = nullptr;
     const std::uint64_t *global_id = nullptr;
     const base::Vec3 *position = nullptr, *initial_position = nullptr;
     base::Vec3 *velocity = nullptr, *angular_velocity = nullptr;
@@ -57,7 +60,7 @@ namespace spall::time
     const std::int32_t *host_cell = nullptr;
   };
 
-  /** Adds an interaction's force @p f on point @p i of @p view: its share, where the part is replicated. */
+  /** Adds an interaction's force @p f on point @p i of @p view: its share, where the part has shares. */
   inline void
   add_point_force (const PointView &view, const std::size_t i, const base::Vec3 &f)
   {
