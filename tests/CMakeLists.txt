@@ -104,6 +104,18 @@ add_mpi_comparison(rc_slab_repartition tests/mpi/rc_slab_repartition.prm --ranks
 add_test(NAME cli/help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh $<TARGET_FILE:spall>)
 set_tests_properties(cli/help PROPERTIES LABELS unit)
 
+# The command line (label unit): a run of more than a million steps is warned about ([ux]).
+add_test(NAME cli/long_run_warning
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/long_run_warning.sh $<TARGET_FILE:spall>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_output/long_run)
+set_tests_properties(cli/long_run_warning PROPERTIES LABELS unit TIMEOUT 60)
+
+# The command line (label unit): `spall check` prints the run's plan, its time step the run's ([ux]).
+add_test(NAME cli/check_plan
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan.sh $<TARGET_FILE:spall>
+                 ${PROJECT_SOURCE_DIR}/prm/quickstart.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output/check_plan)
+set_tests_properties(cli/check_plan PROPERTIES LABELS unit TIMEOUT 120)
+
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_overwrite.sh $<TARGET_FILE:spall>

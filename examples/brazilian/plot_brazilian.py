@@ -3,10 +3,12 @@
 against the platen displacement, and the damage ratio of the DEs at the last frame seen
 along the disc's axis (y), where the crack runs along the loaded diameter (x = 0).
 
-usage: plot_brazilian.py OUTPUT_DIR   (reads OUTPUT_DIR/history.csv and the last
-                                       particles_*.pvtu; writes OUTPUT_DIR/brazilian.png)
+usage: plot_brazilian.py OUTPUT_DIR   (reads OUTPUT_DIR/history.csv, summary.json (the
+                                       disc's size) and the last particles_*.pvtu; writes
+                                       OUTPUT_DIR/brazilian.png)
 """
 import csv
+import json
 import math
 import os
 import sys
@@ -19,14 +21,25 @@ import matplotlib.pyplot as plt
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 import spall_vtu  # noqa: E402
 
-DIAMETER, LENGTH = 0.06, 0.03
+
+
+def disc_size(directory):
+    """Diameter and length of the run's disc, from its summary.json (the cylinder mesh),
+    so that any disc gets its own splitting stress."""
+    with open(directory + "/summary.json") as f:
+        mesh = json.load(f).get("mesh", {})
+    if mesh.get("shape") != "cylinder":
+        sys.exit("%s/summary.json: the mesh is not a cylinder (a Brazilian disc)" % directory)
+    return 2. * mesh["cylinder radius"], mesh["cylinder length"]
 
 
 def main(directory):
+    diameter, length = disc_size(directory)
+    print("disc of the run: D = %.4g m, L = %.4g m" % (diameter, length))
     with open(directory + "/history.csv") as f:
         rows = list(csv.DictReader(f))
     displacement = [abs(float(r["dem: Wall 2 displacement"])) * 1e3 for r in rows]
-    stress = [2. * abs(float(r["dem: Wall 2 force z"])) / (math.pi * DIAMETER * LENGTH) * 1e-6 for r in rows]
+    stress = [2. * abs(float(r["dem: Wall 2 force z"])) / (math.pi * diameter * length) * 1e-6 for r in rows]
     print("peak splitting stress %.3f MPa (thesis: 3.4 MPa, f_t 3.3 MPa)" % max(stress))
     figure, (left, right) = plt.subplots(1, 2, figsize=(11, 4.8))
     left.plot(displacement, stress, "b-")

@@ -19,7 +19,8 @@ namespace spall::app
        "of ranks), up to its end time or to T",
        "spall run --restart quickstart --end-time 0.02"},
       {"check", "spall check SCENE.prm [--set PATH=VALUE]...",
-       "parse and build a scene (mesh, packing, links, loads) without running it",
+       "parse and build a scene (mesh, packing, links, loads) without running it; print its parts, time step, "
+       "steps, memory and the loop's estimated wall time",
        "spall check prm/quickstart.prm"},
       {"pack", "spall pack SCENE.prm --output FILE [--set PATH=VALUE]...",
        "pack the scene's DEM zone into a packing file (read back with DEM/Packing/Type = file)",

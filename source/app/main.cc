@@ -123,6 +123,7 @@ namespace
     spall::scene::Scene scene (file, output, std::cout, overrides);
     if (only_check)
       {
+        scene.describe_plan ();
         if (root)
           std::cout << scene_path << ": ok\n";
         return 0;
@@ -138,8 +139,13 @@ namespace
     if (scene.run (checkpoint) == spall::scene::Scene::Outcome::completed)
       return 0;
     if (root)
-      std::cerr << "spall: interrupted: checkpoint written to " << directory.string ()
-                << "/checkpoint; resume with: spall run --restart " << directory.string () << std::endl;
+      {
+        // Under mpirun the restart needs as many ranks: the whole command.
+        const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes (MPI_COMM_WORLD);
+        const std::string launcher = ranks > 1 ? "mpirun -np " + std::to_string (ranks) + " " : "";
+        std::cerr << "spall: interrupted: checkpoint written to " << directory.string () << "/checkpoint; resume with: "
+                  << launcher << "spall run --restart " << directory.string () << std::endl;
+      }
     return 4;
   }
 

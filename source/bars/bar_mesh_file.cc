@@ -3,6 +3,7 @@
 #include <spall/bars/bar_mesh_file.h>
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
+#include <spall/io/file_text.h>
 
 #include <gmsh.h>
 
@@ -154,6 +155,7 @@ namespace spall::bars
     base::check_input (!file.empty (), where + ": entry 'File' is empty; give the path of a .msh file");
     const std::string path = (std::filesystem::path (scene_file).parent_path () / file).string ();
     base::check_input (std::filesystem::exists (path), where + ", entry 'File': there is no file '" + path + "'");
+    io::require_regular_file (path, where + ", entry 'File': the bar mesh");
     const std::map<int, Group> groups = parse_groups (prm.get ("Groups"), where);
 
     gmsh::initialize (0, nullptr, false);

@@ -250,6 +250,7 @@ namespace spall::dem
                                RigidWall &wall = walls.emplace_back ();
                                wall.name = name;
                                wall.parse_parameters (prm, where, law);
+                               check_wall_side (wall, where);
                              });
     base::for_each_instance (prm, contents, "DEM", "Probe", scene_file,
                              [&] (const std::string &name, const std::string &where) {
@@ -257,6 +258,19 @@ namespace spall::dem
                                probe.parse_parameters (prm, where, name);
                                probe.select (particles, *host);
                              });
+  }
+
+  void
+  DemPart::check_wall_side (const RigidWall &wall, const std::string &where) const
+  {
+    // With every DE behind it the wall pushes the whole assembly through itself at
+    // once, and the run blows up a few steps later with nothing to say why.
+    const double behind = parallel::sum (static_cast<double> (wall.count_behind (particles)));
+    const double all = parallel::sum (static_cast<double> (particles.n_owned));
+    base::check_input (all == 0. || behind < all,
+                       where + ": every DE starts behind the wall (its centre past the surface): a plane's "
+                               "'Normal' must point towards the DEs (flip its sign), and a box or a sphere must "
+                               "lie outside the DEs, a cylinder too unless 'Side = inside'");
   }
 
   std::vector<Sphere>

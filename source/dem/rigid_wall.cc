@@ -168,6 +168,15 @@ namespace spall::dem
     contacts.swap (next_contacts);
   }
 
+  std::size_t
+  RigidWall::count_behind (const ParticleStore &p) const
+  {
+    std::size_t behind = 0;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      behind += shape.locate (p.position[i], point_at (0.)).distance < 0. ? 1 : 0;
+    return behind;
+  }
+
   double
   RigidWall::critical_time_step (const ParticleStore &p) const
   {

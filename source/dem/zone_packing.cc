@@ -5,6 +5,7 @@
 #include <spall/base/text.h>
 #include <spall/dem/dense_packing.h>
 #include <spall/dem/zone_packing.h>
+#include <spall/io/file_text.h>
 #include <spall/io/vtu_writer.h>
 #include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
@@ -210,6 +211,7 @@ namespace spall::dem
   ZonePacking
   read_packing_file (const std::string &filename)
   {
+    io::require_regular_file (filename, "the packing file");
     std::ifstream in (filename);
     base::check_input (in.good (), "cannot read the packing file '" + filename + "'");
     ZonePacking packing;

@@ -10,6 +10,8 @@
 
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
+#include <spall/io/file_text.h>
+#include <spall/io/json_writer.h>
 #include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
 #include <spall/parallel/exchange.h>
@@ -244,6 +246,7 @@ namespace spall::mesh
   HostMesh::read_gmsh (const std::string &filename, const unsigned int refinements)
   {
     kind = Shape::gmsh;
+    io::require_regular_file (filename, "the gmsh file (entry 'Gmsh file' of subsection 'Mesh')");
     std::ifstream in (filename);
     base::check_input (static_cast<bool> (in), "cannot open the gmsh file '" + filename +
                                                  "' (entry 'Gmsh file' of subsection 'Mesh')");
@@ -374,5 +377,24 @@ namespace spall::mesh
           return material_id_at (x) >= 0;
       }
     return false;
+  }
+
+  void
+  HostMesh::add_summary (io::JsonObject &summary) const
+  {
+    io::JsonObject &s = summary.child ("mesh");
+    s.set ("shape", kind == Shape::box ? "box" : (kind == Shape::cylinder ? "cylinder" : "gmsh"));
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        s.set (std::string ("lower corner ") + "xyz"[d], lower[d]);
+        s.set (std::string ("upper corner ") + "xyz"[d], upper[d]);
+      }
+    if (kind == Shape::cylinder)
+      {
+        s.set ("cylinder radius", cylinder_radius);
+        s.set ("cylinder length", cylinder_length);
+        s.set ("cylinder axis", std::string (1, "xyz"[cylinder_axis]));
+      }
+    s.set ("cells", static_cast<double> (tria.n_global_active_cells ()));
   }
 } // namespace spall::mesh

@@ -137,10 +137,91 @@ namespace spall::scene
     return path;
   }
 
+  namespace
+  {
+    /** closest_name for a subsection, numbered instances included. */
+    std::string
+    closest_subsection (const std::string &wrong, const std::vector<std::string> &candidates)
+    {
+      // A numbered instance with its prefix misspelt or its space lost ('Wal 2', 'Wall2'):
+      // the closest prefix, with the number.
+      std::smatch numbered;
+      if (std::regex_match (wrong, numbered, std::regex ("(.*?[^0-9 ]) *([0-9]+)")))
+        {
+          std::vector<std::string> prefixes;
+          for (const std::string &c : candidates)
+            prefixes.push_back (std::regex_replace (c, std::regex (" [0-9]+$"), ""));
+          const std::string prefix = closest_name (numbered[1], prefixes);
+          if (!prefix.empty ())
+            return prefix + " " + numbered[2].str ();
+        }
+      return closest_name (wrong, candidates);
+    }
+
+    /** The documentation of entry @p entry of subsection @p path, as `spall info --parameters` prints it. */
+    std::string
+    entry_documentation (const dealii::ParameterHandler &prm, const std::string &path, const std::string &entry)
+    {
+      std::ostringstream listing;
+      prm.print_parameters (listing, dealii::ParameterHandler::PRM);
+      std::istringstream in (listing.str ());
+      std::vector<std::string> open;
+      std::string comment;
+      for (std::string line; std::getline (in, line);)
+        {
+          const std::string code = trim (line);
+          if (code.rfind ("#", 0) == 0)
+            {
+              comment += (comment.empty () ? "" : " ") + trim (code.substr (1));
+              continue;
+            }
+          const PrmLine l = read_line (line);
+          std::string here;
+          for (const auto &s : open)
+            here += (here.empty () ? "" : "/") + s;
+          if (l.kind == PrmLine::open)
+            open.push_back (l.name);
+          else if (l.kind == PrmLine::close && !open.empty ())
+            open.pop_back ();
+          else if (l.kind == PrmLine::entry && here == path && l.name == entry)
+            return comment;
+          comment.clear ();
+        }
+      return "";
+    }
+
+    /** " Is it in GPa? ..." when @p value is below the range of an entry in Pa by 1e9 or 1e6; else "". */
+    std::string
+    unit_hint (const dealii::ParameterHandler &prm, const std::string &path, const std::string &entry,
+               const std::string &value, const std::string &pattern)
+    {
+      // A modulus or a strength given in GPa or MPa lands below a range in Pa.
+      std::smatch range;
+      if (!std::regex_search (pattern, range, std::regex ("Double ([-+0-9.e]+)\\.\\.\\.([-+0-9.e]+)")) ||
+          entry_documentation (prm, path, entry).rfind ("[Pa]", 0) != 0)
+        return "";
+      double v = 0.;
+      try
+        {
+          v = std::stod (value);
+        }
+      catch (const std::exception &)
+        {
+          return "";
+        }
+      const double low = std::stod (range[1]), high = std::stod (range[2]);
+      for (const auto &[factor, unit] : {std::pair{1e9, "GPa"}, std::pair{1e6, "MPa"}})
+        if (v > 0. && v < low && v * factor >= low && v * factor <= high)
+          return " Is it in " + std::string (unit) + "? The entry is in Pa: " + value + (factor == 1e9 ? "e9" : "e6") + ".";
+      return "";
+    }
+
+  } // namespace
+
   std::string
   suggestion_for (const dealii::ParameterHandler &prm, const std::string &text, const std::string &message)
   {
-    std::smatch line, entry, subsection;
+    std::smatch line, entry, subsection, value;
     if (!std::regex_search (message, line, std::regex ("Line <([0-9]+)>")))
       return "";
     const std::string path = subsection_at_line (text, static_cast<unsigned int> (std::stoul (line[1])));
@@ -148,7 +229,15 @@ namespace spall::scene
     if (std::regex_search (message, entry, std::regex ("No entry with name <([^>]*)>")))
       name = closest_name (entry[1], declared_names (prm, path, false));
     else if (std::regex_search (message, subsection, std::regex ("no such subsection to be entered: (.*)")))
-      name = closest_name (trim (subsection[1]), declared_names (prm, path, true));
+      {
+        // deal.II names it with its parents, dot-separated ("DEM.Wal 2").
+        const std::string wrong = trim (subsection[1]);
+        name = closest_subsection (wrong.substr (wrong.rfind ('.') + 1), declared_names (prm, path, true));
+      }
+    else if (std::regex_search (message, value,
+                                std::regex ("The entry value\\s+([^\\n]*?)\\s+for the entry named\\s+([^\\n]*?)\\s+"
+                                            "does not match the given pattern:\\s+(.*)")))
+      return unit_hint (prm, path, trim (value[2]), trim (value[1]), value[3]);
     if (name.empty ())
       return "";
     return " Did you mean '" + name + "'" + (path.empty () ? "" : " (in subsection '" + path + "')") + "?";

@@ -6,6 +6,8 @@
 #include <spall/base/version.h>
 #include <spall/io/json_writer.h>
 #include <spall/io/vtu_writer.h>
+#include <spall/parallel/exchange.h>
+#include <spall/parallel/reductions.h>
 #include <spall/scene/interruption.h>
 #include <spall/scene/output_estimate.h>
 #include <spall/scene/output_observers.h>
@@ -14,7 +16,9 @@
 #include <spall/scene/scene.h>
 #include <spall/scene/wiring_table.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -152,6 +156,7 @@ namespace spall::scene
           {
             stepper->initialize ();
             report_output_estimate ();
+            report_run_length ();
           }
         else
           resume_from (restart_from);
@@ -242,6 +247,75 @@ namespace spall::scene
     return text.str ();
   }
 
+  namespace
+  {
+    /** @p seconds as "4.6 min" or "17 h". */
+    std::string
+    duration_text (const double seconds)
+    {
+      std::ostringstream text;
+      text.precision (2);
+      if (seconds < 60.)
+        text << seconds << " s";
+      else if (seconds < 3600.)
+        text << seconds / 60. << " min";
+      else
+        text << seconds / 3600. << " h";
+      return text.str ();
+    }
+
+    /** The link updates per second of one core (doc/performance.md). */
+    constexpr double link_updates_per_second = 2.5e7;
+  } // namespace
+
+  double
+  Scene::estimated_wall_seconds (const double steps) const
+  {
+    double link_updates = 0.;
+    for (const auto &part : registry.parts ())
+      link_updates += part->link_updates_per_step ();
+    return steps * link_updates / (link_updates_per_second * parallel::n_ranks ());
+  }
+
+  void
+  Scene::report_run_length ()
+  {
+    const auto steps = static_cast<double> (stepper->n_steps_planned ());
+    const double seconds = estimated_wall_seconds (steps);
+    if (is_root && steps > 1e6)
+      log << "warning: " << steps << " steps of " << stepper->time_step () << " s ('Time step factor' = "
+          << simulation.time_step_factor << " of the critical step): about " << duration_text (seconds)
+          << " of wall time at 2.5e7 link updates per second per rank; 0.1 to 0.3 is the usual factor\n";
+  }
+
+  void
+  Scene::describe_plan ()
+  {
+    for (const auto &part : registry.parts ())
+      part->describe (log); // collective; rank 0 writes
+    for (const auto &interaction : registry.interactions ())
+      interaction->describe (log);
+    double critical = 1e300;
+    for (const auto &part : registry.parts ())
+      critical = std::min (critical, part->critical_time_step ());
+    for (const auto &interaction : registry.interactions ())
+      critical = std::min (critical, interaction->critical_time_step ());
+    critical = parallel::min (critical);
+    const double dt = simulation.time_step_factor * critical;
+    const double steps = std::ceil (simulation.end_time / dt - 1e-9);
+    const double seconds = estimated_wall_seconds (steps);
+    const double memory = parallel::max (resident_memory ());
+    if (!is_root)
+      return;
+    log << "time step: dt = " << dt << " s = " << simulation.time_step_factor << " x smallest critical step "
+        << critical << " s; " << steps
+        << " steps to " << simulation.end_time << " s\n"
+        << "memory: " << byte_text (memory) << " resident after set-up on the largest rank; loop: about "
+        << duration_text (seconds) << " of wall time at 2.5e7 link updates per second per rank\n";
+    if (steps > 1e6)
+      log << "warning: " << steps << " steps: a 'Time step factor' of 0.1 to 0.3 is the usual choice\n";
+  }
+
   void
   Scene::report_output_estimate ()
   {
@@ -296,6 +370,7 @@ namespace spall::scene
     summary.set ("dt", stepper->time_step ());
     summary.set ("smallest critical dt", stepper->smallest_critical_time_step ());
     summary.set ("time step factor", simulation.time_step_factor);
+    meshes.host ().add_summary (summary);
     if (stepper->eigenfrequency ().omega_max > 0.)
       {
         io::JsonObject &eigen = summary.child ("power iteration");

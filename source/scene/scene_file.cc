@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -19,6 +20,7 @@ namespace spall::scene
     std::string
     read_text (const std::string &path, const std::string &what)
     {
+      io::require_regular_file (path, "the " + what);
       std::string text;
       base::check_input (io::read_file (path, text), "cannot open the " + what + " '" + path + "'");
       return text;
@@ -98,6 +100,46 @@ namespace spall::scene
     }
 
     /**
+     * Refuses a subsection opened twice in the same subsection of one file (@p text, named
+     * @p label): deal.II reads the two blocks as one, so that a second `Wall` without its
+     * number silently changes the first. A block after an `include` may still set what
+     * the included file set (another file).
+     */
+    void
+    check_no_repeated_subsection (const std::string &text, const std::string &label)
+    {
+      std::istringstream lines (text);
+      // Per open subsection, the line at which each of its subsections was opened.
+      std::vector<std::map<std::string, unsigned int>> opened (1);
+      std::vector<std::string> path;
+      std::string line;
+      for (unsigned int number = 1; std::getline (lines, line); ++number)
+        {
+          std::string rest;
+          const std::string word = first_word (line, rest);
+          if (word == "subsection")
+            {
+              const auto [first, fresh] = opened.back ().emplace (rest, number);
+              std::string parent;
+              for (const std::string &p : path)
+                parent += (parent.empty () ? "" : "/") + p;
+              base::check_input (
+                fresh, label + ", line " + std::to_string (number) + ": subsection '" + rest + "' again" +
+                         (parent.empty () ? "" : " in '" + parent + "'") + " (first at line " +
+                         std::to_string (first->second) + "): the two blocks would be read as one. A second one of a "
+                         "repeatable subsection takes a number ('" + rest + " 2'); otherwise join the blocks");
+              opened.emplace_back ();
+              path.push_back (rest);
+            }
+          else if (word == "end" && !path.empty ())
+            {
+              opened.pop_back ();
+              path.pop_back ();
+            }
+        }
+    }
+
+    /**
      * The text of the file @p target included at @p where: it must not include another,
      * nor hold a subsection of @p switched_off (which only the scene's own text can lose).
      */
@@ -105,7 +147,9 @@ namespace spall::scene
     read_included (const std::filesystem::path &target, const std::string &where,
                    const std::vector<std::vector<std::string>> &switched_off)
     {
+      io::require_regular_file (target.string (), where + ": the included file");
       const std::string included = read_text (target.string (), "file included at " + where + ",");
+      check_no_repeated_subsection (included, target.string () + " (included at " + where + ")");
       for (const auto &off : switched_off)
         {
           std::string copy = included, name;
@@ -124,12 +168,48 @@ namespace spall::scene
         }
       return included;
     }
+
+    /**
+     * deal.II's parse error @p message as "FILE, line N: what", its location being
+     * "Line <N> of file <FILE>:" (or "<FILE: " for a subsection). A line that is no
+     * parameter-file line is named, not echoed (it may be any file's content).
+     */
+    std::string
+    located_message (const std::string &message, const std::string &scene)
+    {
+      std::smatch at;
+      if (!std::regex_search (message, at, std::regex ("Line <([0-9]+)> of file <(.*?)(>:?|: )")))
+        return scene + ": " + base::trim (message);
+      const std::string file = at[2], where = file + ", line " + at[1].str () + ": ";
+      if (message.find ("could not be parsed") != std::string::npos)
+        return where + "not a line of a parameter file (expected 'set NAME = VALUE', 'subsection NAME', 'end', "
+                       "'include FILE' or a comment)" +
+               (file == scene ? "" : "; is '" + file + "', included by " + scene + ", a scene file?");
+      std::string what = base::trim (at.suffix ().str ());
+      // Its range message, on one line: "entry 'E' = 25: not in [Double 1000...1e+13]".
+      std::smatch range;
+      if (std::regex_search (what, range,
+                             std::regex ("The entry value\\s+([^\\n]*?)\\s+for the entry named\\s+([^\\n]*?)\\s+"
+                                         "does not match the given pattern:\\s+(.*)")))
+        what = "entry '" + range[2].str () + "' = " + range[1].str () + ": not in " + base::trim (range[3]) + ".";
+      // "DEM.Wal 2": the parents, dot-separated, then the name.
+      std::smatch unknown;
+      if (std::regex_search (what, unknown, std::regex ("There is no such subsection to be entered: (.*)")))
+        {
+          const std::string path = base::trim (unknown[1]), name = path.substr (path.rfind ('.') + 1);
+          const std::string parent = name.size () < path.size () ? path.substr (0, path.size () - name.size () - 1) : "";
+          what = "there is no subsection '" + name + "'" +
+                 (parent.empty () ? "" : " in '" + std::regex_replace (parent, std::regex ("\\."), "/") + "'") + ".";
+        }
+      return where + what;
+    }
   } // namespace
 
   SceneFile::SceneFile (const std::string &path, const std::vector<std::string> &settings)
     : file (path), overrides (settings)
   {
     std::string original = read_text (path, "scene file");
+    check_no_repeated_subsection (original, path);
     // A subsection switched off is taken out of the text here (its lines blanked).
     std::vector<std::vector<std::string>> switched_off;
     for (const std::string &setting : settings)
@@ -256,7 +336,7 @@ namespace spall::scene
           message = "--set '" + *setting + "' (for " + file + "): " +
                     base::trim (std::regex_replace (message, std::regex ("Line <[0-9]+> of file <.*?(>:?|: )"), ""));
         else
-          message = file + ": " + message;
+          message = located_message (message, file);
         throw base::InputError (message + suggestion +
                                 "\n(`spall info --parameters` lists every entry with its range)");
       }

@@ -57,6 +57,64 @@ namespace
     EXPECT_EQ (m.find ("Did you mean"), std::string::npos) << m;
   }
 
+  TEST (SceneErrors, MisspeltNumberedSubsectionsGetTheNumberedName)
+  {
+    for (const std::string wrong : {"Wal 2", "Wall2"})
+      {
+        const std::string m = error_of ("subsection DEM\n subsection " + wrong + "\n end\n subsection Packing\n"
+                                        "  set Radius = 0.1\n end\nend\n");
+        EXPECT_NE (m.find ("bad.prm, line 2: there is no subsection '" + wrong + "' in 'DEM'."), std::string::npos) << m;
+        EXPECT_NE (m.find ("Did you mean 'Wall 2' (in subsection 'DEM')?"), std::string::npos) << m;
+      }
+  }
+
+  TEST (SceneErrors, ModulusInGigapascalsGetsTheUnit)
+  {
+    const std::string m = error_of ("subsection Concrete\n  set Young's modulus = 25\nend\n" + dem);
+    EXPECT_NE (m.find ("bad.prm, line 2: entry 'Young's modulus' = 25: not in [Double 1000...1e+13"),
+               std::string::npos) << m;
+    EXPECT_NE (m.find ("Is it in GPa? The entry is in Pa: 25e9."), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, RepeatedSubsectionIsRefusedWithBothLines)
+  {
+    std::string m = error_of ("subsection Mesh\nend\nsubsection DEM\n subsection Wall\n end\n subsection Wall\n"
+                              " end\n subsection Packing\n  set Radius = 0.1\n end\nend\n");
+    EXPECT_NE (m.find ("bad.prm, line 6: subsection 'Wall' again in 'DEM' (first at line 4)"), std::string::npos) << m;
+    EXPECT_NE (m.find ("'Wall 2'"), std::string::npos) << m;
+    m = error_of (dem + dem);
+    EXPECT_NE (m.find ("bad.prm, line 6: subsection 'DEM' again (first at line 1)"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, IncludesAndFilesThatAreNotFilesAreRefused)
+  {
+    std::string m = error_of ("include .\n" + dem);
+    EXPECT_NE (m.find ("bad.prm, line 1: the included file '"), std::string::npos) << m;
+    EXPECT_NE (m.find ("/.' is a directory"), std::string::npos) << m;
+    m = error_of ("include /dev/zero\n" + dem);
+    EXPECT_NE (m.find ("'/dev/zero' is not a regular file"), std::string::npos) << m;
+    // Any text that is not a scene: named by file and line, its content not echoed.
+    m = error_of ("include /etc/passwd\n" + dem);
+    EXPECT_NE (m.find ("/etc/passwd, line 1: not a line of a parameter file"), std::string::npos) << m;
+    EXPECT_EQ (m.find ("root"), std::string::npos) << m;
+    m = error_of ("subsection DEM\n subsection Packing\n  set Type = file\n  set File = /dev/zero\n end\nend\n");
+    EXPECT_NE (m.find ("the packing file '/dev/zero' is not a regular file"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, WallWithEveryDeBehindItIsNamed)
+  {
+    // The DEs fill [0, 1]^3 (the default mesh); a plane at z = 1.5 whose normal points up.
+    const std::string m =
+      error_of ("subsection DEM\n subsection Packing\n  set Radius = 0.1\n end\n subsection Wall 3\n"
+                "  set Shape = plane\n  set Point = 0, 0, 1.5\n  set Normal = 0, 0, 1\n end\nend\n");
+    EXPECT_NE (m.find ("subsection 'DEM/Wall 3'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("every DE starts behind the wall"), std::string::npos) << m;
+    // The same wall facing the DEs is accepted.
+    EXPECT_EQ (error_of ("subsection DEM\n subsection Packing\n  set Radius = 0.1\n end\n subsection Wall 3\n"
+                         "  set Shape = plane\n  set Point = 0, 0, 1.5\n  set Normal = 0, 0, -1\n end\nend\n"),
+               "");
+  }
+
   TEST (SceneErrors, OutOfRangeValueNamesTheRange)
   {
     const std::string m = error_of ("subsection Concrete\n  set Poisson's ratio = 0.7\nend\n" + dem);

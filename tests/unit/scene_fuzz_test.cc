@@ -1,6 +1,7 @@
 // Fuzzing the scene reader ([robust]): thousands of random edits of the shipped scenes
 // (lines deleted, doubled, swapped or cut; values, numbers and names changed; subsection
-// ends lost; garbage inserted) are read and built as `spall check` does. Each must build
+// ends lost; garbage inserted; blocks repeated; includes and files that are directories,
+// devices or any text, [ux]) are read and built as `spall check` does. Each must build
 // or be refused with base::InputError, the error that reaches the user as a message
 // naming the file and the entry: any other exception, a crash or a hang is a defect.
 #include <spall/base/exceptions.h>
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -70,7 +72,9 @@ namespace
       if (lines.empty ())
         return "set = \n";
       const std::size_t l = pick (lines.size ());
-      switch (pick (10))
+      // Cases 0 to 8 and the default as many times as each of the three [ux] edits.
+      const std::size_t kind = pick (11);
+      switch (kind == 10 ? 9 + pick (3) : (kind == 9 ? 12 : kind))
         {
           case 0:
             lines.erase (lines.begin () + static_cast<long> (l));
@@ -98,10 +102,55 @@ namespace
           case 8:
             lines[l].insert (pick (lines[l].size () + 1), garbage ());
             break;
+          case 9:
+            lines.insert (lines.begin (), "include " + hostile_file ());
+            break;
+          case 10:
+            repeat_block (lines);
+            break;
+          case 11:
+            replace_value (lines, hostile_file ());
+            break;
           default:
             replace_value (lines, word () + " " + token ());
         }
       return text_of (lines);
+    }
+
+    /** Paths that are not scene, mesh or packing files: a directory, devices, any text. */
+    std::string
+    hostile_file ()
+    {
+      static const std::vector<std::string> paths = {".", "..", "/", "/dev/zero", "/dev/null", "/etc/passwd",
+                                                     "/proc/self/status"};
+      return paths[pick (paths.size ())];
+    }
+
+    /** Repeats a subsection block right after itself, its number dropped if it had one ('Wall 2' → 'Wall'). */
+    void
+    repeat_block (std::vector<std::string> &lines)
+    {
+      std::vector<std::size_t> opens;
+      for (std::size_t l = 0; l < lines.size (); ++l)
+        if (lines[l].find ("subsection ") != std::string::npos)
+          opens.push_back (l);
+      if (opens.empty ())
+        return;
+      const std::size_t first = opens[pick (opens.size ())];
+      std::size_t last = first;
+      for (int depth = 0; last < lines.size (); ++last)
+        {
+          depth += lines[last].find ("subsection ") != std::string::npos ? 1 : 0;
+          depth -= lines[last].find ("end") != std::string::npos && lines[last].find ("subsection ") == std::string::npos;
+          if (depth == 0)
+            break;
+        }
+      std::vector<std::string> block (lines.begin () + static_cast<long> (first),
+                                      lines.begin () + static_cast<long> (std::min (last + 1, lines.size ())));
+      if (!block.empty ())
+        while (!block[0].empty () && std::isdigit (static_cast<unsigned char> (block[0].back ())))
+          block[0].pop_back ();
+      lines.insert (lines.begin () + static_cast<long> (std::min (last + 1, lines.size ())), block.begin (), block.end ());
     }
 
     /** Values that probe the edges of every kind of entry. */
@@ -127,7 +176,7 @@ namespace
         "DEM", "Solid", "Concrete", "Mesh", "Simulation", "Output", "Checkpoint", "Packing", "Cohesive law",
         "Wall", "Wall 2", "Probe", "Imposed velocity", "Point load", "Initial velocity", "Gravity",
         "Rolling resistance", "Strain rate effect", "Surface load", "Load balance", "Bars", "Bond", "Tie", "Tie 2",
-        "Parallel", "Material", "Nonsense"};
+        "Parallel", "Material", "Nonsense", "Wal 2", "Wall2", "Probe3"};
       return words[pick (words.size ())];
     }
 
@@ -165,7 +214,7 @@ namespace
             continue;
           const std::size_t end = line.find_first_not_of ("0123456789.eE+-", at);
           const std::string number = line.substr (at, end - at);
-          static const std::vector<std::string> scale = {"0", "-", "e3", "e-3", "e12", "e-12", "00000", "9"};
+          static const std::vector<std::string> scale = {"0", "-", "e3", "e-3", "e-9", "e12", "e-12", "00000", "9"};
           const std::string &s = scale[pick (scale.size ())];
           const std::string changed = s == "0" ? "0" : s == "-" ? "-" + number : number + s;
           line.replace (at, number.size (), changed);
@@ -188,7 +237,7 @@ namespace
     std::mt19937_64 random;
   };
 
-  /** Every shipped scene, with its includes in place, sorted by path. */
+  /** Every shipped scene, its includes by absolute path, sorted by path. */
   std::vector<std::pair<std::string, std::string>>
   shipped_scenes ()
   {
@@ -199,7 +248,7 @@ namespace
         {
           const fs::path &p = entry.path ();
           if (p.extension () == ".prm" && p.string ().find ("/calibration/") == std::string::npos)
-            scenes.emplace_back (fs::relative (p, root).string (), spall::scene::SceneFile (p.string ()).source_text ());
+            scenes.emplace_back (fs::relative (p, root).string (), spall::scene::SceneFile (p.string ()).parsed_text ());
         }
     std::sort (scenes.begin (), scenes.end ());
     return scenes;
@@ -212,8 +261,10 @@ namespace
     ASSERT_GE (scenes.size (), 15u);
     // A memory limit of 5 MB (1250 cells, 2500 DEs) keeps every case small: larger
     // scenes, and mutations that grow a scene, are refused before they are built.
-    const std::string small = "subsection Simulation\n  set Memory limit = 5e6\nend\n";
-    // SPALL_FUZZ_SEED and SPALL_FUZZ_CASES explore further than CI does.
+    // (given as --set gives it: a second Simulation block in the file would be refused).
+    const std::vector<std::string> small = {"Simulation/Memory limit=5e6"};
+    // SPALL_FUZZ_SEED and SPALL_FUZZ_CASES explore further than CI does; SPALL_FUZZ_WHY=1
+    // prints the start of each refusal, to see which checks the edits reach.
     const char *seed = std::getenv ("SPALL_FUZZ_SEED"), *cases = std::getenv ("SPALL_FUZZ_CASES");
     Mutator mutator (seed ? std::stoull (seed) : 20261214);
     const std::size_t n_cases = cases ? std::stoul (cases) : 3000;
@@ -223,7 +274,7 @@ namespace
     for (std::size_t c = 0; c < n_cases; ++c)
       {
         const auto &[name, text] = scenes[c % scenes.size ()];
-        const std::string mutated = small + mutator.mutate (text);
+        const std::string mutated = mutator.mutate (text);
         const auto begin = std::chrono::steady_clock::now ();
         std::ostringstream ignored;
         bool built = true;
@@ -231,11 +282,13 @@ namespace
           {
             const fs::path path = output / "case.prm";
             std::ofstream (path) << mutated;
-            spall::scene::SceneFile file (path.string ());
+            spall::scene::SceneFile file (path.string (), small);
             spall::scene::Scene scene (file, (output / "out").string (), ignored);
           }
-        catch (const spall::base::InputError &)
+        catch (const spall::base::InputError &e)
           {
+            if (std::getenv ("SPALL_FUZZ_WHY"))
+              std::cout << "WHY " << std::string (e.what ()).substr (0, 300) << "\n";
             built = false;
           }
         catch (const std::exception &e)

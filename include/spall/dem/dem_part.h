@@ -115,6 +115,8 @@ namespace spall::dem
     void read_loads_and_probes (dealii::ParameterHandler &prm, const base::SceneContents &contents,
                                 const std::string &scene_file);
     /** The packing of the DEM zone, every DE on every rank, global id = index. */
+    /** Refuses a wall (subsection @p where) with every DE behind it: its normal the wrong way. Collective. */
+    void check_wall_side (const RigidWall &wall, const std::string &where) const;
     std::vector<Sphere> pack (dealii::ParameterHandler &prm, const std::string &scene_file,
                               const std::optional<double> &lambda_given,
                               const std::optional<double> &compactness_given);

@@ -46,6 +46,8 @@ namespace spall::dem
     /** Adds the wall's forces on the owned DEs at @p time; see CohesiveLinks::add_forces for @p dt. */
     void add_forces (ParticleStore &particles, double time, double dt);
 
+    /** The owned DEs whose centre lies past the surface at t = 0 (on the wall's back side, or inside it). */
+    std::size_t count_behind (const ParticleStore &particles) const;
     /** 2 sqrt(m / K_w) of the most critical owned DE, were it in contact. */
     double critical_time_step (const ParticleStore &particles) const;
     double elastic_energy () const { return elastic; }

@@ -15,6 +15,11 @@ namespace dealii
   class ParameterHandler;
 }
 
+namespace spall::io
+{
+  class JsonObject;
+}
+
 namespace spall::mesh
 {
   /**
@@ -95,6 +100,13 @@ namespace spall::mesh
      * repartitioned. Collective.
      */
     std::vector<unsigned int> read_partition (io::ArchiveReader &in) const;
+
+    /**
+     * Subsection `mesh` of summary.json: the shape, its bounding box and, for a cylinder,
+     * its radius, length and axis, so that scripts read the specimen's geometry from the
+     * run (a Brazilian disc's D and L).
+     */
+    void add_summary (io::JsonObject &summary) const;
 
     base::Vec3 lower_corner () const { return lower; }
     base::Vec3 upper_corner () const { return upper; }

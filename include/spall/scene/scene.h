@@ -66,6 +66,12 @@ namespace spall::scene
      * (find_checkpoint). Throws base::UnstableRun after writing the state it stopped at.
      */
     Outcome run (const std::string &restart_from = "");
+    /**
+     * What `spall check` prints: the parts and interactions as a run describes them, the
+     * time step from their critical steps (no power iteration), the step count, the
+     * memory after set-up and the wall time the loop would take. Collective.
+     */
+    void describe_plan ();
 
     const time::ExplicitIntegrator &integrator () const { return *stepper; }
     const std::vector<std::unique_ptr<time::Part>> &parts () const { return registry.parts (); }
@@ -97,6 +103,13 @@ namespace spall::scene
     double elapsed_wall_seconds () const;
     /** Prints what the run will write and the memory it holds (OutputEstimate). Collective. */
     void report_output_estimate ();
+    /**
+     * Warns, before the loop, of a run of more than a million steps (a time step factor
+     * far below what the scene needs), with the wall time it would take. Collective.
+     */
+    void report_run_length ();
+    /** The loop's wall time for @p steps at the throughput measured on one core, shared perfectly. Collective. */
+    double estimated_wall_seconds (double steps) const;
 
     std::string scene_file;
     OutputSettings settings;

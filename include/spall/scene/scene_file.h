@@ -43,6 +43,8 @@ namespace spall::scene
      * identifies the scene to a restart and to a study's reuse of a run.
      */
     const std::string &source_text () const { return identity; }
+    /** The text deal.II parses: the scene's, its includes by absolute path, the settings appended. */
+    const std::string &parsed_text () const { return text; }
     const base::SceneContents &contents () const { return scanned; }
 
   private:

@@ -98,6 +98,8 @@ namespace spall::time
     double time_step () const { return dt; }
     double smallest_critical_time_step () const { return dt_crit; }
     unsigned long n_steps_done () const { return step; }
+    /** The steps to the end time at this time step. */
+    unsigned long n_steps_planned () const { return n_steps; }
     double time () const { return static_cast<double> (step) * dt; }
     const base::PhaseTimer &timer () const { return phases; }
     const Watchdog &watchdog () const { return guard; }
