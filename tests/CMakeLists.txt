@@ -116,6 +116,11 @@ add_test(NAME cli/check_plan
                  ${PROJECT_SOURCE_DIR}/prm/quickstart.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output/check_plan)
 set_tests_properties(cli/check_plan PROPERTIES LABELS unit TIMEOUT 120)
 
+# Under mpirun (label mpi): too few DEs a rank for the ranks to pay are warned about ([ux]).
+add_test(NAME cli/few_des_per_rank
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/few_des_per_rank.sh $<TARGET_FILE:spall> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/few_des_per_rank PROPERTIES LABELS mpi TIMEOUT 120)
+
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_overwrite.sh $<TARGET_FILE:spall>

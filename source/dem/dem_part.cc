@@ -358,6 +358,12 @@ namespace spall::dem
     if (parallel::n_ranks () > 1)
       out << "; " << parallel::n_ranks () << " ranks, " << n_ghosts << " ghost DEs";
     out << "\n";
+    // Measured on 2 ranks (doc/parallel.md, "How many ranks"): 397 DEs ran slower than
+    // on one rank, 520 faster, 2,240 1.75 times faster.
+    const double per_rank = static_cast<double> (n_global) / parallel::n_ranks ();
+    if (parallel::n_ranks () > 1 && per_rank < min_des_per_rank)
+      out << "dem: warning: " << per_rank << " DEs per rank: below about " << min_des_per_rank
+          << " a rank the exchanges cost about what the ranks share; fewer ranks may be faster\n";
   }
 
   double

@@ -52,6 +52,8 @@ namespace spall::dem
   class DemPart : public time::PointPart
   {
   public:
+    /** Below this many DEs a rank, a run on several ranks is warned about (describe). */
+    static constexpr double min_des_per_rank = 500.;
     /** Declares `DEM` and the micro-macro constants of `Concrete`, with the repeatable subsections @p contents has. */
     static void declare_parameters (dealii::ParameterHandler &prm,
                                     const base::SceneContents &contents);
