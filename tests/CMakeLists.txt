@@ -121,6 +121,12 @@ add_test(NAME cli/few_des_per_rank
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/few_des_per_rank.sh $<TARGET_FILE:spall> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/few_des_per_rank PROPERTIES LABELS mpi TIMEOUT 120)
 
+# The command line (label unit): `spall report` draws a run's history and damage ([ux]).
+add_test(NAME cli/report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report.sh $<TARGET_FILE:spall>
+                 ${PROJECT_SOURCE_DIR}/prm/quickstart.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output/report)
+set_tests_properties(cli/report PROPERTIES LABELS unit TIMEOUT 120)
+
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_overwrite.sh $<TARGET_FILE:spall>

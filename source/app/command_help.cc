@@ -22,6 +22,11 @@ namespace spall::app
        "parse and build a scene (mesh, packing, links, loads) without running it; print its parts, time step, "
        "steps, memory and the loop's estimated wall time",
        "spall check prm/quickstart.prm"},
+      {"report", "spall report RUN_DIR",
+       "a picture of a run: PNG plots of its history (the energy ledger, each part's columns)\n"
+       "and of its DEs' damage at the last frame, and RUN_DIR/report.html with the summary's\n"
+       "key figures",
+       "spall report output/quickstart"},
       {"pack", "spall pack SCENE.prm --output FILE [--set PATH=VALUE]...",
        "pack the scene's DEM zone into a packing file (read back with DEM/Packing/Type = file)",
        "spall pack bench/packing/cube_300k.prm --output cube.pack"},

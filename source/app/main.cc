@@ -7,6 +7,7 @@
 #include <spall/calibration/calibrate_command.h>
 #include <spall/scene/checkpoint.h>
 #include <spall/scene/pack_command.h>
+#include <spall/scene/report_command.h>
 #include <spall/scene/scene.h>
 #include <spall/study/stability_limit.h>
 #include <spall/study/sweep_plan.h>
@@ -230,6 +231,11 @@ main (int argc, char **argv)
         {
           spall::base::check_input (args.size () == 2 && args[1] == "--parameters", usage_of ("info"));
           return root ? print_parameters () : 0;
+        }
+      if (args[0] == "report")
+        {
+          spall::base::check_input (args.size () == 2, usage_of ("report"));
+          return !root || spall::scene::report_run (args[1], std::cout) ? 0 : 1;
         }
       if (args[0] == "pack")
         {

@@ -18,6 +18,9 @@ namespace spall::scene
     base::declare_double (prm, "History interval", 0., 0., 1e3, "s",
                           "Simulated time between two lines of history.csv; 0 writes every "
                           "step.");
+    base::declare_bool (prm, "Report", false,
+                        "At the end of a completed run, draw it as `spall report DIR` does (PNG plots and "
+                        "report.html in the output directory).");
     prm.leave_subsection ();
   }
 
@@ -28,6 +31,7 @@ namespace spall::scene
     directory = prm.get ("Directory");
     frame_interval = prm.get_double ("Frame interval");
     history_interval = prm.get_double ("History interval");
+    report = prm.get_bool ("Report");
     prm.leave_subsection ();
   }
 } // namespace spall::scene

@@ -13,6 +13,7 @@
 #include <spall/scene/output_observers.h>
 #include <spall/scene/physical_ranges.h>
 #include <spall/scene/problem_size.h>
+#include <spall/scene/report_command.h>
 #include <spall/scene/scene.h>
 #include <spall/scene/wiring_table.h>
 
@@ -177,6 +178,8 @@ namespace spall::scene
         return Outcome::interrupted;
       }
     write_summary ("completed", "");
+    if (settings.report && is_root)
+      report_run (settings.directory, log);
     return Outcome::completed;
   }
 

@@ -23,7 +23,7 @@ expect_help () { # ARGS... : exit 0, usage and example on stdout, stderr empty
 "$spall" --help > "$work/out" 2> "$work/err"
 [ $? -eq 0 ] && [ ! -s "$work/err" ] && grep -q "spall run SCENE.prm" "$work/out" || fail "spall --help"
 "$spall" -h > "$work/out" 2> /dev/null || fail "spall -h exits non-zero"
-for command in "run" "check" "pack" "info" "calibrate elastic" "calibrate fracture" "study stability" "study sweep"; do
+for command in "run" "check" "report" "pack" "info" "calibrate elastic" "calibrate fracture" "study stability" "study sweep"; do
   # shellcheck disable=SC2086
   expect_help $command --help
   # shellcheck disable=SC2086

@@ -17,6 +17,8 @@ namespace spall::scene
     double frame_interval = 0.;
     /** Simulated time between two history.csv lines; 0: every step. */
     double history_interval = 0.;
+    /** Draw the run at its end (scene::report_run). */
+    bool report = false;
 
     static void declare_parameters (dealii::ParameterHandler &prm);
     void parse_parameters (dealii::ParameterHandler &prm);
