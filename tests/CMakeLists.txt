@@ -104,28 +104,20 @@ add_mpi_comparison(rc_slab_repartition tests/mpi/rc_slab_repartition.prm --ranks
 add_test(NAME cli/help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh $<TARGET_FILE:spall>)
 set_tests_properties(cli/help PROPERTIES LABELS unit)
 
-# The command line (label unit): a run of more than a million steps is warned about ([ux]).
-add_test(NAME cli/long_run_warning
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/long_run_warning.sh $<TARGET_FILE:spall>
-                 ${CMAKE_CURRENT_BINARY_DIR}/cli_output/long_run)
-set_tests_properties(cli/long_run_warning PROPERTIES LABELS unit TIMEOUT 60)
-
-# The command line (label unit): `spall check` prints the run's plan, its time step the run's ([ux]).
-add_test(NAME cli/check_plan
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan.sh $<TARGET_FILE:spall>
-                 ${PROJECT_SOURCE_DIR}/prm/quickstart.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output/check_plan)
-set_tests_properties(cli/check_plan PROPERTIES LABELS unit TIMEOUT 120)
-
-# Under mpirun (label mpi): too few DEs a rank for the ranks to pay are warned about ([ux]).
-add_test(NAME cli/few_des_per_rank
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/few_des_per_rank.sh $<TARGET_FILE:spall> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli/few_des_per_rank PROPERTIES LABELS mpi TIMEOUT 120)
-
-# The command line (label unit): `spall report` draws a run's history and damage ([ux]).
-add_test(NAME cli/report
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report.sh $<TARGET_FILE:spall>
-                 ${PROJECT_SOURCE_DIR}/prm/quickstart.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output/report)
-set_tests_properties(cli/report PROPERTIES LABELS unit TIMEOUT 120)
+# A script of tests/cli/ run on the spall executable, with its label and time limit.
+function(add_cli_test name script label timeout)
+  add_test(NAME cli/${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} $<TARGET_FILE:spall> ${ARGN})
+  set_tests_properties(cli/${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+endfunction()
+# A run of more than a million steps is warned about ([ux]).
+add_cli_test(long_run_warning long_run_warning.sh unit 60 ${CMAKE_CURRENT_BINARY_DIR}/cli_output/long_run)
+# `spall check` prints the run's plan, its time step the run's ([ux]).
+add_cli_test(check_plan check_plan.sh unit 120 ${PROJECT_SOURCE_DIR}/prm/quickstart.prm
+             ${CMAKE_CURRENT_BINARY_DIR}/cli_output/check_plan)
+# Under mpirun: too few DEs a rank for the ranks to pay are warned about ([ux]).
+add_cli_test(few_des_per_rank few_des_per_rank.sh mpi 120 ${PROJECT_SOURCE_DIR})
+# `spall report` draws a run's history and damage ([ux]).
+add_cli_test(report report.sh unit 120 ${PROJECT_SOURCE_DIR}/prm/quickstart.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output/report)
 
 # The command line (label unit): no run overwrites an earlier one without --force.
 add_test(NAME cli/refuses_to_overwrite
