@@ -282,7 +282,7 @@ namespace spall::dem
     auto chosen = [&] (const std::optional<double> &given, const std::optional<double> &measured,
                        const char *entry) {
       base::check_input (given || measured, where + ", entry '" + entry + "': 'auto' needs a dense "
-                                             "packing (Packing/Type = dense, or a file written by "
+                                             "packing (Packing/Type = dense or dense layered, or a file written by "
                                              "'spall pack') that measures it; lambda needs interior "
                                              "DEs, farther than 3 R_max from the surface");
       return given ? *given : *measured;

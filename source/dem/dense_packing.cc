@@ -10,22 +10,6 @@ namespace spall::dem
 {
   namespace
   {
-    /** Outward unit normal of the surface at @p x, by central differences. */
-    Vec3
-    outward_normal (const PackingDomain &domain, const Vec3 &x, const double h)
-    {
-      Vec3 g;
-      for (unsigned int d = 0; d < 3; ++d)
-        {
-          Vec3 p = x, m = x;
-          p[d] += h;
-          m[d] -= h;
-          g[d] = domain.signed_distance (p) - domain.signed_distance (m);
-        }
-      const double n = norm (g);
-      return n > 0. ? (1. / n) * g : Vec3{};
-    }
-
     /**
      * Reorders the spheres by cell of a grid of size @p h (z, then y, then x), so that
      * neighbours sit close in memory: the sweeps then hit the cache instead of memory.
@@ -105,6 +89,29 @@ namespace spall::dem
     }
   } // namespace
 
+  Vec3
+  outward_normal (const PackingDomain &domain, const Vec3 &x, const double h)
+  {
+    Vec3 g;
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        Vec3 p = x, m = x;
+        p[d] += h;
+        m[d] -= h;
+        g[d] = domain.signed_distance (p) - domain.signed_distance (m);
+      }
+    const double n = norm (g);
+    return n > 0. ? (1. / n) * g : Vec3{};
+  }
+
+  RadiusRange::RadiusRange (const DensePackingSettings &s)
+    : r_min (2. * s.mean_radius / (1. + s.radius_ratio))
+    , r_max (s.radius_ratio * r_min)
+    // Uniform radii in [a, b]: E[r^3] = (b^4 - a^4) / (4 (b - a)).
+    , mean_cube (s.radius_ratio > 1. ? (std::pow (r_max, 4) - std::pow (r_min, 4)) / (4. * (r_max - r_min))
+                                     : std::pow (r_min, 3))
+  {}
+
   double
   domain_volume (const PackingDomain &domain, const std::size_t n_cells)
   {
@@ -125,19 +132,17 @@ namespace spall::dem
   std::vector<Sphere>
   dense_packing (const PackingDomain &domain, const DensePackingSettings &s, DensePackingStats *stats)
   {
-    const double r_min = 2. * s.mean_radius / (1. + s.radius_ratio), r_max = s.radius_ratio * r_min;
+    const RadiusRange radii (s);
+    const double r_min = radii.r_min, r_max = radii.r_max;
     // Volume cells of about half a mean radius (at most 4 million): the count of DEs
     // needs the volume to a fraction of a percent.
     const Vec3 box = domain.upper - domain.lower;
     const double cell = 0.5 * s.mean_radius;
     const double volume = domain_volume (
       domain, static_cast<std::size_t> (std::min (4e6, std::max (1e4, box.x * box.y * box.z / (cell * cell * cell)))));
-    // Uniform radii in [a, b]: E[r^3] = (b^4 - a^4) / (4 (b - a)).
-    const double mean_cube = s.radius_ratio > 1. ? (std::pow (r_max, 4) - std::pow (r_min, 4)) / (4. * (r_max - r_min))
-                                                 : std::pow (r_min, 3);
     const std::size_t n = s.count > 0 ? s.count
                                       : static_cast<std::size_t> (std::llround (
-                                          s.target_compactness * volume / (4. / 3. * M_PI * mean_cube)));
+                                          s.target_compactness * volume / (4. / 3. * M_PI * radii.mean_cube)));
     base::check_input (n > 0 && n < 2000000000, "dense packing: the region of volume " + std::to_string (volume) +
                                                   " m^3 gives " + std::to_string (n) + " DEs of mean radius " +
                                                   std::to_string (s.mean_radius) + " m");
@@ -145,7 +150,7 @@ namespace spall::dem
     std::uniform_real_distribution<double> unit (0., 1.);
     std::vector<double> radius (n);
     for (double &r : radius)
-      r = r_min + (r_max - r_min) * unit (random);
+      r = radii.draw (unit (random));
     base::check_input (volume > 0., "dense packing: the region is empty (volume 0)");
     std::vector<Vec3> x (n);
     for (Vec3 &c : x)
@@ -221,16 +226,13 @@ namespace spall::dem
         double worst_overlap = 0., worst_protrusion = 0.;
         for (const Pair &p : pairs)
           {
-            const Vec3 d = x[p.j] - x[p.i];
-            const double contact = r[p.i] + r[p.j], dist2 = norm_square (d);
-            if (dist2 >= contact * contact)
+            double overlap;
+            Vec3 move_i, move_j;
+            if (!overlap_moves (x[p.i], x[p.j], r[p.i], r[p.j], over_relaxation, overlap, move_i, move_j))
               continue;
-            const double dist = std::sqrt (dist2), overlap = contact - dist;
             worst_overlap = std::max (worst_overlap, overlap);
-            const Vec3 e = dist > 0. ? (1. / dist) * d : Vec3{1., 0., 0.};
-            const double vi = r[p.i] * r[p.i] * r[p.i], vj = r[p.j] * r[p.j] * r[p.j];
-            x[p.i] -= (over_relaxation * overlap * vj / (vi + vj)) * e;
-            x[p.j] += (over_relaxation * overlap * vi / (vi + vj)) * e;
+            x[p.i] -= move_i;
+            x[p.j] += move_j;
           }
         for (std::size_t i = 0; i < n; ++i)
           {

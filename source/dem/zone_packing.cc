@@ -4,6 +4,7 @@
 #include <spall/base/parameters.h>
 #include <spall/base/text.h>
 #include <spall/dem/dense_packing.h>
+#include <spall/dem/layered_packing.h>
 #include <spall/dem/zone_packing.h>
 #include <spall/io/file_text.h>
 #include <spall/io/vtu_writer.h>
@@ -23,10 +24,13 @@ namespace spall::dem
   declare_packing_parameters (dealii::ParameterHandler &prm)
   {
     prm.enter_subsection ("Packing");
-    base::declare_choice (prm, "Type", "fcc", "simple cubic|fcc|random loose|dense|file",
+    base::declare_choice (prm, "Type", "fcc", "simple cubic|fcc|random loose|dense|dense layered|file",
                           "Regular lattices (6 or 12 neighbours), random sequential addition "
                           "(loose, polydisperse), a dense disordered polydisperse packing "
-                          "(concrete, MODEL 2), or a packing file written by 'spall pack'.");
+                          "(concrete, MODEL 2), the same generated layer by layer by all the "
+                          "ranks together (for large zones under mpirun: the same DEs for any "
+                          "number of ranks, a different draw from 'dense'), or a packing file "
+                          "written by 'spall pack'.");
     base::declare_double (prm, "Radius", 0.01, 1e-6, 10., "m", "Mean DE radius.");
     base::declare_double (prm, "Radius ratio", 3., 1., 10., "-",
                           "R_max / R_min of the random and dense packings (radii uniform in between).");
@@ -67,7 +71,7 @@ namespace spall::dem
 
     ZonePacking
     dense_zone_packing (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh, const mesh::Region &zone,
-                        const std::string &where)
+                        const bool layered, const std::string &where)
     {
       DensePackingSettings settings;
       settings.mean_radius = prm.get_double ("Radius");
@@ -89,7 +93,8 @@ namespace spall::dem
       ZonePacking result;
       try
         {
-          result.spheres = dense_packing (domain, settings, &stats);
+          result.spheres =
+            layered ? layered_dense_packing (domain, settings, &stats) : dense_packing (domain, settings, &stats);
         }
       catch (const base::InputError &e)
         {
@@ -150,8 +155,8 @@ namespace spall::dem
                                               mesh.upper_corner (), keep,
                                               static_cast<std::size_t> (prm.get_integer ("Maximum number of DEs")),
                                               static_cast<std::uint64_t> (prm.get_integer ("Seed")));
-    else if (type == "dense")
-      packing = dense_zone_packing (prm, mesh, zone, packing_where);
+    else if (type == "dense" || type == "dense layered")
+      packing = dense_zone_packing (prm, mesh, zone, type == "dense layered", packing_where);
     else if (type == "file")
       {
         const std::string name = prm.get ("File");

@@ -140,6 +140,28 @@ namespace spall::scene
     }
 
     /**
+     * Refuses a value holding '{' in @p text (named @p label): deal.II takes such a value
+     * for a list of variants of a parameter study and checks it against no pattern, so
+     * that a stray '{' after a number ("0.2{") would pass until the run read it.
+     */
+    void
+    check_no_braces (const std::string &text, const std::string &label)
+    {
+      std::istringstream lines (text);
+      std::string line;
+      for (unsigned int number = 1; std::getline (lines, line); ++number)
+        {
+          std::string rest;
+          const std::string code = line.substr (0, line.find ('#'));
+          const std::size_t equals = code.find ('=');
+          if (first_word (code, rest) == "set" && equals != std::string::npos &&
+              code.find ('{', equals) != std::string::npos)
+            throw base::InputError (label + ", line " + std::to_string (number) + ": '" + base::trim (code) +
+                                    "': a value cannot hold '{'");
+        }
+    }
+
+    /**
      * The text of the file @p target included at @p where: it must not include another,
      * nor hold a subsection of @p switched_off (which only the scene's own text can lose).
      */
@@ -150,6 +172,7 @@ namespace spall::scene
       io::require_regular_file (target.string (), where + ": the included file");
       const std::string included = read_text (target.string (), "file included at " + where + ",");
       check_no_repeated_subsection (included, target.string () + " (included at " + where + ")");
+      check_no_braces (included, target.string () + " (included at " + where + ")");
       for (const auto &off : switched_off)
         {
           std::string copy = included, name;
@@ -210,11 +233,14 @@ namespace spall::scene
   {
     std::string original = read_text (path, "scene file");
     check_no_repeated_subsection (original, path);
+    check_no_braces (original, path);
     // A subsection switched off is taken out of the text here (its lines blanked).
     std::vector<std::vector<std::string>> switched_off;
     for (const std::string &setting : settings)
       {
         const Setting s = parse_setting (setting);
+        base::check_input (s.value.find ('{') == std::string::npos,
+                           "--set '" + setting + "' (for " + path + "): a value cannot hold '{'");
         if (s.value == "off")
           {
             blank_subsection (original, s.path);

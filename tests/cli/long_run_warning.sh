@@ -22,7 +22,7 @@ end
 PRM
 "$spall" run "$work/slow.prm" --output "$work/out" > "$work/log" 2>&1 &
 pid=$!
-for _ in $(seq 1 300); do
+for _ in $(seq 1 1200); do  # up to 2 minutes: CI runs heavy tests beside it
   grep -q "steps of" "$work/log" && break
   sleep 0.1
 done

@@ -1,5 +1,6 @@
 // The cell grid finds every pair within its cell size, also when a few points are far
-// away or not finite (it then keeps only the occupied cells).
+// away or not finite (it then keeps only the occupied cells), point by point and cell
+// by cell.
 #include <spall/dem/cell_grid.h>
 
 #include <gtest/gtest.h>
@@ -15,16 +16,23 @@ namespace
   using spall::dem::Vec3;
 
   std::set<std::pair<std::size_t, std::size_t>>
-  close_pairs_by_grid (const std::vector<Vec3> &p, const double reach, bool &sparse)
+  close_pairs_by_grid (const std::vector<Vec3> &p, const double reach, bool &sparse, const bool by_cell = false)
   {
     CellGrid grid;
     grid.build (p, p.size (), reach);
     sparse = grid.is_sparse ();
     std::set<std::pair<std::size_t, std::size_t>> found;
-    grid.for_each_candidate_pair ([&] (const std::size_t i, const std::size_t j) {
-      EXPECT_LT (i, j);
-      EXPECT_TRUE (found.insert ({i, j}).second) << "pair visited twice";
-    });
+    const auto visit = [&] (const std::size_t i, const std::size_t j) {
+      EXPECT_NE (i, j);
+      EXPECT_TRUE (found.insert ({std::min (i, j), std::max (i, j)}).second) << "pair visited twice";
+    };
+    if (by_cell)
+      grid.for_each_candidate_pair_by_cell (visit);
+    else
+      grid.for_each_candidate_pair ([&] (const std::size_t i, const std::size_t j) {
+        EXPECT_LT (i, j);
+        visit (i, j);
+      });
     std::set<std::pair<std::size_t, std::size_t>> close;
     for (const auto &[i, j] : found)
       if (norm (p[i] - p[j]) <= reach)
@@ -62,6 +70,7 @@ namespace
     EXPECT_FALSE (sparse);
     EXPECT_EQ (by_grid, close_pairs_by_brute_force (p, 0.008));
     EXPECT_GT (by_grid.size (), 1000u);
+    EXPECT_EQ (close_pairs_by_grid (p, 0.008, sparse, true), by_grid);
   }
 
   TEST (CellGrid, KeepsItsCellsWhenAFewPointsAreFarAwayOrNotFinite)
@@ -77,5 +86,6 @@ namespace
     const auto expected = close_pairs_by_brute_force (p, 0.008);
     EXPECT_EQ (by_grid, expected);
     EXPECT_EQ (expected.count ({10, 11}), 1u);
+    EXPECT_EQ (close_pairs_by_grid (p, 0.008, sparse, true), expected);
   }
 } // namespace

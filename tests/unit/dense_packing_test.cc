@@ -4,6 +4,7 @@
 // seed, and lambda giving an interior coordination of 12.
 #include <spall/dem/dense_packing.h>
 #include <spall/dem/packing_report.h>
+#include <spall/dem/layered_packing.h>
 #include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
 
@@ -25,20 +26,24 @@ namespace
 
   dem::PackingReport
   pack_and_report (const dem::PackingDomain &domain, const double mean_radius, const std::uint64_t seed,
-                   std::vector<dem::Sphere> *out = nullptr)
+                   std::vector<dem::Sphere> *out = nullptr, const bool layered = false,
+                   dem::DensePackingStats *stats_out = nullptr)
   {
     dem::DensePackingSettings settings;
     settings.mean_radius = mean_radius;
     settings.seed = seed;
     dem::DensePackingStats stats;
     const auto start = std::chrono::steady_clock::now ();
-    auto spheres = dem::dense_packing (domain, settings, &stats);
+    auto spheres =
+      layered ? dem::layered_dense_packing (domain, settings, &stats) : dem::dense_packing (domain, settings, &stats);
     const double seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
     EXPECT_TRUE (stats.converged) << stats.iterations << " iterations";
     const dem::PackingReport report = dem::analyse_packing (spheres, domain, stats.volume);
     std::cout << report.text () << "; " << stats.iterations << " iterations, " << seconds << " s\n";
     if (out)
       *out = std::move (spheres);
+    if (stats_out)
+      *stats_out = stats;
     return report;
   }
 
@@ -100,5 +105,36 @@ namespace
         EXPECT_EQ (a[i].radius, b[i].radius);
       }
     EXPECT_NE (a[0].centre.x, c[0].centre.x);
+  }
+
+  // The layered generator (layered_packing.h) on one rank: the same targets, and the same
+  // figures as the whole-zone generator within what two draws differ by. The
+  // compactness itself varies by about 0.01 with the draw of 3,700 radii (their mean
+  // by 0.5 %), so the radii's shrink factor is compared instead: it says how near
+  // jamming each relaxation got, and the layered one must get as near (measured: 0.999
+  // layered, 0.9910 whole).
+  TEST (LayeredDensePacking, BoxMeetsTheTargetsAndMatchesTheWholeZoneGenerator)
+  {
+    const auto domain = box ({0, 0, 0}, {0.2, 0.1, 0.1});
+    dem::DensePackingStats layered_stats, whole_stats;
+    const dem::PackingReport layered = pack_and_report (domain, 0.004, 1, nullptr, true, &layered_stats);
+    const dem::PackingReport whole = pack_and_report (domain, 0.004, 1, nullptr, false, &whole_stats);
+    expect_targets (layered);
+    EXPECT_GE (layered_stats.radius_scale, whole_stats.radius_scale - 0.002);
+    EXPECT_NEAR (layered.lambda, whole.lambda, 0.015 * whole.lambda);
+    EXPECT_NEAR (static_cast<double> (layered.count), static_cast<double> (whole.count), 0.01 * whole.count);
+    EXPECT_NEAR (layered_stats.volume, whole_stats.volume, 1e-3 * whole_stats.volume);
+  }
+
+  TEST (LayeredDensePacking, LShapedBlockMeetsTheTargets)
+  {
+    mesh::HostMesh host;
+    const unsigned int cells[3] = {1, 1, 1};
+    host.create_box ({0, 0, 0}, {0.16, 0.16, 0.06}, cells);
+    const mesh::Region zone =
+      mesh::Region::parse ("box 0 0 0 0.16 0.16 0.06 minus box 0.08 0.08 -1 1 1 1", "test", host);
+    const dem::PackingDomain l_shape{{0, 0, 0}, {0.16, 0.16, 0.06},
+                                     [&zone] (const Vec3 &x) { return zone.signed_distance (x); }};
+    expect_targets (pack_and_report (l_shape, 0.004, 3, nullptr, true));
   }
 } // namespace

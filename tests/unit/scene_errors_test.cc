@@ -242,6 +242,14 @@ namespace
     EXPECT_NE (m.find ("narrowest width in the mesh is 0.05"), std::string::npos) << m;
   }
 
+  // deal.II checks no pattern for a value holding '{' (a variant list of a parameter
+  // study): found by the fuzz test as an internal error at the first read.
+  TEST (SceneErrors, AValueWithABraceIsRefused)
+  {
+    const std::string m = error_of ("subsection Concrete\n set Poisson's ratio = 0.2{\nend\n" + dem);
+    EXPECT_NE (m.find ("line 2: 'set Poisson's ratio = 0.2{': a value cannot hold '{'"), std::string::npos) << m;
+  }
+
   TEST (SceneErrors, TimeStepFactorAboveOneIsRefused)
   {
     const std::string m = error_of ("subsection Simulation\n set Time step factor = 1.5\nend\n" + dem);

@@ -3,6 +3,7 @@
 #include <spall/base/vec3.h>
 #include <spall/dem/test_packings.h>
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -57,4 +58,38 @@ namespace spall::dem
 
   /** Volume of @p domain, by counting the centres of a fine grid of cells. */
   double domain_volume (const PackingDomain &domain, std::size_t n_cells = 4000000);
+
+  /** The radii a dense packing draws: uniform in [r_min, r_max], with E[r^3]. */
+  struct RadiusRange
+  {
+    double r_min, r_max, mean_cube;
+    explicit RadiusRange (const DensePackingSettings &settings);
+    double draw (double unit_random) const { return r_min + (r_max - r_min) * unit_random; }
+  };
+
+  /**
+   * The moves that remove the overlap of spheres i and j (centres @p xi, @p xj, radii
+   * @p ri, @p rj), over-relaxed by @p over_relaxation: i moves away from j by its share
+   * (the other's volume over both), j away from i by the rest. False where they do not
+   * overlap; @p overlap receives the overlap.
+   */
+  inline bool
+  overlap_moves (const Vec3 &xi, const Vec3 &xj, const double ri, const double rj, const double over_relaxation,
+                 double &overlap, Vec3 &move_i, Vec3 &move_j)
+  {
+    const Vec3 d = xj - xi;
+    const double contact = ri + rj, dist2 = norm_square (d);
+    if (dist2 >= contact * contact)
+      return false;
+    const double dist = std::sqrt (dist2);
+    overlap = contact - dist;
+    const Vec3 e = dist > 0. ? (1. / dist) * d : Vec3{1., 0., 0.};
+    const double vi = ri * ri * ri, vj = rj * rj * rj;
+    move_i = (over_relaxation * overlap * vj / (vi + vj)) * e;
+    move_j = (over_relaxation * overlap * vi / (vi + vj)) * e;
+    return true;
+  }
+
+  /** Outward unit normal of the domain's surface at @p x, by central differences of step @p h. */
+  Vec3 outward_normal (const PackingDomain &domain, const Vec3 &x, double h);
 } // namespace spall::dem
