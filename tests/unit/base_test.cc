@@ -126,4 +126,22 @@ namespace
     // Terms up to 2^30 (1e9): the long double reference holds their sum to about 1e-6.
     EXPECT_NEAR (forward.value (), static_cast<double> (reference), 1e-5);
   }
+
+  // The conversion of a scaled term to integer units gives what libgcc's does, bit
+  // for bit, over the whole range of terms (|term| from 2^-70 to 2^66).
+  TEST (ExactSum, UnitsAreThoseOfTheCompilersConversion)
+  {
+    std::mt19937_64 random (12);
+    std::uniform_real_distribution<double> mantissa (1., 2.);
+    std::uniform_int_distribution<int> exponent (-10, 126);
+    for (int k = 0; k < 200000; ++k)
+      {
+        const double v = std::ldexp (mantissa (random), exponent (random)) * (k % 2 ? -1. : 1.);
+        const __int128 expected = static_cast<__int128> (v);
+        const __int128 units = spall::base::ExactSum::units_of (v);
+        ASSERT_TRUE (units == expected) << "v = " << v;
+      }
+    for (const double edge : {0x1p63, -0x1p63, 0x1p63 - 1024., -(0x1p63 - 1024.), 0x1p64, 0x1p126 * 1.9999, 0.5, -0.5, 0.})
+      EXPECT_TRUE (spall::base::ExactSum::units_of (edge) == static_cast<__int128> (edge)) << edge;
+  }
 } // namespace
