@@ -126,11 +126,10 @@ add_cli_test(few_des_per_rank few_des_per_rank.sh mpi 120 ${PROJECT_SOURCE_DIR})
 # `spall report` draws a run's history and damage ([ux]).
 add_cli_test(report report.sh unit 120 ${PROJECT_SOURCE_DIR}/prm/quickstart.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output/report)
 
-# The command line (label unit): no run overwrites an earlier one without --force.
-add_test(NAME cli/refuses_to_overwrite
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_overwrite.sh $<TARGET_FILE:spall>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/verification/bar_wave.prm ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
-set_tests_properties(cli/refuses_to_overwrite PROPERTIES LABELS unit)
+# No run overwrites an earlier one without --force. Each cli test has a directory of
+# its own: one that removed cli_output/ removed the others' while they ran.
+add_cli_test(refuses_to_overwrite no_overwrite.sh unit 120 ${CMAKE_CURRENT_SOURCE_DIR}/verification/bar_wave.prm
+             ${CMAKE_CURRENT_BINARY_DIR}/cli_output/no_overwrite)
 
 # Checkpoint and restart (labels verification, mpi): a run stopped by SIGTERM and
 # resumed with --restart ends with the same history.csv and VTU bytes as one that was
