@@ -73,11 +73,11 @@ namespace spall::dem
   }
 
   void
-  CohesiveLinks::scale_stiffnesses (const ParticleStore &p, const std::vector<double> &factor_by_id)
+  CohesiveLinks::scale_stiffnesses (const std::vector<double> &factor)
   {
     for (std::size_t l = 0; l < size (); ++l)
       {
-        const double f = 0.5 * (factor_by_id[p.global_id[first[l]]] + factor_by_id[p.global_id[second[l]]]);
+        const double f = 0.5 * (factor[first[l]] + factor[second[l]]);
         normal_stiffness[l] *= f;
         shear_stiffness[l] *= f;
       }

@@ -144,7 +144,7 @@ namespace spall::dem
                                "correction (E would come out about 8 % high); include "
                                "prm/calibration/dense_packing_surface.prm, or constants of your own "
                                "'spall calibrate elastic' with the correction");
-    take_owned (pack (prm, scene_file, lambda_given, compactness_given));
+    place_packing (prm, scene_file, lambda_given, compactness_given);
 
     base::for_each_instance (prm, contents, "DEM", "Imposed velocity", scene_file,
                              [&] (const std::string &name, const std::string &at) {
@@ -165,9 +165,12 @@ namespace spall::dem
     built_reach = ghost_reach ();
     ghosts.build (particles, built_reach);
     cohesive.create (particles, lambda, law);
-    if (!surface_factors.empty ())
+    if (surface_correction.exponent != 0.)
       {
-        cohesive.scale_stiffnesses (particles, surface_factors);
+        // The owned DEs' factors, and through the ghost layer their copies'.
+        surface_factors.resize (particles.size (), 1.);
+        ghosts.update (surface_factors);
+        cohesive.scale_stiffnesses (surface_factors);
         surface_factors = {};
       }
     read_link_laws (prm, contents, scene_file);
@@ -271,62 +274,6 @@ namespace spall::dem
                        where + ": every DE starts behind the wall (its centre past the surface): a plane's "
                                "'Normal' must point towards the DEs (flip its sign), and a box or a sphere must "
                                "lie outside the DEs, a cylinder too unless 'Side = inside'");
-  }
-
-  std::vector<Sphere>
-  DemPart::pack (dealii::ParameterHandler &prm, const std::string &scene_file,
-                 const std::optional<double> &lambda_given, const std::optional<double> &compactness_given)
-  {
-    const std::string where = scene_file + ", subsection 'DEM'";
-    ZonePacking packing = pack_zone (prm, *host, scene_file);
-    auto chosen = [&] (const std::optional<double> &given, const std::optional<double> &measured,
-                       const char *entry) {
-      base::check_input (given || measured, where + ", entry '" + entry + "': 'auto' needs a dense "
-                                             "packing (Packing/Type = dense or dense layered, or a file written by "
-                                             "'spall pack') that measures it; lambda needs interior "
-                                             "DEs, farther than 3 R_max from the surface");
-      return given ? *given : *measured;
-    };
-    lambda = chosen (lambda_given, packing.lambda, "Interaction coefficient");
-    compactness = chosen (compactness_given, packing.compactness, "Compactness");
-    packing_report = packing.report;
-    std::vector<Sphere> &spheres = packing.spheres;
-    // A DE without any cohesive link would be a loose grain inside the concrete (and
-    // flies off under any motion): such packing defects are dropped. Every rank packs
-    // and checks the whole zone, so the global ids do not depend on the ranks.
-    ParticleStore trial;
-    for (std::size_t s = 0; s < spheres.size (); ++s)
-      trial.add (s, spheres[s].centre, spheres[s].radius);
-    std::vector<std::uint32_t> partners;
-    std::vector<double> factors;
-    if (surface_correction.exponent == 0.)
-      partners = CohesiveLinks::count_partners (trial, lambda); // no link stored ([mpi])
-    else
-      {
-        // The correction weighs each DE's links: they are made, over the whole zone.
-        CohesiveLinks trial_links;
-        trial_links.create (trial, lambda, law);
-        partners = trial.n_initial_links;
-        base::check_input (static_cast<bool> (packing.signed_distance),
-                           where + ", entry 'Surface stiffness correction': it needs the surface of the "
-                                   "DEM zone, which a gmsh mesh has only for a 'Zone' of boxes, spheres "
-                                   "and cylinders");
-        std::vector<double> depth (spheres.size ());
-        for (std::size_t s = 0; s < spheres.size (); ++s)
-          depth[s] = -packing.signed_distance (spheres[s].centre);
-        factors = surface_stiffness_factors (trial, trial_links, compactness, depth, 3. * trial.max_radius (),
-                                             surface_correction);
-      }
-    std::vector<Sphere> kept;
-    for (std::size_t s = 0; s < spheres.size (); ++s)
-      if (partners[s] > 0 || spheres.size () == 1)
-        {
-          kept.push_back (spheres[s]);
-          if (!factors.empty ())
-            surface_factors.push_back (factors[s]);
-        }
-    n_dropped = spheres.size () - kept.size ();
-    return kept;
   }
 
   double

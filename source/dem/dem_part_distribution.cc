@@ -65,9 +65,24 @@ namespace spall::dem
     n_global = spheres.size ();
     const std::vector<unsigned int> owner = place_in_cells (*host, centres);
     const unsigned int me = parallel::this_rank ();
+    std::vector<double> by_id = std::move (surface_factors);
     for (std::size_t s = 0; s < spheres.size (); ++s)
       if (owner[s] == me || (owner[s] == mesh::HostMesh::outside && me == 0))
-        particles.add (s, spheres[s].centre, spheres[s].radius);
+        {
+          particles.add (s, spheres[s].centre, spheres[s].radius);
+          if (!by_id.empty ())
+            surface_factors.push_back (by_id[s]);
+        }
+  }
+
+  void
+  DemPart::distribute_pieces ()
+  {
+    std::vector<Vec3> placed = particles.owned_positions ();
+    const std::vector<unsigned int> destination = place_in_cells (*host, placed);
+    CohesiveLinks none;
+    std::vector<ContactLinks::State> no_contacts;
+    migrate (particles, destination, none, nullptr, no_contacts);
   }
 
   double

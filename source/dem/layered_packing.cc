@@ -47,7 +47,10 @@ namespace spall::dem
     {
     public:
       LayeredPacker (const PackingDomain &domain, const DensePackingSettings &settings);
-      std::vector<Sphere> run (DensePackingStats &stats);
+      /** This rank's DEs at the end, with their final radii. */
+      std::vector<Record> run (DensePackingStats &stats);
+      /** The number of DEs, on all ranks. */
+      std::size_t n_des () const { return n_global; }
 
     private:
       /** The blocks' volumes and counts, the slabs, and this rank's DEs. */
@@ -70,7 +73,6 @@ namespace spall::dem
       void refresh_copies ();
       /** Largest squared moves of an owned DE since the fine and the coarse rebuild. */
       std::array<double, 2> largest_moves () const;
-      std::vector<Sphere> gather () const;
 
       bool owned (const std::size_t i) const { return i >= own_begin && i < own_end; }
 
@@ -518,7 +520,7 @@ namespace spall::dem
       return own;
     }
 
-    std::vector<Sphere>
+    std::vector<Record>
     LayeredPacker::run (DensePackingStats &stats)
     {
       std::vector<Record> drawn = share_layers_and_draw ();
@@ -564,30 +566,47 @@ namespace spall::dem
             }
         }
       stats.radius_scale = size;
-      return gather ();
+      return owned_records (true);
     }
 
-    std::vector<Sphere>
-    LayeredPacker::gather () const
+    /** The rank's DEs of a packing and how many there are in all; checks that none was lost. */
+    std::vector<Record>
+    run_packer (const PackingDomain &domain, const DensePackingSettings &settings, DensePackingStats *stats)
     {
-      const std::vector<Record> own = owned_records (true);
-      const std::vector<Record> all = n_ranks > 1 ? parallel::all_gather (own) : own;
-      base::check_input (all.size () == n_global, "dense packing: DEs lost between the layers");
-      std::vector<Sphere> spheres (n_global);
-      for (const Record &rec : all)
-        spheres[rec.id] = {rec.x, rec.radius};
-      return spheres;
+      DensePackingStats result;
+      LayeredPacker packer (domain, settings);
+      std::vector<Record> own = packer.run (result);
+      base::check_input (parallel::sum (own.size ()) == packer.n_des (), "dense packing: DEs lost between the layers");
+      if (stats)
+        *stats = result;
+      return own;
     }
   } // namespace
 
   std::vector<Sphere>
   layered_dense_packing (const PackingDomain &domain, const DensePackingSettings &settings, DensePackingStats *stats)
   {
-    DensePackingStats result;
-    LayeredPacker packer (domain, settings);
-    std::vector<Sphere> spheres = packer.run (result);
-    if (stats)
-      *stats = result;
+    const std::vector<Record> own = run_packer (domain, settings, stats);
+    const std::vector<Record> all = parallel::n_ranks () > 1 ? parallel::all_gather (own) : own;
+    std::vector<Sphere> spheres (all.size ());
+    for (const Record &rec : all)
+      spheres[rec.id] = {rec.x, rec.radius};
+    return spheres;
+  }
+
+  std::vector<Sphere>
+  layered_dense_packing_piece (const PackingDomain &domain, const DensePackingSettings &settings,
+                               std::vector<std::uint64_t> &ids, DensePackingStats *stats)
+  {
+    const std::vector<Record> own = run_packer (domain, settings, stats);
+    std::vector<Sphere> spheres;
+    spheres.reserve (own.size ());
+    ids.clear ();
+    for (const Record &rec : own)
+      {
+        spheres.push_back ({rec.x, rec.radius});
+        ids.push_back (rec.id);
+      }
     return spheres;
   }
 } // namespace spall::dem

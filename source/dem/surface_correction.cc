@@ -1,4 +1,6 @@
+#include <spall/base/exact_sum.h>
 #include <spall/dem/surface_correction.h>
+#include <spall/parallel/reductions.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,32 +11,53 @@ namespace spall::dem
   namespace
   {
     /**
-     * The mean of @p density over the DEs deeper than @p interior_depth; over the deeper
-     * half of the deepest if fewer than 10 are (a part too thin to have an interior).
+     * The mean of @p density over the first @p n_counted DEs deeper than
+     * @p interior_depth, over all ranks if @p ranks_together; over the deeper half of
+     * the deepest if fewer than 10 are (a part too thin to have an interior). An exact
+     * sum: the same mean for any split of the DEs.
      */
     double
-    bulk_value (const std::vector<double> &density, const std::vector<double> &depth, const double interior_depth)
+    bulk_value (const std::vector<double> &density, const std::vector<double> &depth, const double interior_depth,
+                const std::size_t n_counted, const bool ranks_together)
     {
-      const std::size_t interior =
-        static_cast<std::size_t> (std::count_if (depth.begin (), depth.end (), [&] (double d) { return d > interior_depth; }));
-      const double threshold =
-        interior >= 10 ? interior_depth : 0.5 * *std::max_element (depth.begin (), depth.end ());
-      double sum = 0.;
+      std::size_t interior = 0;
+      double deepest = 0., largest = 0.;
+      for (std::size_t i = 0; i < n_counted; ++i)
+        {
+          interior += depth[i] > interior_depth;
+          deepest = std::max (deepest, depth[i]);
+          largest = std::max (largest, density[i]);
+        }
+      if (ranks_together)
+        {
+          interior = parallel::sum (interior);
+          deepest = parallel::max (deepest);
+          largest = parallel::max (largest);
+        }
+      if (largest <= 0.)
+        return 0.;
+      const double threshold = interior >= 10 ? interior_depth : 0.5 * deepest;
+      std::vector<base::ExactSum> sum (1); // of density / largest: terms up to 1, nothing lost
       std::size_t count = 0;
-      for (std::size_t i = 0; i < density.size (); ++i)
+      for (std::size_t i = 0; i < n_counted; ++i)
         if (depth[i] > threshold)
           {
-            sum += density[i];
+            sum[0].add (density[i] / largest);
             ++count;
           }
-      return count > 0 ? sum / static_cast<double> (count) : 0.;
+      if (ranks_together)
+        {
+          parallel::sum_in_place (sum);
+          count = parallel::sum (count);
+        }
+      return count > 0 ? largest * sum[0].value () / static_cast<double> (count) : 0.;
     }
   } // namespace
 
   std::vector<double>
   surface_stiffness_factors (const ParticleStore &all, const CohesiveLinks &links, const double compactness,
                              const std::vector<double> &depth, const double interior_depth,
-                             const SurfaceCorrection &correction)
+                             const SurfaceCorrection &correction, const std::optional<std::size_t> owned_of_pieces)
   {
     const std::size_t n = all.size ();
     std::vector<double> own (n, 0.), volume (n);
@@ -59,7 +82,8 @@ namespace spall::dem
     std::vector<double> density (n);
     for (std::size_t i = 0; i < n; ++i)
       density[i] = stiffness[i] / tributary[i];
-    const double bulk = bulk_value (density, depth, interior_depth);
+    const std::size_t counted = owned_of_pieces.value_or (n);
+    const double bulk = bulk_value (density, depth, interior_depth, counted, owned_of_pieces.has_value ());
     std::vector<double> factor (n, 1.);
     if (bulk <= 0.)
       return factor;

@@ -2,21 +2,16 @@
 
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
-#include <spall/base/text.h>
 #include <spall/dem/dense_packing.h>
 #include <spall/dem/layered_packing.h>
 #include <spall/dem/zone_packing.h>
-#include <spall/io/file_text.h>
-#include <spall/io/vtu_writer.h>
 #include <spall/mesh/host_mesh.h>
 #include <spall/mesh/region.h>
+#include <spall/parallel/reductions.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace spall::dem
 {
@@ -71,7 +66,7 @@ namespace spall::dem
 
     ZonePacking
     dense_zone_packing (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh, const mesh::Region &zone,
-                        const bool layered, const std::string &where)
+                        const bool layered, const PackingHeld held, const std::string &where)
     {
       DensePackingSettings settings;
       settings.mean_radius = prm.get_double ("Radius");
@@ -91,10 +86,14 @@ namespace spall::dem
         }
       DensePackingStats stats;
       ZonePacking result;
+      result.in_pieces = layered && held == PackingHeld::in_pieces;
       try
         {
-          result.spheres =
-            layered ? layered_dense_packing (domain, settings, &stats) : dense_packing (domain, settings, &stats);
+          if (result.in_pieces)
+            result.spheres = layered_dense_packing_piece (domain, settings, result.ids, &stats);
+          else
+            result.spheres =
+              layered ? layered_dense_packing (domain, settings, &stats) : dense_packing (domain, settings, &stats);
         }
       catch (const base::InputError &e)
         {
@@ -103,18 +102,20 @@ namespace spall::dem
       base::check_input (stats.converged, where + ": the dense packing did not converge in " +
                                             std::to_string (stats.iterations) +
                                             " iterations; lower 'Target compactness'");
-      result.report = analyse_packing (result.spheres, domain, stats.volume);
-      // The final state, measured on every pair: the guarantee of the packing.
-      base::check_input (result.report->max_protrusion <= settings.protrusion_tolerance &&
-                           result.report->max_overlap <= settings.overlap_tolerance,
-                         where + ": the dense packing ended with an overlap of " +
-                           std::to_string (result.report->max_overlap) + " R_min and a protrusion of " +
-                           std::to_string (result.report->max_protrusion) +
-                           " R_min, above the tolerances; lower 'Target compactness'");
-      if (result.report->lambda_measured)
-        result.lambda = result.report->lambda;
-      result.compactness = result.report->compactness;
+      const ZonePacking::ReportToMake to_make{stats.volume, settings.overlap_tolerance,
+                                              settings.protrusion_tolerance, where};
+      if (result.in_pieces)
+        result.report_to_make = to_make;
+      else
+        adopt_dense_report (result, analyse_packing (result.spheres, domain, stats.volume), to_make);
       return result;
+    }
+
+    /** The number of DEs of @p packing, on all ranks if it is in pieces. */
+    std::size_t
+    held_count (const ZonePacking &packing)
+    {
+      return packing.in_pieces ? parallel::sum (packing.spheres.size ()) : packing.spheres.size ();
     }
 
     /** Refuses DEs of @p radius that cannot fit the zone (within the mesh's box) even once. */
@@ -135,8 +136,25 @@ namespace spall::dem
     }
   } // namespace
 
+  void
+  adopt_dense_report (ZonePacking &packing, const PackingReport &report, const ZonePacking::ReportToMake &to_make)
+  {
+    // The final state, measured on every pair: the guarantee of the packing.
+    base::check_input (report.max_protrusion <= to_make.protrusion_tolerance &&
+                         report.max_overlap <= to_make.overlap_tolerance,
+                       to_make.where + ": the dense packing ended with an overlap of " +
+                         std::to_string (report.max_overlap) + " R_min and a protrusion of " +
+                         std::to_string (report.max_protrusion) +
+                         " R_min, above the tolerances; lower 'Target compactness'");
+    packing.report = report;
+    if (report.lambda_measured)
+      packing.lambda = report.lambda;
+    packing.compactness = report.compactness;
+  }
+
   ZonePacking
-  pack_zone (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh, const std::string &scene_file)
+  pack_zone (dealii::ParameterHandler &prm, const mesh::HostMesh &mesh, const std::string &scene_file,
+             const PackingHeld held)
   {
     const std::string where = scene_file + ", subsection 'DEM'";
     const std::string packing_where = scene_file + ", subsection 'DEM/Packing'";
@@ -156,7 +174,7 @@ namespace spall::dem
                                               static_cast<std::size_t> (prm.get_integer ("Maximum number of DEs")),
                                               static_cast<std::uint64_t> (prm.get_integer ("Seed")));
     else if (type == "dense" || type == "dense layered")
-      packing = dense_zone_packing (prm, mesh, zone, type == "dense layered", packing_where);
+      packing = dense_zone_packing (prm, mesh, zone, type == "dense layered", held, packing_where);
     else if (type == "file")
       {
         const std::string name = prm.get ("File");
@@ -165,8 +183,9 @@ namespace spall::dem
           std::filesystem::path (scene_file).parent_path () / std::filesystem::path (name);
         try
           {
-            packing = read_packing_file (path.string ());
-            base::check_input (!packing.spheres.empty (), "the packing file '" + path.string () + "' holds no DE");
+            packing = held == PackingHeld::in_pieces ? read_packing_file_piece (path.string ())
+                                                     : read_packing_file (path.string ());
+            base::check_input (held_count (packing) > 0, "the packing file '" + path.string () + "' holds no DE");
           }
         catch (const base::InputError &e)
           {
@@ -177,7 +196,7 @@ namespace spall::dem
       packing.spheres = lattice_packing (type == "fcc" ? LatticeType::face_centred : LatticeType::simple_cubic,
                                          radius, mesh.lower_corner (), mesh.upper_corner (), keep);
     prm.leave_subsection ();
-    base::check_input (!packing.spheres.empty (),
+    base::check_input (held_count (packing) > 0,
                        where + ": the DEM zone '" + zone.description () + "' holds no DE of radius " +
                          std::to_string (radius) + " m; check 'Zone', the mesh and 'Packing/Radius'");
     try
@@ -187,67 +206,6 @@ namespace spall::dem
     catch (const base::InputError &)
       {
         // A gmsh mesh with a zone of no closed-form surface: not known.
-      }
-    return packing;
-  }
-
-  void
-  write_packing_file (const std::string &filename, const ZonePacking &packing)
-  {
-    std::ostringstream out;
-    out << "# spall packing: x y z r [m], one DE per line\n";
-    char line[128];
-    if (packing.report)
-      out << "# " << packing.report->text () << "\n";
-    for (const auto &[name, value] : {std::pair{"lambda", packing.lambda}, std::pair{"compactness", packing.compactness}})
-      if (value)
-        {
-          std::snprintf (line, sizeof line, "# %s %.17g\n", name, *value);
-          out << line;
-        }
-    for (const Sphere &s : packing.spheres)
-      {
-        std::snprintf (line, sizeof line, "%.17g %.17g %.17g %.17g\n", s.centre.x, s.centre.y, s.centre.z, s.radius);
-        out << line;
-      }
-    io::write_file_atomically (filename, out.str ());
-  }
-
-  ZonePacking
-  read_packing_file (const std::string &filename)
-  {
-    io::require_regular_file (filename, "the packing file");
-    std::ifstream in (filename);
-    base::check_input (in.good (), "cannot read the packing file '" + filename + "'");
-    ZonePacking packing;
-    std::vector<Sphere> &spheres = packing.spheres;
-    std::string text;
-    for (std::size_t number = 1; std::getline (in, text); ++number)
-      {
-        text = base::trim (text);
-        const std::string where = "packing file '" + filename + "', line " + std::to_string (number);
-        if (text.empty () || text[0] == '#')
-          {
-            std::istringstream line (text.substr (std::min<std::size_t> (1, text.size ())));
-            std::string name;
-            double value = 0.;
-            if (line >> name >> value && (name == "lambda" || name == "compactness"))
-              {
-                const bool is_lambda = name == "lambda";
-                base::check_input (is_lambda ? (value >= 1. && value <= 3.) : (value > 0.05 && value <= 1.),
-                                   where + ": " + name + " " + std::to_string (value) + " is outside " +
-                                     (is_lambda ? "[1, 3]" : "(0.05, 1]"));
-                (is_lambda ? packing.lambda : packing.compactness) = value;
-              }
-            continue;
-          }
-        std::istringstream line (text);
-        Sphere s;
-        std::string extra;
-        const bool ok = static_cast<bool> (line >> s.centre.x >> s.centre.y >> s.centre.z >> s.radius) &&
-                        !(line >> extra) && s.radius > 0. && std::isfinite (s.radius);
-        base::check_input (ok, where + ": expected 'x y z r' with r > 0, got '" + text + "'");
-        spheres.push_back (s);
       }
     return packing;
   }

@@ -9,6 +9,7 @@
 #include <spall/base/exact_sum.h>
 #include <spall/parallel/exchange.h>
 #include <spall/parallel/index_exchange.h>
+#include <spall/parallel/order_statistic.h>
 #include <spall/parallel/reductions.h>
 #include <spall/parallel/traffic.h>
 
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <set>
 
 namespace
@@ -262,5 +264,26 @@ namespace
     EXPECT_EQ (fragments[0].label, 10u);
     EXPECT_NEAR (fragments[0].mass, 15 * 4. / 3. * M_PI * 0.125 * 1000., 1e-9);
     EXPECT_EQ (fragments[1].n_des + fragments[2].n_des, 25u);
+  }
+
+  TEST (OrderStatistic, IsTheSameForValuesSplitUnevenlyAmongRanks)
+  {
+    std::mt19937_64 random (3);
+    std::uniform_real_distribution<double> ratio (1., 1.5);
+    std::vector<double> all (5001);
+    for (double &v : all)
+      v = ratio (random);
+    // Rank 0 holds the first fifth, the last rank the rest.
+    const unsigned int me = parallel::this_rank (), ranks = parallel::n_ranks ();
+    const std::size_t cut = ranks > 1 ? all.size () / 5 : all.size ();
+    const std::vector<double> mine = me == 0 ? std::vector<double> (all.begin (), all.begin () + cut)
+                                   : me == ranks - 1 ? std::vector<double> (all.begin () + cut, all.end ())
+                                                     : std::vector<double>{};
+    for (const std::size_t k : {std::size_t{1}, std::size_t{1000}, std::size_t{2500}, all.size ()})
+      {
+        std::vector<double> sorted = all;
+        std::nth_element (sorted.begin (), sorted.begin () + static_cast<long> (k - 1), sorted.end ());
+        EXPECT_EQ (parallel::kth_smallest (mine, k), sorted[k - 1]) << "k = " << k;
+      }
   }
 } // namespace

@@ -56,7 +56,7 @@ namespace
     EXPECT_NEAR (factor_at ({0.5, 0.5, 0.5}), expected (3. + 3. * 4., 4.), 1e-12);
     // A link's stiffness is scaled by the mean of its two DEs' factors.
     const auto k_before = links.normal_stiffness;
-    links.scale_stiffnesses (all, g);
+    links.scale_stiffnesses (g);
     for (std::size_t l = 0; l < links.size (); ++l)
       EXPECT_NEAR (links.normal_stiffness[l],
                    k_before[l] * 0.5 * (g[all.global_id[links.first[l]]] + g[all.global_id[links.second[l]]]),

@@ -34,17 +34,31 @@ namespace
       }
     EXPECT_EQ (*back.lambda, *packing.lambda);
     EXPECT_EQ (*back.compactness, *packing.compactness);
+    // Read as one rank's piece (the test runs on one): the same, with ids in order.
+    const dem::ZonePacking piece = dem::read_packing_file_piece (path);
+    EXPECT_TRUE (piece.in_pieces);
+    ASSERT_EQ (piece.spheres.size (), 2u);
+    EXPECT_EQ (piece.ids, (std::vector<std::uint64_t>{0, 1}));
+    EXPECT_EQ (piece.spheres[1].centre.z, packing.spheres[1].centre.z);
+    EXPECT_EQ (*piece.lambda, *packing.lambda);
 
-    std::ofstream (path) << "# a packing\n0 0 0 0.1\n0 0 1 -0.1\n";
-    try
-      {
-        dem::read_packing_file (path);
-        ADD_FAILURE () << "a negative radius was accepted";
-      }
-    catch (const spall::base::InputError &e)
-      {
-        EXPECT_NE (std::string (e.what ()).find (path + "', line 3"), std::string::npos) << e.what ();
-      }
+    // The last header value counts, by either reader; a bad line is named.
+    std::ofstream (path) << "# lambda 1.2\n0 0 0 0.1\n# lambda 1.4\n0 0 1 -0.1\n";
+    for (const bool in_pieces : {false, true})
+      try
+        {
+          in_pieces ? dem::read_packing_file_piece (path) : dem::read_packing_file (path);
+          ADD_FAILURE () << "a negative radius was accepted";
+        }
+      catch (const spall::base::InputError &e)
+        {
+          EXPECT_NE (std::string (e.what ()).find (path + "', line 4"), std::string::npos) << e.what ();
+        }
+    std::ofstream (path) << "# lambda 1.2\n0 0 0 0.1\n# lambda 1.4\n0 0 1 0.1";
+    EXPECT_EQ (*dem::read_packing_file (path).lambda, 1.4);
+    const dem::ZonePacking unterminated = dem::read_packing_file_piece (path);
+    EXPECT_EQ (*unterminated.lambda, 1.4);
+    EXPECT_EQ (unterminated.spheres.size (), 2u) << "the last line, without a newline, was lost";
   }
 
   TEST (PackingFile, SceneReadsBackWhatSpallPackWrote)

@@ -66,10 +66,10 @@ namespace spall::dem
      */
     static std::vector<std::uint32_t> count_partners (const ParticleStore &particles, double lambda);
     /**
-     * Multiplies K_N and K_S of every link by (g_I + g_J) / 2, @p factor_by_id indexed by
-     * the DEs' global ids (the surface correction, surface_correction.h).
+     * Multiplies K_N and K_S of every link by (g_I + g_J) / 2, @p factor indexed like the
+     * links' DEs, owned and ghosts (the surface correction, surface_correction.h).
      */
-    void scale_stiffnesses (const ParticleStore &particles, const std::vector<double> &factor_by_id);
+    void scale_stiffnesses (const std::vector<double> &factor);
 
     /** The state of one link as it travels with a migrating DE. */
     struct Record

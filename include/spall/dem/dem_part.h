@@ -116,20 +116,37 @@ namespace spall::dem
     /** Initial velocity, gravity, point loads, walls and probes. */
     void read_loads_and_probes (dealii::ParameterHandler &prm, const base::SceneContents &contents,
                                 const std::string &scene_file);
-    /** The packing of the DEM zone, every DE on every rank, global id = index. */
     /** Refuses a wall (subsection @p where) with every DE behind it: its normal the wrong way. Collective. */
     void check_wall_side (const RigidWall &wall, const std::string &where) const;
-    std::vector<Sphere> pack (dealii::ParameterHandler &prm, const std::string &scene_file,
-                              const std::optional<double> &lambda_given,
-                              const std::optional<double> &compactness_given);
-    /** Keeps the spheres whose centre lies in this rank's cells. */
+
+    // The DEs the part starts with (dem_part_packing.cc).
+    /**
+     * Packs the DEM zone, sets lambda and compactness ('auto': the packing's), drops the
+     * DEs without a cohesive partner and leaves each rank with the DEs of its cells and,
+     * under the surface correction, their factors (surface_factors). Collective.
+     */
+    void place_packing (dealii::ParameterHandler &prm, const std::string &scene_file,
+                        const std::optional<double> &lambda_given, const std::optional<double> &compactness_given);
+    /** The DEs of a whole packing that have a partner, every rank alike; global id = index. */
+    std::vector<Sphere> keep_linked (const ZonePacking &packing, const std::string &where);
+    /** Keeps the spheres of a whole packing whose centre lies in this rank's cells. */
     void take_owned (const std::vector<Sphere> &spheres);
+    /** This rank's piece of a packing, sent to the owners of its DEs' cells (emptied). Collective. */
+    void take_pieces (ZonePacking &packing);
+    /** The report of a dense packing in pieces, once distributed. Collective. */
+    void measure_pieces (ZonePacking &packing);
+    /** Each owned DE's number of partners (and its surface factor). Collective. */
+    std::vector<std::uint32_t> partners_of_pieces (const ZonePacking &packing, const std::string &where);
+    /** keep_linked() for a packing in pieces, with the global figures of the kept DEs. Collective. */
+    void drop_unlinked_pieces (const ZonePacking &packing, const std::string &where);
 
     // Distribution among ranks (dem_part_distribution.cc).
     /** Refreshes the ghosts and redistributes if a DE has moved by half the skin. */
     void update_distribution ();
     /** Migrates DEs to the owners of their cells, rebuilds ghosts and lists. Collective. */
     void redistribute ();
+    /** Sends the DEs of a packing's pieces, no link made yet, to the owners of their cells. Collective. */
+    void distribute_pieces ();
     /**
      * After the owned DEs, their links and @p contact_states are in place: their host
      * cells, the ghosts (within @p reach), the links' local indices, the groups, the
@@ -177,7 +194,7 @@ namespace spall::dem
     double density = 2400., compactness = 1., lambda = 1.;
     std::size_t n_dropped = 0;
     SurfaceCorrection surface_correction;
-    /** g_I of the surface correction by global id, from pack() to the links' creation. */
+    /** g_I of the surface correction of each owned DE, from place_packing() to the links' creation. */
     std::vector<double> surface_factors;
     std::optional<PackingReport> packing_report;
     std::optional<Gravity> gravity;

@@ -2,6 +2,7 @@
 
 #include <spall/dem/dense_packing.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace spall::dem
@@ -31,4 +32,10 @@ namespace spall::dem
    */
   std::vector<Sphere> layered_dense_packing (const PackingDomain &domain, const DensePackingSettings &settings,
                                            DensePackingStats *stats = nullptr);
+  /**
+   * The same packing, each rank left with its piece: the DEs of its slab of layers, and
+   * in @p ids their global ids (those of the whole packing's order). Collective.
+   */
+  std::vector<Sphere> layered_dense_packing_piece (const PackingDomain &domain, const DensePackingSettings &settings,
+                                                 std::vector<std::uint64_t> &ids, DensePackingStats *stats = nullptr);
 } // namespace spall::dem

@@ -3,6 +3,7 @@
 #include <spall/dem/dense_packing.h>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,4 +46,18 @@ namespace spall::dem
    */
   PackingReport analyse_packing (const std::vector<Sphere> &spheres, const PackingDomain &domain,
                                  double volume, double target_coordination = 12.);
+
+  struct ParticleStore;
+  /**
+   * The same figures for a packing held in pieces by the ranks: @p particles holds this
+   * rank's DEs (owned) and copies of the others' DEs within 3 R_max of them (ghosts);
+   * @p signed_distance is the domain's. Each pair is seen from its owned ends, the sums
+   * are exact (base::ExactSum) and lambda is an exact quantile over the ranks
+   * (parallel::kth_smallest): the same report for any number of ranks. Lambda, the
+   * counts, radii, overlap and protrusion are those analyse_packing() finds on the
+   * whole; compactness and fabric may differ from it in the last bits. Collective.
+   */
+  PackingReport analyse_packing_pieces (const ParticleStore &particles,
+                                        const std::function<double (const Vec3 &)> &signed_distance,
+                                        double volume, double target_coordination = 12.);
 } // namespace spall::dem

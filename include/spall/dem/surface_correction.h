@@ -3,6 +3,7 @@
 #include <spall/dem/cohesive_links.h>
 #include <spall/dem/particle_store.h>
 
+#include <optional>
 #include <vector>
 
 namespace spall::dem
@@ -29,12 +30,17 @@ namespace spall::dem
   };
 
   /**
-   * The factor g_I of every DE of @p all, whose links @p links are, the whole packing
-   * (every rank computes the same). @p depth: each DE's distance inside the zone's
-   * surface; the DEs deeper than @p interior_depth make the bulk (if fewer than 10, the
-   * deeper half of the deepest). Indexed like @p all.
+   * The factor g_I of every DE of @p all, whose links @p links are: the whole packing
+   * (every rank computes the same), or, given @p owned_of_pieces, this rank's piece: its
+   * first @p owned_of_pieces DEs, which alone make its share of the bulk, then copies
+   * of its neighbours' DEs as far as two link lengths, with the links among all of
+   * them (the factor is then right for the owned DEs only). @p depth: each DE's distance
+   * inside the zone's surface; the DEs deeper than @p interior_depth make the bulk (if
+   * fewer than 10, the deeper half of the deepest), a mean by an exact sum. Indexed like
+   * @p all. Collective given @p owned_of_pieces.
    */
   std::vector<double> surface_stiffness_factors (const ParticleStore &all, const CohesiveLinks &links,
                                                  double compactness, const std::vector<double> &depth,
-                                                 double interior_depth, const SurfaceCorrection &correction);
+                                                 double interior_depth, const SurfaceCorrection &correction,
+                                                 std::optional<std::size_t> owned_of_pieces = std::nullopt);
 } // namespace spall::dem
