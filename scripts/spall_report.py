@@ -6,7 +6,8 @@ usage: spall_report.py RUN_DIR      (what `spall report RUN_DIR` runs)
 
 Writes into RUN_DIR:
   report_energy.png   the energy ledger over time: kinetic, elastic, external work,
-                      dissipated, and the balance error
+                      dissipated; the dissipated energy split into fracture, friction,
+                      bond, plasticity and damping (stacked); and the balance error
   report_PART.png     each part's history columns (dem, bars, bond, solid, tie, ...), one
                       panel each: probes, walls' forces and displacements, reactions,
                       momenta, link counts
@@ -35,6 +36,7 @@ import spall_vtu  # noqa: E402
 
 ENERGY_COLUMNS = ["kinetic translational", "kinetic rotational", "elastic", "external work", "dissipated",
                   "energy balance error"]
+DISSIPATION_PREFIX = "dissipated: "
 
 
 def read_history(directory):
@@ -52,7 +54,7 @@ def read_history(directory):
 
 def plot_energy(directory, values):
     time = [1e3 * t for t in values["time"]]
-    figure, (ledger, error) = plt.subplots(1, 2, figsize=(11, 4))
+    figure, (ledger, split, error) = plt.subplots(1, 3, figsize=(15, 4))
     for column in ENERGY_COLUMNS[:-1]:
         if column in values:
             ledger.plot(time, values[column], label=column)
@@ -61,6 +63,7 @@ def plot_energy(directory, values):
     ledger.legend(fontsize=8)
     ledger.grid(True)
     ledger.set_title("energy ledger")
+    plot_dissipation_split(split, time, values)
     error.plot(time, values["energy balance error"], "r-")
     error.set_xlabel("time [ms]")
     error.set_ylabel("balance error [J]")
@@ -73,11 +76,26 @@ def plot_energy(directory, values):
     return name
 
 
+def plot_dissipation_split(axis, time, values):
+    """The dissipated energy by where it went, stacked: the mechanisms the run had."""
+    kinds = [(c[len(DISSIPATION_PREFIX):], values[c]) for c in values
+             if c.startswith(DISSIPATION_PREFIX) and any(v != 0. for v in values[c])]
+    if kinds:
+        axis.stackplot(time, [v for _, v in kinds], labels=[name for name, _ in kinds], alpha=0.8)
+        axis.legend(fontsize=8, loc="upper left")
+    else:
+        axis.text(0.5, 0.5, "nothing dissipated", ha="center", va="center", transform=axis.transAxes)
+    axis.set_xlabel("time [ms]")
+    axis.set_ylabel("energy [J]")
+    axis.grid(True)
+    axis.set_title("dissipated, by mechanism")
+
+
 def parts_of(columns):
-    """History columns by part: the prefix before ': ' (dem, bars, bond, ...)."""
+    """History columns by part: the prefix before ': ' (dem, bars, bond, ...); the ledger's split is not a part."""
     parts = {}
     for column in columns:
-        if ": " in column:
+        if ": " in column and not column.startswith(DISSIPATION_PREFIX):
             part, name = column.split(": ", 1)
             parts.setdefault(part, []).append((column, name))
     return parts

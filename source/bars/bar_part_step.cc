@@ -218,7 +218,8 @@ namespace spall::bars
     ledger.kinetic_translational += kinetic_translational;
     ledger.kinetic_rotational += kinetic_rotational;
     ledger.elastic += elastic;
-    ledger.dissipated += internal_work - elastic + damped;
+    ledger.dissipate (time::Dissipation::plasticity, internal_work - elastic);
+    ledger.dissipate (time::Dissipation::damping, damped);
     for (const auto &load : point_loads)
       ledger.external_work += load.work.work_done ();
     for (const auto &motion : imposed)

@@ -405,9 +405,9 @@ namespace spall::bond
         const double work = link.normal.work + link.tangential.work;
         // A detached link let go of what it held: all its work is spent.
         ledger.elastic += link.detached ? 0. : elastic;
-        ledger.dissipated += link.detached ? work : work - elastic;
+        ledger.dissipate (time::Dissipation::bond, link.detached ? work : work - elastic);
       }
-    ledger.dissipated += damped;
+    ledger.dissipate (time::Dissipation::damping, damped);
   }
 
   void

@@ -190,6 +190,7 @@ namespace spall::dem
       all[l] = record (l);
     out.put (all);
     out.put (slip_work);
+    out.put (break_work);
     out.put (n_separated);
   }
 
@@ -199,6 +200,7 @@ namespace spall::dem
     std::vector<Record> all;
     in.get (all);
     in.get (slip_work);
+    in.get (break_work);
     in.get (n_separated);
     clear_records ();
     first.clear ();
@@ -313,9 +315,9 @@ namespace spall::dem
   CohesiveLinks::break_link (ParticleStore &p, const std::size_t l)
   {
     if (first[l] < p.n_owned && shear_stiffness[l] > 0.)
-      slip_work += 0.5 * norm_square (shear_force[l]) / shear_stiffness[l];
+      break_work += 0.5 * norm_square (shear_force[l]) / shear_stiffness[l];
     if (first[l] < p.n_owned && rolling)
-      slip_work += rolling_energy (p, l);
+      break_work += rolling_energy (p, l);
     for (const std::uint32_t i : {first[l], second[l]})
       if (i < p.n_owned)
         --p.n_intact_links[i];
@@ -399,11 +401,11 @@ namespace spall::dem
   }
 
   double
-  CohesiveLinks::dissipated_energy (const ParticleStore &p) const
+  CohesiveLinks::fracture_energy (const ParticleStore &p) const
   {
-    double energy = slip_work;
+    double energy = break_work;
     if (!strength)
-      return energy; // plastic rolling only
+      return energy; // elastic-brittle links: what a broken link held
     for (std::size_t l = 0; l < size (); ++l)
       if (first[l] < p.n_owned && state[l] != LinkState::intact)
         {

@@ -65,7 +65,8 @@ namespace spall::dem
     n_global = spheres.size ();
     const std::vector<unsigned int> owner = place_in_cells (*host, centres);
     const unsigned int me = parallel::this_rank ();
-    std::vector<double> by_id = std::move (surface_factors);
+    std::vector<double> by_id;
+    by_id.swap (surface_factors); // indexed by id: kept for the owned DEs only
     for (std::size_t s = 0; s < spheres.size (); ++s)
       if (owner[s] == me || (owner[s] == mesh::HostMesh::outside && me == 0))
         {

@@ -115,11 +115,12 @@ namespace spall::dem
     ledger.kinetic_translational += kinetic_translational;
     ledger.kinetic_rotational += kinetic_rotational;
     ledger.elastic += cohesive.elastic_energy (particles);
-    ledger.dissipated += cohesive.dissipated_energy (particles);
+    ledger.dissipate (time::Dissipation::fracture, cohesive.fracture_energy (particles));
+    ledger.dissipate (time::Dissipation::friction, cohesive.slip_energy ());
     if (contacts)
       {
         ledger.elastic += contacts->elastic_energy (particles);
-        ledger.dissipated += contacts->dissipated_energy ();
+        ledger.dissipate (time::Dissipation::friction, contacts->dissipated_energy ());
       }
     if (gravity)
       ledger.external_work += gravity->work.work_done ();
@@ -130,7 +131,7 @@ namespace spall::dem
     for (const auto &wall : walls)
       {
         ledger.elastic += wall.elastic_energy ();
-        ledger.dissipated += wall.dissipated_energy ();
+        ledger.dissipate (time::Dissipation::friction, wall.dissipated_energy ());
         ledger.external_work += wall.work ();
       }
   }

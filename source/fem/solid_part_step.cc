@@ -138,7 +138,7 @@ namespace spall::fem
       ledger.external_work += load.work.work_done ();
     for (const auto &load : surface_loads)
       ledger.external_work += load.work.work_done ();
-    ledger.dissipated += damped;
+    ledger.dissipate (time::Dissipation::damping, damped);
   }
 
   bool

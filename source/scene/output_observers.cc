@@ -4,14 +4,21 @@ namespace spall::scene
 {
   namespace
   {
-    const std::vector<std::string> energy_columns = {
-      "time", "step", "kinetic translational", "kinetic rotational", "elastic",
-      "external work", "dissipated", "energy balance error"};
-  }
+    /** The ledger's columns, its dissipated energy split by where it went after them. */
+    std::vector<std::string>
+    energy_columns ()
+    {
+      std::vector<std::string> columns = {"time",          "step",       "kinetic translational",
+                                          "kinetic rotational", "elastic", "external work",
+                                          "dissipated",    "energy balance error"};
+      columns.insert (columns.end (), time::dissipation_columns.begin (), time::dissipation_columns.end ());
+      return columns;
+    }
+  } // namespace
 
   HistoryObserver::HistoryObserver (const std::string &filename, const double interval, const PartRegistry &registry,
                                     const bool active)
-    : clock (interval), registry (registry), filename (filename), columns (energy_columns), active (active)
+    : clock (interval), registry (registry), filename (filename), columns (energy_columns ()), active (active)
   {
     for (const auto &part : registry.parts ())
       for (const auto &c : part->history_columns ())
@@ -47,7 +54,8 @@ namespace spall::scene
     if (s.step == 0)
       initial_mechanical = e.mechanical ();
     row = {s.time, static_cast<double> (s.step), e.kinetic_translational, e.kinetic_rotational,
-           e.elastic, e.external_work, e.dissipated, e.balance_error (initial_mechanical)};
+           e.elastic, e.external_work, e.dissipated (), e.balance_error (initial_mechanical)};
+    row.insert (row.end (), e.dissipated_by.begin (), e.dissipated_by.end ());
     for (const auto &part : registry.parts ())
       part->add_history_values (row);
     for (const auto &interaction : registry.interactions ())

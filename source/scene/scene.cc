@@ -393,7 +393,11 @@ namespace spall::scene
     energy.set ("kinetic", e.kinetic ());
     energy.set ("elastic", e.elastic);
     energy.set ("external work", e.external_work);
-    energy.set ("dissipated", e.dissipated);
+    energy.set ("dissipated", e.dissipated ());
+    io::JsonObject &split = energy.child ("dissipated by");
+    for (std::size_t k = 0; k < time::n_dissipations; ++k)
+      split.set (std::string (time::dissipation_columns[k]).substr (std::string ("dissipated: ").size ()),
+                 e.dissipated_by[k]);
     energy.set ("balance error", e.balance_error (stepper->watchdog ().initial_mechanical ()));
     energy.set ("worst relative balance error", stepper->watchdog ().worst_relative_error ());
     rank_figures.add_summary (summary, steps_here);

@@ -35,10 +35,12 @@ namespace spall::time
       part->add_energies (sum);
     for (const auto &interaction : interactions)
       interaction->add_energies (sum);
-    std::vector<double> v = {sum.kinetic_translational, sum.kinetic_rotational, sum.elastic,
-                             sum.external_work, sum.dissipated};
+    std::vector<double> v = {sum.kinetic_translational, sum.kinetic_rotational, sum.elastic, sum.external_work};
+    v.insert (v.end (), sum.dissipated_by.begin (), sum.dissipated_by.end ());
     parallel::sum_in_place (v);
-    return {v[0], v[1], v[2], v[3], v[4]};
+    EnergyLedger total{v[0], v[1], v[2], v[3]};
+    std::copy (v.begin () + 4, v.end (), total.dissipated_by.begin ());
+    return total;
   }
 
   void

@@ -81,7 +81,7 @@ namespace spall::time
   {
     const double error = ledger.balance_error (initial);
     scale = std::max ({scale, std::abs (ledger.mechanical ()), std::abs (ledger.external_work),
-                       std::abs (ledger.dissipated)});
+                       std::abs (ledger.dissipated ())});
     // Energy a point may hold: what the run started with plus what the loads gave it,
     // the largest seen so far (loads may take it back later).
     budget = std::max (budget, std::max (initial, 0.) + ledger.external_work);

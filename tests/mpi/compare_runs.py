@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Compares two runs of one scene (e.g. np = 1 and np = 2): their history.csv must
 agree to a relative tolerance (1e-10 of each column's largest magnitude, by default;
-for the energy balance error, of the largest energy term)
+for the energy balance error and the split of the dissipated energy, of the largest
+energy term)
 and the counts of their summary.json (DEs, links, fragments, checksums) exactly.
 Optional bounds on the second run's redistributions and repartitions make sure the
 parallel machinery was exercised. Exit status 0 when they agree, 1 otherwise."""
@@ -39,8 +40,10 @@ def compare_histories(a, b, tolerance):
         stem = name[:-2] if name[-2:] in (" x", " y", " z") else name
         scale = max(largest[k] for k, other in enumerate(head_a)
                     if other == name or (other[-2:] in (" x", " y", " z") and other[:-2] == stem))
-        if name == "energy balance error":
-            # A difference of the energy terms: its round-off is relative to them.
+        if name == "energy balance error" or name.startswith("dissipated: "):
+            # A difference of the energy terms, or a share of the dissipated energy (the
+            # bars' plastic work is a difference of works, round-off while they stay
+            # elastic): its round-off is relative to the energy terms.
             scale = max([scale] + [abs(r[e]) for r in rows_a for e in energy])
         for k, (ra, rb) in enumerate(zip(rows_a, rows_b)):
             error = abs(ra[c] - rb[c]) / scale

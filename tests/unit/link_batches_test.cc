@@ -116,7 +116,8 @@ namespace
     EXPECT_EQ (batched.links.max_opening, reference.links.max_opening);
     EXPECT_EQ (batched.links.normal_force, reference.links.normal_force);
     EXPECT_EQ (batched.p.n_intact_links, reference.p.n_intact_links);
-    EXPECT_EQ (batched.links.dissipated_energy (batched.p), reference.links.dissipated_energy (reference.p));
+    EXPECT_EQ (batched.links.fracture_energy (batched.p), reference.links.fracture_energy (reference.p));
+    EXPECT_EQ (batched.links.slip_energy (), reference.links.slip_energy ());
     EXPECT_EQ (batched.links.elastic_energy (batched.p), reference.links.elastic_energy (reference.p));
     if (strength)
       {
@@ -125,7 +126,8 @@ namespace
         const auto states = batched.links.count_states (batched.p);
         EXPECT_GT (states[1], 0u);
         EXPECT_GT (broken, 10u);
-        EXPECT_GT (batched.links.dissipated_energy (batched.p), 0.);
+        EXPECT_GT (batched.links.fracture_energy (batched.p), 0.);
+        EXPECT_GT (batched.links.slip_energy (), 0.);
       }
   }
 

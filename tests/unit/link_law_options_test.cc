@@ -79,7 +79,7 @@ namespace
     EXPECT_LT (std::abs (difference.z), 2e-4 * std::abs (expected)); // the twist's sin
     EXPECT_NEAR (with.links.elastic_energy (with.p) - without.links.elastic_energy (without.p),
                  0.5 * expected * expected / k_r, 1e-8 * 0.5 * expected * expected / k_r);
-    EXPECT_EQ (with.links.dissipated_energy (with.p), 0.);
+    EXPECT_EQ (with.links.fracture_energy (with.p) + with.links.slip_energy (), 0.);
   }
 
   TEST (RollingResistance, NoMomentWhenBothDEsTurnTogether)
@@ -114,7 +114,9 @@ namespace
     EXPECT_NEAR (norm (pair.links.rolling_moment[0]), limit, 1e-12 * limit);
     EXPECT_LT (pair.links.rolling_moment[0].z, 0.);
     ASSERT_GT (2000. * turn, 2. * limit / k_r); // well into the plastic range
-    const double dissipated = pair.links.dissipated_energy (pair.p);
+    // Plastic rolling is sliding (the ledger's friction), not fracture.
+    EXPECT_EQ (pair.links.fracture_energy (pair.p), 0.);
+    const double dissipated = pair.links.slip_energy ();
     EXPECT_NEAR (dissipated + 0.5 * limit * limit / k_r, work, 1e-12 * work);
     // Nearly all of it at the cap: limit (turned - limit / k_r), up to ½ k_r turn² per step.
     EXPECT_NEAR (dissipated, limit * (2000. * turn - limit / k_r), 2000. * k_r * turn * turn);

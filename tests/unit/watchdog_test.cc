@@ -28,7 +28,7 @@ namespace
   }
 
   // 1 J of kinetic energy at the start, kept: a balanced run.
-  const EnergyLedger balanced{1., 0., 0., 0., 0.};
+  const EnergyLedger balanced{1., 0., 0., 0.};
 
   FastestPoint
   de (const double kinetic_energy, const double speed)
@@ -59,8 +59,8 @@ namespace
     Watchdog guard (0.05, 0.2, 0.);
     guard.set_initial (balanced);
     // 4 % above the start passes, 6 % does not.
-    EXPECT_EQ (verdict (guard, {1.04, 0., 0., 0., 0.}, de (0.5, 1.)), "");
-    const std::string m = verdict (guard, {1.06, 0., 0., 0., 0.}, de (0.5, 1.));
+    EXPECT_EQ (verdict (guard, {1.04, 0., 0., 0.}, de (0.5, 1.)), "");
+    const std::string m = verdict (guard, {1.06, 0., 0., 0.}, de (0.5, 1.));
     EXPECT_NE (m.find ("energy balance error"), std::string::npos) << m;
     EXPECT_NEAR (guard.worst_relative_error (), 0.06 / 1.06, 1e-12);
   }
@@ -83,7 +83,7 @@ namespace
     // 10 J of external work, all of it kinetic now: a DE with 5 J is fine.
     Watchdog guard (0.05, 0.2, 0.);
     guard.set_initial (balanced);
-    EXPECT_EQ (verdict (guard, {11., 0., 0., 10., 0.}, de (5., 100.)), "");
+    EXPECT_EQ (verdict (guard, {11., 0., 0., 10.}, de (5., 100.)), "");
   }
 
   TEST (Watchdog, SpeedLimitIsNamed)

@@ -9,6 +9,8 @@
 #include <gmsh.h>
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <algorithm>
 #include <cmath>
 
@@ -122,6 +124,10 @@ namespace
     EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-6 * work);
     // Once cut, what the bar received went into plasticity and rupture.
     EXPECT_NEAR (run.column ("dissipated").back (), work, 1e-3 * work);
+    // Most of it in the steel's plastic work, the rest in the bar's damping (1.4 %).
+    const double plastic = run.column ("dissipated: plasticity").back ();
+    EXPECT_GT (plastic, 0.97 * work);
+    EXPECT_NEAR (plastic + run.column ("dissipated: damping").back (), run.column ("dissipated").back (), 1e-12 * work);
     const auto &bars = run.scene->find_part<spall::bars::BarPart> ();
     std::cout << "yield: plateau at " << force[t.size () / 10] << " N (A f_y = " << area * fy
               << " N); after rupture " << force.back () << " N\n";

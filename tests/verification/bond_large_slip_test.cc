@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <algorithm>
 #include <cmath>
 
@@ -52,6 +54,10 @@ namespace
     const auto &links = bond_of (run).bond_links ();
     ASSERT_EQ (links.size (), 1u);
     EXPECT_TRUE (links[0].detached);
+    // The link's slip and detachment hold all the dissipated energy.
+    const double dissipated = run.column ("dissipated").back ();
+    EXPECT_GT (dissipated, 0.);
+    EXPECT_NEAR (run.column ("dissipated: bond").back (), dissipated, 1e-12 * dissipated);
     const auto t = run.column ("time");
     const auto de = run.column ("dem: Imposed velocity reaction x");
     const auto bar = run.column ("bars: Imposed velocity reaction x");

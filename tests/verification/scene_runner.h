@@ -2,8 +2,10 @@
 
 #include <spall/io/history_writer.h>
 #include <spall/scene/scene.h>
+#include <spall/time/energy_ledger.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -67,6 +69,28 @@ namespace spall::testing
     {
       scene->run ();
       history = io::read_history (scene->output_directory () + "/history.csv");
+      check_dissipation_split ();
+    }
+
+    /** In every run, the split of the dissipated energy adds up to it, row by row (to round-off). */
+    void check_dissipation_split () const
+    {
+      const std::vector<double> total = column ("dissipated");
+      std::vector<std::vector<double>> split;
+      for (const char *name : time::dissipation_columns)
+        split.push_back (column (name));
+      double scale = 0.;
+      for (const double d : total)
+        scale = std::max (scale, std::abs (d));
+      for (std::size_t k = 0; k < total.size (); ++k)
+        {
+          double sum = 0.;
+          for (const auto &part : split)
+            sum += part[k];
+          if (std::abs (sum - total[k]) > 1e-12 * scale)
+            throw std::logic_error ("history row " + std::to_string (k) + ": the dissipated energy's split sums to " +
+                                    std::to_string (sum) + ", not to its total " + std::to_string (total[k]));
+        }
     }
 
     std::vector<double> column (const std::string &name) const { return history.column (name); }

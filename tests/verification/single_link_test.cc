@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <algorithm>
 #include <cmath>
 
@@ -115,6 +117,8 @@ end
     EXPECT_NEAR (dissipated, 0.5 * peak * 5. * elastic_limit, 1e-12 * peak * elastic_limit);
     const double work = run.column ("external work").back ();
     EXPECT_NEAR (work, dissipated, 0.01 * dissipated);
+    // All of it is the link's fracture.
+    EXPECT_NEAR (run.column ("dissipated: fracture").back (), dissipated, 1e-12 * dissipated);
   }
 } // namespace
 

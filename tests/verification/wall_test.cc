@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <algorithm>
 #include <cmath>
 
@@ -70,6 +72,7 @@ namespace
     const double dissipated = run.column ("dissipated").back ();
     const double e0 = run.column ("kinetic translational")[0];
     EXPECT_GT (dissipated, 1e-3 * e0); // friction worked
+    EXPECT_NEAR (run.column ("dissipated: friction").back (), dissipated, 1e-12 * dissipated); // all of it
     EXPECT_LT (worst_energy_drift (run), 1e-2 * e0); // [fracture]: the balance closes to 1 %
   }
 

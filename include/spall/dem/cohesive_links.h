@@ -139,11 +139,13 @@ namespace spall::dem
      */
     double elastic_energy (const ParticleStore &particles) const;
     /**
-     * Energy dissipated by the links counted here since t = 0: damage of the normal
-     * parts (cohesive_dissipated_energy), Mohr–Coulomb slip, plastic rolling, and the
-     * shear and rolling energy a link held when it broke.
+     * Energy the links counted here spent cracking since t = 0: damage of the normal
+     * parts (cohesive_dissipated_energy) and the shear and rolling energy a link held
+     * when it broke.
      */
-    double dissipated_energy (const ParticleStore &particles) const;
+    double fracture_energy (const ParticleStore &particles) const;
+    /** Their Mohr–Coulomb slip and plastic rolling work since t = 0. */
+    double slip_energy () const { return slip_work; }
     /** Links that still bond, counted here (first DE owned). */
     std::size_t n_counted (const ParticleStore &particles) const;
     /** Links counted here in each state: intact, damaged, broken. */
@@ -234,8 +236,10 @@ namespace spall::dem
     std::optional<CohesiveStrength> strength;
     std::optional<StrainRateEffect> rate_effect;
     std::optional<RollingResistance> rolling;
-    /** Slip and plastic rolling work, and released shear and rolling energy, of the links counted here. */
+    /** Slip and plastic rolling work of the links counted here. */
     double slip_work = 0.;
+    /** Shear and rolling energy the links counted here held when they broke. */
+    double break_work = 0.;
     /** Broken links dropped by localize() once their DEs flew apart, counted by the owner of the first DE. */
     std::size_t n_separated = 0;
     std::vector<KeyedPair> broken_now;
