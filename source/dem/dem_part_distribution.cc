@@ -224,6 +224,6 @@ namespace spall::dem
     for (auto &load : point_loads)
       load.group.localize (particles);
     for (auto &probe : probes)
-      probe.group.localize (particles);
+      probe.localize (particles);
   }
 } // namespace spall::dem

@@ -17,12 +17,18 @@ namespace spall::dem
                                            "subsection name).");
     base::declare_string (prm, "Region", "all", "DEs whose centre lies in this region (see "
                                                 "'Initial velocity/Region').");
-    base::declare_choice (prm, "Quantity", "displacement", "displacement|position|velocity|force|stress|reaction stress",
+    base::declare_choice (prm, "Quantity", "displacement",
+                          "displacement|position|velocity|force|stress|reaction stress|strain",
                           "Mean displacement [m], mean position [m], mean velocity [m/s], "
                           "resultant force [N] or mean stress [Pa, tension positive] of the "
                           "group; 'reaction stress': the mean stress of a body whose whole "
                           "boundary is the group of imposed DEs, from their reactions over "
-                          "'Volume'.");
+                          "'Volume'; 'strain': a strain gauge, (L - L0) / L0 of the distance "
+                          "between the mean positions of the group and of 'Second region' "
+                          "(tension positive; 'Component' is not used).");
+    base::declare_string (prm, "Second region", "",
+                          "Quantity 'strain': the DEs at the gauge's other end (a region, as "
+                          "'Region').");
     base::declare_choice (prm, "Component", "x", "x|y|z|norm|xx|yy|zz|xy|yz|xz",
                           "Which component: x, y, z or norm of a vector; xx ... xz of the stress.");
     base::declare_double (prm, "Volume", 0., 0., 1e9, "m^3",
@@ -49,7 +55,14 @@ namespace spall::dem
                : q == "velocity"   ? Quantity::velocity
                : q == "force"      ? Quantity::force
                : q == "stress"     ? Quantity::stress
+               : q == "strain"     ? Quantity::strain
                                    : Quantity::reaction_stress;
+    second_region_spec = prm.get ("Second region");
+    base::check_input ((quantity == Quantity::strain) == !second_region_spec.empty (),
+                       where + ", entry 'Second region': " +
+                         (quantity == Quantity::strain ? std::string ("a 'strain' gauge needs the region of its other end")
+                                                       : "only a 'strain' gauge has a second region (Quantity is '" + q +
+                                                           "')"));
     const std::vector<std::string> vector_components = {"x", "y", "z", "norm"},
                                    tensor_components = {"xx", "yy", "zz", "xy", "yz", "xz"};
     const auto &allowed = is_tensor () ? tensor_components : vector_components;
@@ -68,11 +81,37 @@ namespace spall::dem
     group = DeGroup::select (p, mesh::Region::parse (region_spec, where + ", entry 'Region'", mesh));
     base::check_input (group.size () > 0,
                        where + ": region '" + region_spec + "' holds no DE to probe");
+    if (quantity == Quantity::strain)
+      {
+        second = DeGroup::select (p, mesh::Region::parse (second_region_spec, where + ", entry 'Second region'", mesh));
+        base::check_input (second.size () > 0,
+                           where + ": region '" + second_region_spec + "' (entry 'Second region') holds no DE");
+        gauge_length = norm (mean_position (p, second, true) - mean_position (p, group, true));
+        base::check_input (gauge_length > 0., where + ": the gauge's two regions have the same mean position: "
+                                                      "their distance, the gauge length, is 0");
+      }
     if (quantity == Quantity::reaction_stress)
       for (const std::uint32_t i : group.members)
         base::check_input (p.motion_group[i] >= 0, where + ": a 'reaction stress' needs DEs with an "
                                                            "imposed velocity; region '" + region_spec +
                                                              "' holds a free one");
+  }
+
+  void
+  DemProbe::localize (const ParticleStore &p)
+  {
+    group.localize (p);
+    if (quantity == Quantity::strain)
+      second.localize (p);
+  }
+
+  Vec3
+  DemProbe::mean_position (const ParticleStore &p, const DeGroup &g, const bool initial)
+  {
+    Vec3 sum;
+    for (const std::uint32_t i : g.members)
+      sum += initial ? p.initial_position[i] : p.position[i];
+    return (1. / static_cast<double> (g.size ())) * parallel::sum (sum);
   }
 
   SymmetricTensor
@@ -123,6 +162,8 @@ namespace spall::dem
       return group_stress (p, group, cohesive, contacts, compactness, volume)[component];
     if (quantity == Quantity::reaction_stress)
       return reaction_stress (p)[component];
+    if (quantity == Quantity::strain)
+      return (norm (mean_position (p, second, false) - mean_position (p, group, false)) - gauge_length) / gauge_length;
     const Vec3 v = vector_value (p);
     return component == 3 ? norm (v) : v[component];
   }

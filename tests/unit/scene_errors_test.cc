@@ -151,6 +151,21 @@ namespace
     EXPECT_NE (m.find ("unknown region 'bx"), std::string::npos) << m;
   }
 
+  TEST (SceneErrors, StrainGaugeNeedsTwoDistinctEnds)
+  {
+    const std::string probe = "subsection DEM\n subsection Packing\n  set Radius = 0.1\n end\n subsection Probe\n";
+    std::string m = error_of (probe + "  set Quantity = strain\n end\nend\n");
+    EXPECT_NE (m.find ("entry 'Second region': a 'strain' gauge needs the region of its other end"), std::string::npos)
+      << m;
+    m = error_of (probe + "  set Second region = all\n end\nend\n");
+    EXPECT_NE (m.find ("only a 'strain' gauge has a second region (Quantity is 'displacement')"), std::string::npos)
+      << m;
+    m = error_of (probe + "  set Quantity = strain\n  set Second region = all\n end\nend\n");
+    EXPECT_NE (m.find ("the gauge's two regions have the same mean position"), std::string::npos) << m;
+    m = error_of (probe + "  set Quantity = strain\n  set Second region = box 5 5 5 6 6 6\n end\nend\n");
+    EXPECT_NE (m.find ("(entry 'Second region') holds no DE"), std::string::npos) << m;
+  }
+
   TEST (SceneErrors, SceneWithoutPartIsRefused)
   {
     const std::string m = error_of ("subsection Simulation\n  set End time = 1\nend\n");

@@ -80,6 +80,12 @@ subsection DEM
     set Component = xz
     set Volume    = 7e-4
   end
+  subsection Probe 8
+    set Name          = gauge
+    set Quantity      = strain
+    set Region        = box 0.01 -1 -1 0.02 1 1
+    set Second region = box 0.05 -1 -1 0.06 1 1
+  end
 end
 )";
 
@@ -93,6 +99,9 @@ end
     // the round-off of x += v dt on coordinates of 0.1 m over a few hundred steps.
     EXPECT_NEAR (run.column ("dem: right u").back (), strain * 0.015, 1e-13);
     EXPECT_NEAR (run.column ("dem: right x").back (), 0.065 + strain * 0.015, 1e-14);
+    // A gauge over 40 mm (the planes x = 15 and 55 mm) reads the imposed strain; the
+    // round-off of its length, 1e-14 m, is 3e-13 of it.
+    EXPECT_NEAR (run.column ("dem: gauge").back (), strain, 1e-12);
     // Each interior DE has two x-links at tension K_N a eps with arms a (1 + eps) / 2,
     // and stands for a^3. Elongations of 1e-6 m carry the position round-off: 1e-8.
     const spall::dem::MicroMacro law{30e9, 0.2};

@@ -83,7 +83,11 @@ namespace
     // The test is about the cohesive links; a loosely held boundary DE may swing into a
     // neighbour and its frictional contact would dissipate energy.
     text = with_entry (text, "Contacts", "false");
-    SceneRun run (name, with_block (text, "DEM", block));
+    // A strain gauge across the block, whose ends turn with it.
+    const std::string gauge_probe = "  subsection Probe\n    set Name = gauge\n    set Quantity = strain\n"
+                              "    set Region = box 0 0 0 0.02 0.054 0.054\n"
+                              "    set Second region = box 0.034 0 0 0.054 0.054 0.054\n  end\n";
+    SceneRun run (name, with_block (text, "DEM", gauge_probe + block));
     run.run ();
     const auto &dem = dem_of (run);
     const auto &p = dem.store ();
@@ -124,6 +128,11 @@ namespace
     const double max_strain = *std::max_element (strain.begin (), strain.end ());
     EXPECT_LT (max_strain, stretch_scale);
     EXPECT_GT (max_strain, 0.01 * stretch_scale);
+    // The gauge measures the distance of its ends, not a component: it sees the stretch
+    // only, while its ends go round (a component would swing by its whole length).
+    const auto gauge = run.column ("dem: gauge");
+    for (const double e : gauge)
+      EXPECT_LT (std::abs (e), stretch_scale);
     std::cout << name << ": max link strain " << max_strain << " = " << max_strain / stretch_scale
               << " rho omega^2 L^2 / E; energy drift " << drift / e0 << "\n";
   }

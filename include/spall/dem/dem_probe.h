@@ -26,14 +26,19 @@ namespace spall::dem
    * norm; or a component of the group's mean stress (group_stress.h); or, for a group
    * of imposed DEs that holds the whole boundary of a body, the body's mean stress
    * from their reactions (the mean stress theorem: sym(sum R_i (x) x_i) / V, exact in
-   * static equilibrium; V the body's volume, entry `Volume`).
+   * static equilibrium; V the body's volume, entry `Volume`); or a strain gauge: the
+   * engineering strain (L - L0) / L0 of the distance L between the mean positions of
+   * the group and of a second one (entry `Second region`), L0 at t = 0.
    */
   struct DemProbe
   {
     static void declare_parameters (dealii::ParameterHandler &prm);
     void parse_parameters (dealii::ParameterHandler &prm, const std::string &where,
                            const std::string &default_name);
+    /** Selects the group (and a strain gauge's second group, with its length L0). Collective. */
     void select (const ParticleStore &particles, const mesh::HostMesh &mesh);
+    /** Rebuilds the groups' members after the DEs moved between ranks. */
+    void localize (const ParticleStore &particles);
     /**
      * The probed value; the links are needed by Quantity::stress, @p compactness by its
      * volume from the DEs. Collective.
@@ -48,21 +53,27 @@ namespace spall::dem
       velocity,
       force,
       stress,
-      reaction_stress
+      reaction_stress,
+      strain
     };
 
-    std::string name, region_spec, where;
+    std::string name, region_spec, second_region_spec, where;
     Quantity quantity = Quantity::displacement;
     /** 0, 1, 2 for x, y, z; 3 for the norm; for stress 0 to 5: xx, yy, zz, xy, yz, xz. */
     unsigned int component = 0;
     /** Volume of the group for the stress; 0: from its DEs (group_stress.h). */
     double volume = 0.;
     DeGroup group;
+    /** A strain gauge's other end, and the distance of the two ends at t = 0. */
+    DeGroup second;
+    double gauge_length = 0.;
 
   private:
     bool is_tensor () const { return quantity == Quantity::stress || quantity == Quantity::reaction_stress; }
     /** Mean of a DE vector over the group, or its sum for forces. */
     Vec3 vector_value (const ParticleStore &particles) const;
+    /** Mean position of the DEs of @p g, now or (@p initial) at t = 0. Collective. */
+    static Vec3 mean_position (const ParticleStore &particles, const DeGroup &g, bool initial);
     /** sym(sum R_i (x) x_i) / volume over the group (Quantity::reaction_stress). */
     SymmetricTensor reaction_stress (const ParticleStore &particles) const;
   };
