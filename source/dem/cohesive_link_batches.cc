@@ -51,7 +51,7 @@ namespace spall::dem
     std::size_t link[batch_size];
     // Gathered: x_J - x_I, v_J - v_I, the spins, the radii, the link's state.
     VectorLanes offset, velocity_difference, spin_i, spin_j;
-    double r_i[batch_size], r_j[batch_size];
+    double r_i[batch_size], r_j[batch_size], surface_weight[batch_size];
     double d0[batch_size], k_n[batch_size], k_s[batch_size], max_opening[batch_size];
     /** Stored shear force and previous normal in; the new ones out. */
     VectorLanes shear_force, normal;
@@ -135,7 +135,8 @@ namespace spall::dem
     {
       const double r_i = b.r_i[k], r_j = b.r_j[k];
       const LinkGeometry g = link_geometry (b.offset[k], r_i, r_j);
-      const double surface = MicroMacro::interaction_surface (r_i, r_j);
+      // A weight of 1 (no coupling) leaves the surface bit for bit.
+      const double surface = MicroMacro::interaction_surface (r_i, r_j) * b.surface_weight[k];
       double f_n, cohesion_factor = 1.;
       if (nonlinear)
         f_n = nonlinear_normal_force<cohesion_follows_damage> (b, k, g.distance, law.strength, surface,
@@ -239,6 +240,7 @@ namespace spall::dem
     gather_batch (const CohesiveLinks &links, const ParticleStore &p, std::size_t l, LinkBatch &b)
     {
       b.size = 0;
+      const double *weight = links.weight.empty () ? nullptr : links.weight.data ();
       for (; l < links.size () && b.size < batch_size; ++l)
         {
           if (l + prefetch_distance < links.size ())
@@ -253,6 +255,7 @@ namespace spall::dem
           b.spin_j.set (k, p.angular_velocity[j]);
           b.r_i[k] = p.radius[i];
           b.r_j[k] = p.radius[j];
+          b.surface_weight[k] = weight ? weight[l] : 1.;
           b.d0[k] = links.initial_distance[l];
           b.k_n[k] = links.normal_stiffness[l];
           b.k_s[k] = links.shear_stiffness[l];

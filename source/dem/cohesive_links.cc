@@ -83,6 +83,17 @@ namespace spall::dem
       }
   }
 
+  void
+  CohesiveLinks::set_weights (const std::vector<double> &w)
+  {
+    weight = w;
+    for (std::size_t l = 0; l < size (); ++l)
+      {
+        normal_stiffness[l] *= w[l];
+        shear_stiffness[l] *= w[l];
+      }
+  }
+
   CohesiveLinks::Record
   CohesiveLinks::record (const std::size_t l) const
   {
@@ -97,7 +108,8 @@ namespace spall::dem
             shear_force[l],
             previous_normal[l],
             rolling_moment[l],
-            state[l]};
+            state[l],
+            weight.empty () ? 1. : weight[l]};
   }
 
   void
@@ -117,6 +129,11 @@ namespace spall::dem
         previous_normal.push_back (r.previous_normal);
         rolling_moment.push_back (r.rolling_moment);
         state.push_back (r.state);
+        // Weights are kept only once one differs from 1 (a coupled scene).
+        if (weight.empty () && r.weight != 1.)
+          weight.assign (key.size () - 1, 1.);
+        if (!weight.empty ())
+          weight.push_back (r.weight);
       }
   }
 
@@ -180,6 +197,7 @@ namespace spall::dem
     previous_normal.clear ();
     rolling_moment.clear ();
     state.clear ();
+    weight.clear ();
   }
 
   void
@@ -354,7 +372,7 @@ namespace spall::dem
     if (filter_weight > 0.)
       update_strength_factor (p, l, g, dt, filter_weight);
     const CohesiveStrength law = rate_effect ? link_strength (l) : *strength;
-    const double surface = MicroMacro::interaction_surface (p.radius[i], p.radius[j]);
+    const double surface = link_surface (p, l);
     CohesiveState s{max_opening[l], false};
     const double f_n = cohesive_normal_force (g.distance - initial_distance[l], normal_stiffness[l], surface, law, s);
     if (s.broken)
@@ -389,7 +407,7 @@ namespace spall::dem
           // A damaged link in tension sits on its secant, F_N = -K_sec delta.
           double k = normal_stiffness[l];
           if (state[l] == LinkState::damaged && normal_force[l] < 0.)
-            k = cohesive_tension_stiffness (k, MicroMacro::interaction_surface (p.radius[first[l]], p.radius[second[l]]),
+            k = cohesive_tension_stiffness (k, link_surface (p, l),
                                             link_strength (l), {max_opening[l], false});
           if (rolling)
             energy += rolling_energy (p, l);
@@ -409,7 +427,7 @@ namespace spall::dem
     for (std::size_t l = 0; l < size (); ++l)
       if (first[l] < p.n_owned && state[l] != LinkState::intact)
         {
-          const double surface = MicroMacro::interaction_surface (p.radius[first[l]], p.radius[second[l]]);
+          const double surface = link_surface (p, l);
           energy += cohesive_dissipated_energy (normal_stiffness[l], surface, link_strength (l),
                                                 {max_opening[l], state[l] == LinkState::broken});
         }

@@ -17,7 +17,8 @@ namespace spall::dem
   double
   ContactLinks::stiffness (const ParticleStore &p, const std::size_t i, const std::size_t j) const
   {
-    return law.normal_stiffness (p.radius[i], p.radius[j], p.radius[i] + p.radius[j]);
+    const double k = law.normal_stiffness (p.radius[i], p.radius[j], p.radius[i] + p.radius[j]);
+    return weight ? std::max (weight (0.5 * (p.initial_position[i] + p.initial_position[j])), weight_floor) * k : k;
   }
 
   double

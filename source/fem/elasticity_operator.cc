@@ -7,6 +7,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/matrix_free/fe_evaluation.h>
 
+#include <spall/base/exceptions.h>
 #include <spall/fem/elasticity_operator.h>
 #include <spall/fem/element_stiffness.h>
 #include <spall/fem/ghost_traffic.h>
@@ -17,10 +18,13 @@ namespace spall::fem
 {
   void
   ElasticityOperator::reinit (const dealii::DoFHandler<3> &dofs, const unsigned int fe_degree,
-                              const base::ElasticMaterial &material, const Kind kind)
+                              const base::ElasticMaterial &material, const Kind kind, const PointWeight *weight)
   {
     degree = fe_degree;
     chosen = kind != Kind::automatic ? kind : Kind::cell_matrices;
+    base::check_input (!weight || chosen != Kind::matrix_free,
+                       "subsection 'Solid', entry 'Operator': matrix-free does not take the weights of a DEM-FE "
+                       "coupling yet; choose 'auto', 'assembled' or 'cell matrices'");
     lambda = material.lame_lambda ();
     mu = material.shear_modulus ();
     no_constraints.clear ();
@@ -32,24 +36,25 @@ namespace spall::fem
     data.reinit (mapping, dofs, no_constraints, dealii::QGauss<1> (degree + 1), settings);
     if (chosen == Kind::cell_matrices)
       {
-        cell_matrices.find_shapes (dofs);
+        cell_matrices.find_shapes (dofs, weight, degree);
         // Every rank takes the same kind (assembling is collective).
         const bool everywhere =
           dealii::Utilities::MPI::min (cell_matrices.worthwhile () ? 1 : 0, dofs.get_communicator ()) == 1;
         if (kind == Kind::automatic && !everywhere)
           {
             cell_matrices = SharedCellMatrices ();
-            chosen = degree == 1 ? Kind::assembled : Kind::matrix_free;
+            chosen = degree == 1 || weight ? Kind::assembled : Kind::matrix_free;
           }
         else
           cell_matrices.compute_matrices (dofs.get_fe (), degree, material);
       }
     if (chosen == Kind::assembled)
-      assemble (dofs, material);
+      assemble (dofs, material, weight);
   }
 
   void
-  ElasticityOperator::assemble (const dealii::DoFHandler<3> &dofs, const base::ElasticMaterial &material)
+  ElasticityOperator::assemble (const dealii::DoFHandler<3> &dofs, const base::ElasticMaterial &material,
+                                const PointWeight *weight)
   {
     const dealii::IndexSet &owned = dofs.locally_owned_dofs ();
     dealii::IndexSet relevant;
@@ -66,7 +71,14 @@ namespace spall::fem
       if (cell->is_locally_owned ())
         {
           values.reinit (cell);
-          element_stiffness_matrix (values, material, cell_matrix);
+          std::vector<double> w;
+          if (weight)
+            {
+              w = quadrature_weights (cell, gauss, *weight);
+              if (all_equal (w, 0.))
+                continue; // the DEM core
+            }
+          element_stiffness_matrix (values, material, cell_matrix, weight ? &w : nullptr);
           cell->get_dof_indices (indices);
           matrix.add (indices, cell_matrix);
         }

@@ -4,7 +4,7 @@ namespace spall::fem
 {
   void
   element_stiffness_matrix (const dealii::FEValues<3> &values, const base::ElasticMaterial &material,
-                            dealii::FullMatrix<double> &k)
+                            dealii::FullMatrix<double> &k, const std::vector<double> *weights)
   {
     const auto &fe = values.get_fe ();
     const unsigned int n = fe.n_dofs_per_cell ();
@@ -20,7 +20,8 @@ namespace spall::fem
             for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
               {
                 const auto gi = values.shape_grad (i, q), gj = values.shape_grad (j, q);
-                sum += (lambda * gi[ci] * gj[cj] + mu * ((ci == cj ? gi * gj : 0.) + gi[cj] * gj[ci])) * values.JxW (q);
+                const double dx = weights ? (*weights)[q] * values.JxW (q) : values.JxW (q);
+                sum += (lambda * gi[ci] * gj[cj] + mu * ((ci == cj ? gi * gj : 0.) + gi[cj] * gj[ci])) * dx;
               }
             k (i, j) = sum;
           }

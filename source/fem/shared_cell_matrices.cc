@@ -19,7 +19,8 @@
 namespace spall::fem
 {
   void
-  SharedCellMatrices::find_shapes (const dealii::DoFHandler<3> &dofs)
+  SharedCellMatrices::find_shapes (const dealii::DoFHandler<3> &dofs, const PointWeight *weight,
+                                   const unsigned int degree)
   {
     dofs_per_cell = dofs.get_fe ().n_dofs_per_cell ();
     matrices.clear ();
@@ -27,6 +28,12 @@ namespace spall::fem
     cell_dofs.clear ();
     keys.clear ();
     smallest_offsets.clear ();
+    weighted_matrices.clear ();
+    weighted_shape.clear ();
+    weighted_cell_dofs.clear ();
+    weighted_cells.clear ();
+    weighted_gauss.clear ();
+    const dealii::QGauss<3> gauss (degree + 1);
     initialize_relevant_vector (dofs, x_relevant);
     initialize_relevant_vector (dofs, y_relevant);
     std::map<CellShapeKey, std::uint32_t> shapes;
@@ -35,6 +42,22 @@ namespace spall::fem
     // The owned and ghost cells in the order every rank takes (global_cell_order.h).
     for (const auto &cell : cells_in_global_order (dofs))
       {
+        if (weight)
+          {
+            std::vector<double> w = quadrature_weights (cell, gauss, *weight);
+            if (all_equal (w, 0.))
+              continue; // the DEM core: no stiffness
+            if (!all_equal (w, 1.))
+              {
+                weighted_shape.push_back (static_cast<std::uint32_t> (weighted_cells.size ()));
+                weighted_cells.push_back (cell);
+                weighted_gauss.push_back (std::move (w));
+                cell->get_dof_indices (indices);
+                for (const auto dof : indices)
+                  weighted_cell_dofs.push_back (partitioner.global_to_local (dof));
+                continue;
+              }
+          }
         const CellShapeKey key = cell_shape_key (cell);
         const auto [at, is_new] = shapes.emplace (key, static_cast<std::uint32_t> (keys.size ()));
         const VertexOffsets offsets = vertex_offsets (cell);
@@ -75,6 +98,20 @@ namespace spall::fem
           for (unsigned int i = 0; i < dofs_per_cell; ++i)
             matrices.push_back (k (i, j));
       }
+    // A weighted cell's matrix on its own geometry, with an FEValues of its own (one
+    // reused would take the Jacobians of the cell it saw last for a translate of it):
+    // every rank holding the cell computes the same one.
+    for (std::size_t c = 0; c < weighted_cells.size (); ++c)
+      {
+        dealii::FEValues<3> values (mapping, fe, gauss, dealii::update_gradients | dealii::update_JxW_values);
+        values.reinit (weighted_cells[c]);
+        element_stiffness_matrix (values, material, k, &weighted_gauss[c]);
+        for (unsigned int j = 0; j < dofs_per_cell; ++j)
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            weighted_matrices.push_back (k (i, j));
+      }
+    weighted_cells.clear ();
+    weighted_gauss.clear ();
   }
 
   namespace
@@ -183,10 +220,14 @@ namespace spall::fem
         case 24:
           add_products_q1 (out.begin (), in.begin (), matrices.data (), cell_shape.data (), cell_dofs.data (),
                            cell_shape.size ());
+          add_products_q1 (out.begin (), in.begin (), weighted_matrices.data (), weighted_shape.data (),
+                           weighted_cell_dofs.data (), weighted_shape.size ());
           break;
         case 81:
           add_products_q2 (out.begin (), in.begin (), matrices.data (), cell_shape.data (), cell_dofs.data (),
                            cell_shape.size ());
+          add_products_q2 (out.begin (), in.begin (), weighted_matrices.data (), weighted_shape.data (),
+                           weighted_cell_dofs.data (), weighted_shape.size ());
           break;
         default:
           throw std::logic_error ("SharedCellMatrices: FE_Q(1) or FE_Q(2) vector elements only");

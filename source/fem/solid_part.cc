@@ -146,13 +146,24 @@ namespace spall::fem
   SolidPart::build_on_partition ()
   {
     dof_handler.distribute_dofs (*fe);
-    elasticity.reinit (dof_handler, degree, material, operator_kind);
+    elasticity.reinit (dof_handler, degree, material, operator_kind, fe_weight ? &fe_weight : nullptr);
     for (Vector *w : {&u, &v, &previous_v, &force, &internal, &mass, &inverse_mass, &last_reaction})
       elasticity.initialize_vector (*w);
     if (rayleigh_alpha > 0. || rayleigh_beta > 0.)
       elasticity.initialize_vector (damping_force);
     compute_lumped_mass ();
     select_dofs ();
+  }
+
+  void
+  SolidPart::weight_for_coupling (const PointWeight &weight, const double floor)
+  {
+    fe_weight = weight;
+    mass_floor = floor;
+    // Made anew on the same partition, with the velocities it had.
+    const Vector initial_velocity = v;
+    build_on_partition ();
+    v = initial_velocity;
   }
 
   void
@@ -183,11 +194,11 @@ namespace spall::fem
       probe.select (dof_handler, *host, probe.where);
   }
 
-  void
-  SolidPart::set_initial_velocity (const base::Vec3 &initial_velocity)
+  std::vector<unsigned int>
+  SolidPart::owned_components () const
   {
-    // Imposed nodes take theirs in start_half_step.
-    const auto owned = dof_handler.locally_owned_dofs ();
+    const auto &owned = dof_handler.locally_owned_dofs ();
+    std::vector<unsigned int> component (owned.n_elements (), 0);
     std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
     for (const auto &cell : dof_handler.active_cell_iterators ())
       if (cell->is_locally_owned ())
@@ -195,8 +206,18 @@ namespace spall::fem
           cell->get_dof_indices (cell_dofs);
           for (unsigned int k = 0; k < cell_dofs.size (); ++k)
             if (owned.is_element (cell_dofs[k]))
-              v[cell_dofs[k]] = initial_velocity[fe->system_to_component_index (k).first];
+              component[owned.index_within_set (cell_dofs[k])] = fe->system_to_component_index (k).first;
         }
+    return component;
+  }
+
+  void
+  SolidPart::set_initial_velocity (const base::Vec3 &initial_velocity)
+  {
+    // Imposed nodes take theirs in start_half_step.
+    const std::vector<unsigned int> component = owned_components ();
+    for (unsigned int i = 0; i < component.size (); ++i)
+      v.local_element (i) = initial_velocity[component[i]];
   }
 
   void
@@ -205,28 +226,79 @@ namespace spall::fem
     // Gauss-Lobatto points are the nodes of FE_Q(1) and FE_Q(2): the mass matrix
     // integrated with them is diagonal, and its diagonal is the row sum.
     const dealii::QGaussLobatto<3> nodes (degree + 1);
+    const dealii::QGauss<3> gauss (degree + 1);
     const dealii::MappingQ1<3> mapping;
     dealii::FEValues<3> values (mapping, *fe, nodes, dealii::update_values | dealii::update_JxW_values);
+    dealii::FEValues<3> weighted_values (mapping, *fe, gauss, dealii::update_values | dealii::update_JxW_values);
     std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
     // Summed over the owned and ghost cells in their global order: the same masses for
-    // any partition (global_cell_order.h).
-    Vector sums;
+    // any partition (global_cell_order.h). With a coupling, the weighted sums beside.
+    Vector sums, weighted;
     initialize_relevant_vector (dof_handler, sums);
+    if (fe_weight)
+      initialize_relevant_vector (dof_handler, weighted);
+    std::vector<double> cell_mass (fe->n_dofs_per_cell ());
+    std::unique_ptr<dealii::FEValues<3>> fresh;
     for (const auto &cell : cells_in_global_order (dof_handler))
       {
-        values.reinit (cell);
+        // A coupled solid's masses are summed to the bit on every rank (the band's
+        // system takes them as they are): each cell then has an FEValues of its own, as
+        // one reused takes the Jacobians of the cell it saw last for a translate of it.
+        if (fe_weight)
+          fresh = std::make_unique<dealii::FEValues<3>> (mapping, *fe, nodes,
+                                                        dealii::update_values | dealii::update_JxW_values);
+        dealii::FEValues<3> &cell_values = fe_weight ? *fresh : values;
+        cell_values.reinit (cell);
         cell->get_dof_indices (cell_dofs);
         for (unsigned int i = 0; i < cell_dofs.size (); ++i)
           {
             double m = 0.;
             for (unsigned int q = 0; q < nodes.size (); ++q)
-              m += material.density * values.shape_value (i, q) * values.JxW (q);
+              m += material.density * cell_values.shape_value (i, q) * cell_values.JxW (q);
             sums[cell_dofs[i]] += m;
+            cell_mass[i] = m;
           }
+        if (fe_weight)
+          add_weighted_masses (weighted_values, cell, cell_dofs, cell_mass, weighted);
       }
     copy_owned (sums, mass);
+    // The owned dofs come first in either layout (copy_owned).
+    if (fe_weight)
+      for (unsigned int i = 0; i < mass.locally_owned_size (); ++i)
+        mass.local_element (i) = std::max (weighted.local_element (i), mass_floor * mass.local_element (i));
     for (unsigned int i = 0; i < mass.locally_owned_size (); ++i)
       inverse_mass.local_element (i) = 1. / mass.local_element (i);
+  }
+
+
+  void
+  SolidPart::add_weighted_masses (const dealii::FEValues<3> &values, const dealii::DoFHandler<3>::active_cell_iterator &cell,
+                                  const std::vector<dealii::types::global_dof_index> &cell_dofs,
+                                  const std::vector<double> &cell_mass, Vector &weighted) const
+  {
+    // The row sums of the weighted consistent mass, at the Gauss points of the weighted
+    // stiffness: a node's mass then falls with its stiffness across the band (at the
+    // nodes alone, the band's inner nodes would keep the floor against stiffness from
+    // the Gauss points, and their modes that no DE holds would be unstable). A cell of
+    // weight 1 throughout gives the unweighted lumped masses. A band cell has an FEValues
+    // of its own: one reused takes the Jacobians of the cell it saw last for a translate
+    // of it, an ulp from those another rank, having seen another cell, would take.
+    const std::vector<double> w = quadrature_weights (cell, values.get_quadrature (), fe_weight);
+    const bool whole = all_equal (w, 1.);
+    dealii::FEValues<3> own (values.get_mapping (), values.get_fe (), values.get_quadrature (),
+                             dealii::update_values | dealii::update_JxW_values);
+    if (!whole)
+      own.reinit (cell);
+    for (unsigned int i = 0; i < cell_dofs.size (); ++i)
+      {
+        double m = 0.;
+        if (whole)
+          m = cell_mass[i];
+        else
+          for (unsigned int q = 0; q < w.size (); ++q)
+            m += w[q] * material.density * own.shape_value (i, q) * own.JxW (q);
+        weighted[cell_dofs[i]] += m;
+      }
   }
 
   void
@@ -247,8 +319,13 @@ namespace spall::fem
         if (cell->face (f)->at_boundary ())
           {
             const auto centre = cell->face (f)->center ();
-            if (!region.contains (base::Vec3{centre[0], centre[1], centre[2]}))
+            const base::Vec3 x{centre[0], centre[1], centre[2]};
+            if (!region.contains (x))
               continue;
+            base::check_input (!fe_weight || fe_weight (x) > 0.,
+                               load.where + ": region '" + load.region + "' holds a boundary face at " +
+                                 base::to_string (x) + " in the DEM core, where the solid has no stiffness (the DEs "
+                                 "carry it): load the DEs there instead ('DEM/Point load', 'DEM/Imposed velocity')");
             n_faces += cell->is_locally_owned () ? 1 : 0;
             values.reinit (cell, f);
             cell->get_dof_indices (cell_dofs);

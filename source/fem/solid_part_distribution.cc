@@ -6,6 +6,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/grid_tools_cache.h>
 
 #include <spall/fem/solid_part.h>
 #include <spall/mesh/host_mesh.h>
@@ -85,13 +86,27 @@ namespace spall::fem
     // dof takes them.
     std::vector<double> packed;
     n_cells.assign (points.size (), 0);
+    // A cell around each point from the cache's tree of this rank's cells, the last one
+    // found as the hint (a coupling band's DEs come in order), then its neighbours
+    // around the point: a search of all cells per point took 4 minutes for 25,000 band
+    // DEs in 36,000 cells.
+    const dealii::GridTools::Cache<3> cache (host->triangulation (), mapping);
+    dealii::Triangulation<3>::active_cell_iterator hint;
     for (std::size_t k = 0; k < points.size (); ++k)
       {
         const dealii::Point<3> p (points[k][0], points[k][1], points[k][2]);
         std::vector<std::pair<dealii::DoFHandler<3>::active_cell_iterator, dealii::Point<3>>> around;
         try
           {
-            around = dealii::GridTools::find_all_active_cells_around_point (mapping, dof_handler, p, 1e-10);
+            const auto first = dealii::GridTools::find_active_cell_around_point (cache, p, hint);
+            if (first.first.state () == dealii::IteratorState::valid)
+              {
+                hint = first.first;
+                const dealii::DoFHandler<3>::active_cell_iterator cell (&host->triangulation (), first.first->level (),
+                                                                        first.first->index (), &dof_handler);
+                around = dealii::GridTools::find_all_active_cells_around_point (mapping, dof_handler, p, 1e-10,
+                                                                                {cell, first.second});
+              }
           }
         catch (...)
           {
@@ -110,10 +125,11 @@ namespace spall::fem
                 {
                   const unsigned int c = fe->system_to_component_index (j).first;
                   const dealii::Tensor<1, 3> g = values.shape_grad_component (j, 0, c);
+                  const dealii::Point<3> node = mapping.transform_unit_to_real_cell (cell, fe->unit_support_point (j));
                   packed.insert (packed.end (), {static_cast<double> (k), static_cast<double> (cell_dofs[j]),
                                                  static_cast<double> (c), values.shape_value_component (j, 0, c),
                                                  g[0], g[1], g[2], double (id[0]), double (id[1]), double (id[2]),
-                                                 double (id[3])});
+                                                 double (id[3]), node[0], node[1], node[2]});
                 }
             }
       }
@@ -123,7 +139,7 @@ namespace spall::fem
       n_cells[k] = static_cast<unsigned int> (counts[k]);
     // This rank's dofs' entries, in an order of global numbers (dof, point, cell), so
     // that a dof's forces from several entries add up the same way on any ranks.
-    constexpr std::size_t width = 11;
+    constexpr std::size_t width = 14;
     const dealii::IndexSet &owned = dof_handler.locally_owned_dofs ();
     std::vector<std::vector<double>> mine;
     for (const auto &from_rank : dealii::Utilities::MPI::all_gather (MPI_COMM_WORLD, packed))
@@ -143,7 +159,8 @@ namespace spall::fem
         // A point on a face, an edge or a vertex takes the mean over its cells.
         const double share = 1. / static_cast<double> (n_cells[point]);
         shapes.push_back ({point, static_cast<std::uint32_t> (owned.index_within_set (dof)),
-                           static_cast<unsigned int> (e[2]), share * e[3], share * base::Vec3{e[4], e[5], e[6]}});
+                           static_cast<unsigned int> (e[2]), share * e[3], share * base::Vec3{e[4], e[5], e[6]},
+                           base::Vec3{e[11], e[12], e[13]}});
       }
     return shapes;
   }

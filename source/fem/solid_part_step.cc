@@ -203,6 +203,16 @@ namespace spall::fem
     return {};
   }
 
+  base::Vec3
+  SolidPart::momentum () const
+  {
+    base::Vec3 sum;
+    const std::vector<unsigned int> component = owned_components ();
+    for (unsigned int i = 0; i < component.size (); ++i)
+      sum[component[i]] += mass.local_element (i) * v.local_element (i);
+    return sum;
+  }
+
   std::size_t
   SolidPart::n_dofs () const
   {

@@ -186,6 +186,46 @@ namespace spall::mesh
   }
 
   double
+  Region::signed_distance_within (const base::Vec3 &x, const base::Vec3 &lower, const base::Vec3 &upper,
+                                  const double tolerance, const std::string &where) const
+  {
+    if (!holes.empty () || kind == Kind::all || kind == Kind::material)
+      throw base::InputError (where + ": the region '" + text + "' has no closed-form surface to lay a band along; "
+                              "use a box, a sphere or a cylinder (without 'minus')");
+    const double far = 1e30;
+    auto on_or_beyond = [&] (const base::Vec3 &p) {
+      for (unsigned int d = 0; d < 3; ++d)
+        if (p[d] <= lower[d] + tolerance || p[d] >= upper[d] - tolerance)
+          return true;
+      return false;
+    };
+    switch (kind)
+      {
+        case Kind::box:
+          {
+            base::Vec3 low = a, high = b;
+            for (unsigned int d = 0; d < 3; ++d)
+              {
+                low[d] = a[d] <= lower[d] + tolerance ? -far : a[d];
+                high[d] = b[d] >= upper[d] - tolerance ? far : b[d];
+              }
+            return box_signed_distance (x, low, high);
+          }
+        case Kind::cylinder:
+          {
+            // A cap whose centre lies on or beyond the mesh's box is no surface.
+            const double length = base::norm (b - a);
+            const base::Vec3 axis = (1. / length) * (b - a);
+            const double along = base::dot (x - a, axis), across = base::norm (x - a - along * axis);
+            const double below_a = on_or_beyond (a) ? -far : -along, beyond_b = on_or_beyond (b) ? -far : along - length;
+            return capped_signed_distance (across - radius, std::max (below_a, beyond_b));
+          }
+        default:
+          return shape_signed_distance (x);
+      }
+  }
+
+  double
   Region::shape_signed_distance (const base::Vec3 &x) const
   {
     switch (kind)

@@ -3,8 +3,10 @@
 // a part").
 #include <spall/bars/bar_part.h>
 #include <spall/bond/bond_interaction.h>
+#include <spall/coupling/dem_fe_coupling.h>
 #include <spall/dem/dem_part.h>
 #include <spall/fem/solid_part.h>
+#include <spall/mesh/region.h>
 #include <spall/scene/wiring_table.h>
 #include <spall/tie/bar_solid_tie.h>
 
@@ -44,6 +46,26 @@ namespace spall::scene
         return std::make_unique<bars::BarPart> (b.prm, b.contents, b.host, b.scene_file);
       };
       rows.push_back (bars);
+
+      WiringRow coupling;
+      coupling.subsection = "Coupling";
+      coupling.requires = {"DEM", "Solid"};
+      coupling.purpose = "ties the DEM zone into the solid across an overlap band";
+      coupling.declare = [] (dealii::ParameterHandler &prm, const base::SceneContents &) {
+        coupling::CouplingSettings::declare_parameters (prm);
+      };
+      coupling.make_interaction = [] (SceneBuild &b) -> std::unique_ptr<time::Interaction> {
+        const std::string where = b.scene_file + ", subsection 'Coupling'";
+        coupling::CouplingSettings settings;
+        settings.parse_parameters (b.prm, where);
+        b.prm.enter_subsection ("DEM");
+        const mesh::Region zone = mesh::Region::parse (b.prm.get ("Zone"), b.scene_file + ", subsection 'DEM', entry 'Zone'", b.host);
+        b.prm.leave_subsection ();
+        auto &solid = *b.registry.find<fem::SolidPart> ("solid");
+        return std::make_unique<coupling::DemFeCoupling> (settings, *b.registry.find<dem::DemPart> ("dem"), solid, zone,
+                                                          b.host, b.concrete, solid.elastic_material (), b.scene_file);
+      };
+      rows.push_back (coupling);
 
       WiringRow bond;
       bond.subsection = "Bond";

@@ -40,7 +40,7 @@ def compare_histories(a, b, tolerance):
         stem = name[:-2] if name[-2:] in (" x", " y", " z") else name
         scale = max(largest[k] for k, other in enumerate(head_a)
                     if other == name or (other[-2:] in (" x", " y", " z") and other[:-2] == stem))
-        if name == "energy balance error" or name.startswith("dissipated: "):
+        if name in ("energy balance error", "dissipated") or name.startswith("dissipated: "):
             # A difference of the energy terms, or a share of the dissipated energy (the
             # bars' plastic work is a difference of works, round-off while they stay
             # elastic): its round-off is relative to the energy terms.

@@ -320,3 +320,72 @@ namespace
     EXPECT_NE (m.find ("holds no bar node"), std::string::npos) << m;
   }
 } // namespace
+
+namespace
+{
+  /** A small coupled bar ([coupling]): DEs in x < 0.4 of a 0.8 m bar, a solid over it, @p coupling and @p dem_extra. */
+  std::string
+  coupled_scene (const std::string &coupling, const std::string &zone = "box -1 -1 -1 0.4 1 1",
+                 const std::string &dem_extra = "")
+  {
+    return "subsection Mesh\n set Upper corner = 0.8, 0.2, 0.2\n set Subdivisions = 8, 2, 2\nend\n"
+           "subsection DEM\n set Zone = " +
+           zone + "\n" + dem_extra + " subsection Packing\n  set Type = simple cubic\n  set Radius = 0.025\n end\nend\n" +
+           "subsection Solid\nend\nsubsection Coupling\n" + coupling + "end\n";
+  }
+
+  TEST (SceneErrors, CouplingBandNarrowerThanTwoDiameters)
+  {
+    const std::string m = error_of (coupled_scene (" set Band width = 1.5 diameters\n"));
+    EXPECT_NE (m.find ("subsection 'Coupling', entry 'Band width'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("narrower than 2 mean DE diameters"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, CouplingBandWidthIsALength)
+  {
+    const std::string m = error_of (coupled_scene (" set Band width = wide\n"));
+    EXPECT_NE (m.find ("entry 'Band width': 'wide' is not a positive length"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, CouplingZoneNeedsASurface)
+  {
+    const std::string m = error_of (coupled_scene ("", "all"));
+    EXPECT_NE (m.find ("subsection 'Coupling'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("no closed-form surface"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, CouplingRefusesImposedMotionInTheBand)
+  {
+    const std::string m = error_of (coupled_scene (
+      "", "box -1 -1 -1 0.4 1 1",
+      " subsection Imposed velocity\n  set Region = box 0.3 -1 -1 1 1 1\n  set Velocity = 1, 0, 0\n end\n"));
+    EXPECT_NE (m.find ("has an imposed motion and lies in the coupling band"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, CouplingBreakageThresholdsInOrder)
+  {
+    const std::string m =
+      error_of (coupled_scene (" set Band breakage warning = 0.2\n set Band breakage stop = 0.1\n"));
+    EXPECT_NE (m.find ("'Band breakage warning' (0.2) must not exceed 'Band breakage stop' (0.1)"), std::string::npos)
+      << m;
+  }
+
+  TEST (SceneErrors, CouplingRefusesSolidLoadsInTheDemCore)
+  {
+    std::string text = coupled_scene ("");
+    text.replace (text.find ("subsection Solid\nend\n"), std::string ("subsection Solid\nend\n").size (),
+                  "subsection Solid\n subsection Surface load\n  set Region = box -1 -1 -1 1e-6 1 1\n"
+                  "  set Pressure = 1e6\n end\nend\n");
+    const std::string m = error_of (text);
+    EXPECT_NE (m.find ("subsection 'Solid/Surface load'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("in the DEM core, where the solid has no stiffness"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, CouplingNeedsDemAndSolid)
+  {
+    const std::string m = error_of ("subsection DEM\n subsection Packing\n  set Radius = 0.1\n end\nend\n"
+                                    "subsection Coupling\nend\n");
+    EXPECT_NE (m.find ("Coupling"), std::string::npos) << m;
+    EXPECT_NE (m.find ("Solid"), std::string::npos) << m;
+  }
+} // namespace

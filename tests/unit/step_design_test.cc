@@ -25,7 +25,7 @@ namespace
     std::vector<std::string> order;
     for (const auto &row : table)
       order.push_back (row.subsection);
-    EXPECT_EQ (order, (std::vector<std::string>{"DEM", "Solid", "Bars", "Bond", "Tie"}));
+    EXPECT_EQ (order, (std::vector<std::string>{"DEM", "Solid", "Bars", "Coupling", "Bond", "Tie"}));
 
     // A row that needs a part below it, or a part after an interaction, is refused.
     std::vector<spall::scene::WiringRow> swapped = {table[3], table[0], table[2]};
@@ -44,7 +44,7 @@ namespace
     std::vector<spall::time::PointShape> shapes;
     for (std::uint32_t p = 0; p < 3; ++p)
       for (std::uint32_t dof = 0; dof < 8; ++dof)
-        shapes.push_back ({p, dof, dof % 3, unit (random), {unit (random), unit (random), unit (random)}});
+        shapes.push_back ({p, dof, dof % 3, unit (random), {unit (random), unit (random), unit (random)}, {}});
     std::vector<double> v (8);
     for (double &value : v)
       value = unit (random);

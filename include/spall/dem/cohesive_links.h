@@ -70,6 +70,20 @@ namespace spall::dem
      * links' DEs, owned and ghosts (the surface correction, surface_correction.h).
      */
     void scale_stiffnesses (const std::vector<double> &factor);
+    /**
+     * Weights each link l by @p w[l] (the DEM–FE coupling's w_D at its midpoint, COUPLING
+     * §1): K_N, K_S and the surface S that the law's strengths act on are multiplied by
+     * it, so that every force, moment, energy and strength of the link is w times the
+     * unweighted one while its elastic limit and rupture opening stay. Call once, at
+     * set-up.
+     */
+    void set_weights (const std::vector<double> &w);
+    /** The surface S of link l that the strengths act on: MicroMacro::interaction_surface, weighted. */
+    double link_surface (const ParticleStore &particles, std::size_t l) const
+    {
+      const double s = MicroMacro::interaction_surface (particles.radius[first[l]], particles.radius[second[l]]);
+      return weight.empty () ? s : weight[l] * s;
+    }
 
     /** The state of one link as it travels with a migrating DE. */
     struct Record
@@ -79,6 +93,8 @@ namespace spall::dem
       double strength_factor, filtered_strain_rate;
       Vec3 shear_force, previous_normal, rolling_moment;
       LinkState state;
+      /** The coupling's weight of the link (set_weights), 1 outside a coupling band. */
+      double weight = 1.;
     };
 
     /**
@@ -188,6 +204,8 @@ namespace spall::dem
     /** Rolling moment on the second DE (zero without rolling resistance). */
     std::vector<Vec3> shear_force, previous_normal, rolling_moment;
     std::vector<LinkState> state;
+    /** The coupling's weight of each link; empty (every weight 1) outside a coupled scene. */
+    std::vector<double> weight;
 
   private:
     /** Empties every per-link array but first and second. */

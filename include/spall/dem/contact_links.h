@@ -8,6 +8,7 @@
 #include <spall/dem/rolling_resistance.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -42,6 +43,17 @@ namespace spall::dem
 
     /** Adds the rolling moments of MODEL §2.4, capped by the contact force. */
     void set_rolling_resistance (const RollingResistance &r) { rolling = r; }
+    /**
+     * Weights each contact's stiffness, and so its forces, by max(@p w, @p floor) at the
+     * midpoint of its DEs' positions at t = 0: a DEM–FE coupling band's contacts, like
+     * its links (COUPLING §4). Takes effect at the next rebuild of the candidates.
+     */
+    void
+    set_weight (const std::function<double (const Vec3 &)> &w, const double floor)
+    {
+      weight = w;
+      weight_floor = floor;
+    }
 
     /**
      * Rebuilds the candidate list. @p bonded_keys: sorted pair keys of the intact
@@ -106,6 +118,9 @@ namespace spall::dem
     std::vector<std::uint32_t> first, second;
     std::vector<std::uint64_t> key;
     std::vector<double> normal_stiffness, normal_force;
+    /** The coupling's weight (set_weight); empty outside a coupled scene. */
+    std::function<double (const Vec3 &)> weight;
+    double weight_floor = 0.;
     std::vector<Vec3> shear_force, previous_normal, rolling_moment;
     std::vector<std::uint8_t> active;
     std::optional<RollingResistance> rolling;

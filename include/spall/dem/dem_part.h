@@ -18,6 +18,7 @@
 #include <spall/io/vtu_writer.h>
 #include <spall/time/point_part.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -102,6 +103,17 @@ namespace spall::dem
 
     void save_state (io::ArchiveWriter &out) const override;
     void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
+
+    /**
+     * Weights the assembly for the DEM–FE coupling (COUPLING §1): each cohesive link by
+     * max(@p dem_weight at its midpoint at t = 0, @p floor), and each owned DE's mass and rotational
+     * inertia by max(w_i, @p floor), w_i the mean weight of its links (not the weight at
+     * its centre, which would leave its rotations unconstrained and the stable step
+     * collapsed); contacts between DEs, once they form, like links. The ghosts take the
+     * new masses. Call once, at set-up, before any step.
+     * Collective.
+     */
+    void weight_for_coupling (const std::function<double (const Vec3 &)> &dem_weight, double floor);
 
     const ParticleStore &store () const { return particles; }
     const CohesiveLinks &links () const { return cohesive; }

@@ -40,8 +40,13 @@ namespace spall::fem
       cell_matrices
     };
 
+    /**
+     * With @p weight (the DEM–FE coupling's w_F, kept by the caller) the energy density
+     * is weighted at the Gauss points: cell matrices and the assembled matrix take it;
+     * matrix-free does not yet, and `auto` then takes the assembled matrix.
+     */
     void reinit (const dealii::DoFHandler<3> &dofs, unsigned int degree, const base::ElasticMaterial &material,
-                 Kind kind = Kind::automatic);
+                 Kind kind = Kind::automatic, const PointWeight *weight = nullptr);
     /** What reinit chose. */
     Kind kind () const { return chosen; }
 
@@ -65,7 +70,8 @@ namespace spall::fem
     void cell_loop (const dealii::MatrixFree<3, double> &data, Vector &y, const Vector &x,
                     const std::pair<unsigned int, unsigned int> &cells) const;
 
-    void assemble (const dealii::DoFHandler<3> &dofs, const base::ElasticMaterial &material);
+    void assemble (const dealii::DoFHandler<3> &dofs, const base::ElasticMaterial &material,
+                   const PointWeight *weight);
 
     dealii::MappingQ1<3> mapping;
     dealii::MatrixFree<3, double> data;

@@ -5,6 +5,8 @@
 
 #include <spall/base/elastic_material.h>
 
+#include <vector>
+
 namespace spall::fem
 {
   /**
@@ -12,7 +14,9 @@ namespace spall::fem
    * elasticity, K_ij = ∫ lambda div(phi_i) div(phi_j) + 2 mu eps(phi_i) : eps(phi_j),
    * from @p values reinitialised on the cell (gradients and JxW). With phi_i = N_i e_c
    * this is lambda g_i[c_i] g_j[c_j] + mu (delta_{c_i c_j} g_i.g_j + g_i[c_j] g_j[c_i]).
+   * With @p weights (one per quadrature point: the DEM–FE coupling's w_F) each point's
+   * term is multiplied by its weight.
    */
   void element_stiffness_matrix (const dealii::FEValues<3> &values, const base::ElasticMaterial &material,
-                                 dealii::FullMatrix<double> &k);
+                                 dealii::FullMatrix<double> &k, const std::vector<double> *weights = nullptr);
 } // namespace spall::fem

@@ -6,6 +6,7 @@
 
 #include <spall/base/elastic_material.h>
 #include <spall/fem/cell_shape.h>
+#include <spall/fem/point_weight.h>
 
 #include <cstdint>
 #include <memory>
@@ -29,14 +30,23 @@ namespace spall::fem
   public:
     using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
 
-    /** Finds the distinct shapes (cell_shape.h) of the owned and ghost cells. */
-    void find_shapes (const dealii::DoFHandler<3> &dofs);
+    /**
+     * Finds the distinct shapes (cell_shape.h) of the owned and ghost cells. With a
+     * @p weight (the coupling's w_F), a cell whose Gauss points all have weight 1 keeps
+     * its shape's matrix, one whose points all have 0 is left out, and every other cell
+     * (the coupling band's) gets a weighted matrix of its own.
+     */
+    void find_shapes (const dealii::DoFHandler<3> &dofs, const PointWeight *weight = nullptr,
+                      unsigned int degree = 1);
     /**
      * The shapes' element matrices (Gauss quadrature of @p degree + 1 points), each on
-     * the geometry every rank takes for it. Collective.
+     * the geometry every rank takes for it, and the weighted cells' on their own
+     * geometry. Collective.
      */
     void compute_matrices (const dealii::FiniteElement<3> &fe, unsigned int degree,
                            const base::ElasticMaterial &material);
+    /** Cells with a weighted matrix of their own (the coupling band's). */
+    std::size_t n_weighted_cells () const { return weighted_shape.size (); }
     /** Few shapes against cells: the stored matrices cost little memory. */
     bool worthwhile () const { return n_shapes () * 16 <= n_cells () || n_shapes () <= 64; }
 
@@ -61,6 +71,14 @@ namespace spall::fem
     std::vector<std::uint32_t> cell_shape;
     /** dofs_per_cell local indices per cell, in the element matrix's order. */
     std::vector<std::uint32_t> cell_dofs;
+    /**
+     * The weighted cells: their matrices (as matrices, one "shape" each), shape numbers
+     * 0, 1, ... and dofs, and until compute_matrices their cells and Gauss weights.
+     */
+    std::vector<double> weighted_matrices;
+    std::vector<std::uint32_t> weighted_shape, weighted_cell_dofs;
+    std::vector<dealii::DoFHandler<3>::active_cell_iterator> weighted_cells;
+    std::vector<std::vector<double>> weighted_gauss;
     /** Each shape's key and the smallest vertex offsets of this rank's cells of it. */
     std::vector<CellShapeKey> keys;
     std::vector<VertexOffsets> smallest_offsets;

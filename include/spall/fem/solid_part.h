@@ -3,6 +3,7 @@
 #include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
 
 #include <spall/base/elastic_material.h>
 #include <spall/base/scene_contents.h>
@@ -81,6 +82,22 @@ namespace spall::fem
     void after_repartition () override;
     std::size_t layout () const override { return repartitions; }
 
+    /**
+     * Weights the solid for the DEM–FE coupling (COUPLING §1): its energy density by
+     * @p fe_weight at the Gauss points (cells of weight 0, the DEM core, drop out of K)
+     * and each lumped mass to max(Σ_q w_F ρ N_J JxW, @p floor M_J), q the Gauss points of
+     * K in the band's cells (the row sums of the weighted consistent mass). The element critical
+     * step stays the unweighted one: weights scale an element's mass and stiffness alike,
+     * and the coupling holds the band's light nodes to the DEs. Call once, at set-up,
+     * before any step; kept through repartitions. Collective.
+     */
+    void weight_for_coupling (const PointWeight &fe_weight, double floor);
+    const base::ElasticMaterial &elastic_material () const { return material; }
+    /** Σ M v over the owned dofs, by component: this rank's share of the linear momentum. */
+    base::Vec3 momentum () const;
+    /** The coupling's weight w_F (empty without a coupling). */
+    const PointWeight &coupling_weight () const { return fe_weight; }
+
     time::DofView dofs () override;
     std::vector<time::PointShape> locate (const std::vector<base::Vec3> &points,
                                           std::vector<unsigned int> &n_cells) const override;
@@ -106,12 +123,18 @@ namespace spall::fem
     /** The imposed dofs' groups and inverse masses, the loads' and probes' dofs. Collective. */
     void select_dofs ();
     void compute_lumped_mass ();
+    /** Adds @p cell's lumped masses weighted by w_F to @p weighted (@p cell_mass: unweighted). */
+    void add_weighted_masses (const dealii::FEValues<3> &values, const dealii::DoFHandler<3>::active_cell_iterator &cell,
+                              const std::vector<dealii::types::global_dof_index> &cell_dofs,
+                              const std::vector<double> &cell_mass, Vector &weighted) const;
     void set_initial_velocity (const base::Vec3 &velocity);
     /** The nodal forces of @p load at g = 1, on this rank's faces. */
     void integrate_surface_load (SolidSurfaceLoad &load) const;
     double compute_element_time_step () const;
     /** Velocity of dof @p k of imposed group @p g at @p time. */
     double imposed_velocity (std::size_t g, std::size_t k, double time) const;
+    /** The vector component (0, 1, 2) of each owned dof, by local index. */
+    std::vector<unsigned int> owned_components () const;
     /** The position of owned dof @p local (its node, displaced). */
     base::Vec3 dof_position (unsigned int local) const;
 
@@ -126,6 +149,9 @@ namespace spall::fem
     std::unique_ptr<dealii::FESystem<3>> fe;
     dealii::DoFHandler<3> dof_handler;
     ElasticityOperator elasticity;
+    /** The coupling's w_F and mass floor (weight_for_coupling); empty without one. */
+    PointWeight fe_weight;
+    double mass_floor = 0.;
     /**
      * Displacement (with ghosts), half-step velocity and the one before the update,
      * force, internal force, lumped mass and its inverse (0 where imposed), and the

@@ -46,6 +46,17 @@ namespace spall::mesh
      * surface is not known in closed form.
      */
     double signed_distance (const base::Vec3 &x) const;
+    /**
+     * The signed distance to the part of the region's surface that lies inside the box
+     * [@p lower, @p upper] (the host mesh's bounding box): a face of a box, or an end cap of
+     * a cylinder, that lies within @p tolerance of the box's boundary or beyond it is taken
+     * away, so that the region goes on through it. What a DEM–FE coupling's band follows: the surface the
+     * DEM zone shares with the rest of the mesh, not the free faces of the body. A box, a
+     * sphere or a cylinder without holes; throws base::InputError naming @p where for
+     * others.
+     */
+    double signed_distance_within (const base::Vec3 &x, const base::Vec3 &lower, const base::Vec3 &upper,
+                                   double tolerance, const std::string &where) const;
     /** True for box, sphere and cylinder (and these minus others): a finite region. */
     bool bounded () const;
     /** Shrinks the box [lower, upper] to its intersection with a box holding the region. */

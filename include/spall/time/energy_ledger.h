@@ -17,13 +17,18 @@ namespace spall::time
     /** Plastic work of the bars' steel. */
     plasticity,
     /** Viscous damping of the FE solid, the bars and the bond. */
-    damping
+    damping,
+    /**
+     * The DEM–FE coupling's constraint: the kinetic energy its impulses take from the
+     * trial velocities of the band (COUPLING §2, ΔD ≥ 0).
+     */
+    coupling
   };
-  inline constexpr std::size_t n_dissipations = 5;
+  inline constexpr std::size_t n_dissipations = 6;
   /** The history column of each Dissipation, in their order. */
   inline constexpr std::array<const char *, n_dissipations> dissipation_columns = {
     {"dissipated: fracture", "dissipated: friction", "dissipated: bond", "dissipated: plasticity",
-     "dissipated: damping"}};
+     "dissipated: damping", "dissipated: coupling"}};
 
   /**
    * The energies of the scene at one step, summed over parts and interactions.

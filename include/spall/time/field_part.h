@@ -24,13 +24,18 @@ namespace spall::time
     double *velocity = nullptr, *force = nullptr, *mass = nullptr, *inverse_mass = nullptr;
   };
 
-  /** One owned degree of freedom's shape function at a located point: its value and gradient there. */
+  /**
+   * One owned degree of freedom's shape function at a located point: its value and
+   * gradient there, and where the dof's node is in the reference configuration (a key
+   * of the node that does not depend on the partition).
+   */
   struct PointShape
   {
     std::uint32_t point, dof;
     unsigned int component;
     double value;
     base::Vec3 gradient;
+    base::Vec3 node;
   };
 
   /**

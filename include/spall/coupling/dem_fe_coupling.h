@@ -1,0 +1,125 @@
+#pragma once
+
+#include <spall/base/elastic_material.h>
+#include <spall/coupling/band_system.h>
+#include <spall/coupling/band_weights.h>
+#include <spall/coupling/coupling_settings.h>
+#include <spall/io/frame_series.h>
+#include <spall/time/interaction.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace spall::dem
+{
+  class DemPart;
+}
+
+namespace spall::fem
+{
+  class SolidPart;
+}
+
+namespace spall::mesh
+{
+  class HostMesh;
+}
+
+namespace spall::coupling
+{
+  /**
+   * The overlapping DEM–FE coupling (subsection `Coupling`, COUPLING.md; the bridging-
+   * domain / Arlequin family): the DEM zone and the FE solid share the band, their
+   * energies weighted by w_D and w_F = 1 − w_D (BandWeights), and each DE whose centre
+   * lies in the band has its translation tied to the FE field there,
+   * v_k = Σ_J N_J(ξ_k) V_J, with ξ_k its place in its host cell at t = 0.
+   *
+   * At set-up it weights both parts (DemPart and SolidPart::weight_for_coupling) and
+   * builds the band's condensed system (BandSystem). In each step, once both parts have
+   * their trial velocities and their own constraints, it gathers the band's trial
+   * velocities on every rank, solves the system there and sets the band nodes' and DEs'
+   * velocities; the energy its forces take (none for the exact solve, constraint_work)
+   * is the coupling's dissipation in the ledger. DE spins stay free. It counts the band's broken links, warns
+   * and stops at the thresholds of COUPLING §4.
+   */
+  class DemFeCoupling : public time::Interaction
+  {
+  public:
+    DemFeCoupling (const CouplingSettings &settings, dem::DemPart &dem, fem::SolidPart &solid,
+                   const mesh::Region &zone, const mesh::HostMesh &host, const base::ElasticMaterial &concrete,
+                   const base::ElasticMaterial &solid_material, const std::string &scene_file);
+
+    std::string name () const override { return "coupling"; }
+    void describe (std::ostream &out) const override;
+    void prepare (const time::StepTime &step) override;
+    void constrain_velocities (const time::StepTime &step) override;
+    void add_energies (time::EnergyLedger &ledger) const override;
+
+    /** The band (coupling_*.pvtu): its DEs and nodes with their weights, s and the constraint's forces. */
+    void write_output (const std::string &directory, unsigned int index, double time) override;
+    std::vector<std::string> history_columns () const override;
+    void add_history_values (std::vector<double> &values) const override;
+    void add_summary (io::JsonObject &summary) const override;
+    void save_state (io::ArchiveWriter &out) const override;
+    void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
+
+    const BandWeights &weights () const { return band; }
+    const BandSystem &system () const { return condensed; }
+    /** This rank's share of the energy the constraint took since t = 0. */
+    double dissipated () const { return dissipation; }
+    /** The fraction of the band's links broken at the last step. */
+    double broken_fraction () const { return broken_share; }
+    /** Whether the breakage warning was given, and when. */
+    bool warned () const { return warning_time >= 0.; }
+
+  private:
+    /** The band DEs, gathered on every rank in the order of their ids. Collective. */
+    void gather_band_des (const std::string &where);
+    /** The band's nodes and shapes from the solid, and the system. Collective. */
+    void build_band_system (const std::string &where);
+    /** Which band nodes' dofs this rank owns, after the solid's layout changed. Collective. */
+    void locate_owned_nodes ();
+    /** Which band DEs and band links this rank owns, after the DEs' layout changed. */
+    void index_owned_des ();
+    /** The band's trial velocities and broken links, from every rank. Collective. */
+    void gather_trial_state (std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &node_trial,
+                             double &n_broken);
+    void check_breakage (double n_broken, double time);
+    /** This rank's share of the energy the step's constraint took (the work of its forces, negated). */
+    double constraint_work (const time::StepTime &step, const std::vector<base::Vec3> &de_trial,
+                            const std::vector<base::Vec3> &de_velocity, const std::vector<base::Vec3> &node_trial,
+                            const std::vector<base::Vec3> &node_velocity);
+
+    CouplingSettings settings;
+    dem::DemPart &dem;
+    fem::SolidPart &solid;
+    BandWeights band;
+    BandSystem condensed;
+    std::string where;
+    std::vector<std::string> warnings;
+    /** Band DEs: ids and positions at t = 0, in id order; the index of each id. */
+    std::vector<std::uint64_t> band_ids;
+    std::vector<base::Vec3> band_positions;
+    std::vector<double> band_masses;
+    std::unordered_map<std::uint64_t, std::uint32_t> band_index;
+    /** Band nodes: reference positions; components with an imposed velocity. */
+    std::vector<base::Vec3> node_positions;
+    std::vector<std::uint8_t> fixed;
+    /** This rank's share: (band DE, local DE), (band node, local dof of each component), band links. */
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> owned_des;
+    std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> owned_nodes;
+    std::vector<std::uint32_t> owned_band_links;
+    std::size_t dem_layout = 0, solid_layout = 0;
+    double n_band_links = 0.;
+    // What the run has done: dissipation (this rank's), solver work and breakage (the same on every rank).
+    double dissipation = 0., broken_share = 0., warning_time = -1.;
+    double iterations_total = 0., solves = 0., iterations_max = 0., last_iterations = 0.;
+    double seconds = 0.;
+    /** The constraint's forces at the last step, for the trapezoidal work (the same on every rank). */
+    std::vector<base::Vec3> last_de_reaction, last_node_reaction;
+    io::FrameSeries frames{"coupling"};
+  };
+} // namespace spall::coupling

@@ -1,0 +1,144 @@
+#include <spall/base/exceptions.h>
+#include <spall/coupling/band_system.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace spall::coupling
+{
+  void
+  BandSystem::build (std::vector<double> de_masses, std::vector<std::uint32_t> de_start,
+                     std::vector<Shape> de_shapes, std::vector<double> node_masses)
+  {
+    de_mass = std::move (de_masses);
+    start = std::move (de_start);
+    shapes = std::move (de_shapes);
+    node_mass = std::move (node_masses);
+    // A = M̃_F + Σ_k m̃_k N_kᵀ N_k, summed DE by DE in their order (the same on every rank).
+    std::vector<std::map<std::uint32_t, double>> rows (n_nodes ());
+    for (std::uint32_t J = 0; J < n_nodes (); ++J)
+      rows[J][J] = node_mass[J];
+    for (std::size_t k = 0; k < n_des (); ++k)
+      for (std::uint32_t a = start[k]; a < start[k + 1]; ++a)
+        for (std::uint32_t b = start[k]; b < start[k + 1]; ++b)
+          rows[shapes[a].node][shapes[b].node] += de_mass[k] * shapes[a].value * shapes[b].value;
+    row_start.assign (1, 0);
+    column.clear ();
+    value.clear ();
+    diagonal.assign (n_nodes (), 0.);
+    row_sum.assign (n_nodes (), 0.);
+    for (std::uint32_t J = 0; J < n_nodes (); ++J)
+      {
+        for (const auto &[K, a] : rows[J])
+          {
+            column.push_back (K);
+            value.push_back (a);
+            row_sum[J] += a;
+          }
+        diagonal[J] = rows[J][J];
+        row_start.push_back (static_cast<std::uint32_t> (column.size ()));
+      }
+  }
+
+  void
+  BandSystem::multiply (const std::vector<double> &x, std::vector<double> &y) const
+  {
+    for (std::size_t J = 0; J < n_nodes (); ++J)
+      {
+        double sum = 0.;
+        for (std::uint32_t e = row_start[J]; e < row_start[J + 1]; ++e)
+          sum += value[e] * x[column[e]];
+        y[J] = sum;
+      }
+  }
+
+  unsigned int
+  BandSystem::conjugate_gradients (const std::vector<double> &b, std::vector<double> &x,
+                                   const std::vector<bool> &free, const double tolerance) const
+  {
+    const std::size_t n = n_nodes ();
+    std::vector<double> r (n), z (n), p (n), q (n);
+    multiply (x, q);
+    double b_norm = 0., rz = 0.;
+    for (std::size_t J = 0; J < n; ++J)
+      {
+        r[J] = free[J] ? b[J] - q[J] : 0.;
+        z[J] = r[J] / diagonal[J];
+        p[J] = z[J];
+        b_norm += free[J] ? b[J] * b[J] : 0.;
+        rz += r[J] * z[J];
+      }
+    const double target = tolerance * tolerance * b_norm;
+    const unsigned int max_iterations = 10 * static_cast<unsigned int> (n) + 100;
+    for (unsigned int iteration = 0; iteration < max_iterations; ++iteration)
+      {
+        double r_norm = 0.;
+        for (const double e : r)
+          r_norm += e * e;
+        if (r_norm <= target)
+          return iteration;
+        multiply (p, q);
+        double pq = 0.;
+        for (std::size_t J = 0; J < n; ++J)
+          pq += free[J] ? p[J] * q[J] : 0.;
+        const double alpha = rz / pq;
+        double rz_new = 0.;
+        for (std::size_t J = 0; J < n; ++J)
+          if (free[J])
+            {
+              x[J] += alpha * p[J];
+              r[J] -= alpha * q[J];
+              z[J] = r[J] / diagonal[J];
+              rz_new += r[J] * z[J];
+            }
+        const double beta = rz_new / rz;
+        rz = rz_new;
+        for (std::size_t J = 0; J < n; ++J)
+          p[J] = free[J] ? z[J] + beta * p[J] : 0.;
+      }
+    throw base::UnstableRun ("coupling: the band's conjugate gradients did not reach a relative residual of " +
+                             std::to_string (tolerance) + " in " + std::to_string (max_iterations) +
+                             " iterations; raise 'Coupling/Solver tolerance' or take 'Multipliers = lumped'");
+  }
+
+  unsigned int
+  BandSystem::solve (const std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &velocity,
+                     const std::vector<std::uint8_t> &fixed, const MultiplierSolve method,
+                     const double tolerance) const
+  {
+    unsigned int iterations = 0;
+    std::vector<double> b (n_nodes ()), x (n_nodes ());
+    std::vector<bool> free (n_nodes ());
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        for (std::size_t J = 0; J < n_nodes (); ++J)
+          {
+            b[J] = node_mass[J] * velocity[J][c];
+            x[J] = velocity[J][c];
+            free[J] = fixed[3 * J + c] == 0;
+          }
+        for (std::size_t k = 0; k < n_des (); ++k)
+          for (std::uint32_t a = start[k]; a < start[k + 1]; ++a)
+            b[shapes[a].node] += shapes[a].value * de_mass[k] * de_trial[k][c];
+        if (method == MultiplierSolve::exact)
+          iterations = std::max (iterations, conjugate_gradients (b, x, free, tolerance));
+        else
+          for (std::size_t J = 0; J < n_nodes (); ++J)
+            if (free[J])
+              x[J] = b[J] / row_sum[J];
+        for (std::size_t J = 0; J < n_nodes (); ++J)
+          velocity[J][c] = x[J];
+      }
+    return iterations;
+  }
+
+  base::Vec3
+  BandSystem::interpolate (const std::size_t k, const std::vector<base::Vec3> &velocity) const
+  {
+    base::Vec3 v;
+    for (std::uint32_t a = start[k]; a < start[k + 1]; ++a)
+      v += shapes[a].value * velocity[shapes[a].node];
+    return v;
+  }
+} // namespace spall::coupling
