@@ -7,7 +7,7 @@ usage: spall_report.py RUN_DIR      (what `spall report RUN_DIR` runs)
 Writes into RUN_DIR:
   report_energy.png   the energy ledger over time: kinetic, elastic, external work,
                       dissipated; the dissipated energy split into fracture, friction,
-                      bond, plasticity and damping (stacked); and the balance error
+                      bond, plasticity, damping and coupling (stacked); and the balance error
   report_PART.png     each part's history columns (dem, bars, bond, solid, tie, ...), one
                       panel each: probes, walls' forces and displacements, reactions,
                       momenta, link counts

@@ -92,16 +92,21 @@ namespace spall::coupling
   {
     const time::PointView view = dem.points ();
     std::vector<double> mine;
+    // One past the id of a band DE with an imposed motion, told to every rank.
+    std::size_t imposed = 0;
     for (std::size_t i = 0; i < view.n_owned; ++i)
       if (band.band_coordinate (view.initial_position[i]) > 0.)
         {
           if (view.inverse_mass[i] == 0.)
-            throw base::InputError (where + ": DE " + std::to_string (view.global_id[i]) +
-                                    " has an imposed motion and lies in the coupling band, where the FE field "
-                                    "moves it; move the imposed motion's region out of the band");
+            imposed = std::max<std::size_t> (imposed, view.global_id[i] + 1);
           const base::Vec3 &x = view.initial_position[i];
           mine.insert (mine.end (), {static_cast<double> (view.global_id[i]), x.x, x.y, x.z, view.mass[i]});
         }
+    imposed = parallel::max (imposed);
+    if (imposed > 0)
+      throw base::InputError (where + ": DE " + std::to_string (imposed - 1) +
+                              " has an imposed motion and lies in the coupling band, where the FE field moves it; "
+                              "move the imposed motion's region out of the band");
     std::vector<std::tuple<std::uint64_t, base::Vec3, double>> all;
     for (const auto &from_rank : dealii::Utilities::MPI::all_gather (MPI_COMM_WORLD, mine))
       for (std::size_t j = 0; j + 5 <= from_rank.size (); j += 5)
