@@ -42,8 +42,8 @@ namespace spall::coupling
    * their trial velocities and their own constraints, it gathers the band's trial
    * velocities on every rank, solves the system there and sets the band nodes' and DEs'
    * velocities; the energy its forces take (none for the exact solve, constraint_work)
-   * is the coupling's dissipation in the ledger. DE spins stay free. It counts the band's broken links, warns
-   * and stops at the thresholds of COUPLING §4.
+   * is the coupling's dissipation in the ledger. DE spins stay free. It counts the
+   * band's broken links, warns and stops at the thresholds of COUPLING §4.
    */
   class DemFeCoupling : public time::Interaction
   {
