@@ -54,11 +54,11 @@ namespace spall::coupling
   }
 
   unsigned int
-  BandSystem::conjugate_gradients (const std::vector<double> &b, std::vector<double> &x,
-                                   const std::vector<bool> &free, const double tolerance) const
+  BandSystem::conjugate_gradients (const double tolerance) const
   {
     const std::size_t n = n_nodes ();
-    std::vector<double> r (n), z (n), p (n), q (n);
+    for (std::vector<double> *v : {&r, &z, &p, &q})
+      v->resize (n);
     multiply (x, q);
     double b_norm = 0., rz = 0.;
     for (std::size_t J = 0; J < n; ++J)
@@ -108,8 +108,9 @@ namespace spall::coupling
                      const double tolerance) const
   {
     unsigned int iterations = 0;
-    std::vector<double> b (n_nodes ()), x (n_nodes ());
-    std::vector<bool> free (n_nodes ());
+    b.resize (n_nodes ());
+    x.resize (n_nodes ());
+    free.resize (n_nodes ());
     for (unsigned int c = 0; c < 3; ++c)
       {
         for (std::size_t J = 0; J < n_nodes (); ++J)
@@ -122,7 +123,7 @@ namespace spall::coupling
           for (std::uint32_t a = start[k]; a < start[k + 1]; ++a)
             b[shapes[a].node] += shapes[a].value * de_mass[k] * de_trial[k][c];
         if (method == MultiplierSolve::exact)
-          iterations = std::max (iterations, conjugate_gradients (b, x, free, tolerance));
+          iterations = std::max (iterations, conjugate_gradients (tolerance));
         else
           for (std::size_t J = 0; J < n_nodes (); ++J)
             if (free[J])

@@ -68,8 +68,7 @@ namespace spall::coupling
     const BandWeights weights = band;
     dem.weight_for_coupling ([weights] (const base::Vec3 &x) { return weights.dem (x); }, settings.mass_floor);
     solid.weight_for_coupling ([weights] (const base::Vec3 &x) { return weights.fe (x); }, settings.mass_floor);
-    gather_band_des (where);
-    build_band_system (where);
+    build_band_system (gather_band_des (where), where);
     last_de_reaction.assign (band_ids.size (), base::Vec3{});
     last_node_reaction.assign (node_positions.size (), base::Vec3{});
     index_owned_des ();
@@ -87,7 +86,7 @@ namespace spall::coupling
         }
   }
 
-  void
+  std::vector<double>
   DemFeCoupling::gather_band_des (const std::string &where)
   {
     const time::PointView view = dem.points ();
@@ -114,17 +113,19 @@ namespace spall::coupling
                           base::Vec3{from_rank[j + 1], from_rank[j + 2], from_rank[j + 3]}, from_rank[j + 4]);
     std::sort (all.begin (), all.end (),
                [] (const auto &a, const auto &b) { return std::get<0> (a) < std::get<0> (b); });
+    std::vector<double> masses;
     for (const auto &[id, x, m] : all)
       {
         band_index.emplace (id, static_cast<std::uint32_t> (band_ids.size ()));
         band_ids.push_back (id);
         band_positions.push_back (x);
-        band_masses.push_back (m);
+        masses.push_back (m);
       }
+    return masses;
   }
 
   void
-  DemFeCoupling::build_band_system (const std::string &where)
+  DemFeCoupling::build_band_system (std::vector<double> de_masses, const std::string &where)
   {
     std::vector<unsigned int> n_cells;
     const std::vector<time::PointShape> shapes = solid.locate (band_positions, n_cells);
@@ -170,7 +171,7 @@ namespace spall::coupling
             all_shapes.push_back (list[a]);
         start.push_back (static_cast<std::uint32_t> (all_shapes.size ()));
       }
-    locate_owned_nodes ();
+    index_owned_nodes (shapes);
     // The nodes' masses and imposed components, from their owners.
     const time::DofView dofs = solid.dofs ();
     std::vector<double> node_data (4 * node_positions.size (), 0.);
@@ -189,14 +190,12 @@ namespace spall::coupling
         for (unsigned int c = 0; c < 3; ++c)
           fixed[3 * J + c] = node_data[4 * J + 1 + c] != 0. ? 1 : 0;
       }
-    condensed.build (band_masses, start, all_shapes, node_mass);
+    condensed.build (std::move (de_masses), std::move (start), std::move (all_shapes), std::move (node_mass));
   }
 
   void
-  DemFeCoupling::locate_owned_nodes ()
+  DemFeCoupling::index_owned_nodes (const std::vector<time::PointShape> &shapes)
   {
-    std::vector<unsigned int> n_cells;
-    const std::vector<time::PointShape> shapes = solid.locate (band_positions, n_cells);
     std::map<std::array<double, 3>, std::uint32_t> node_of;
     for (std::size_t J = 0; J < node_positions.size (); ++J)
       node_of.emplace (std::array<double, 3>{{node_positions[J].x, node_positions[J].y, node_positions[J].z}},
@@ -238,16 +237,19 @@ namespace spall::coupling
     if (dem.layout () != dem_layout)
       index_owned_des ();
     if (solid.layout () != solid_layout)
-      locate_owned_nodes ();
+      {
+        std::vector<unsigned int> n_cells;
+        index_owned_nodes (solid.locate (band_positions, n_cells));
+      }
   }
 
-  void
-  DemFeCoupling::gather_trial_state (std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &node_trial,
-                                     double &n_broken)
+  double
+  DemFeCoupling::gather_trial_state ()
   {
     // Each entry has one contributor, its owner, and zeros elsewhere: the sum is exact.
     const std::size_t n_des = band_ids.size (), n_nodes = node_positions.size ();
-    std::vector<double> state (3 * (n_des + n_nodes) + 1, 0.);
+    std::vector<double> &state = now.gathered;
+    state.assign (3 * (n_des + n_nodes) + 1, 0.);
     const time::PointView view = dem.points ();
     for (const auto &[k, i] : owned_des)
       for (unsigned int c = 0; c < 3; ++c)
@@ -262,49 +264,47 @@ namespace spall::coupling
       broken += links.state[l] == dem::LinkState::broken ? 1. : 0.;
     state.back () = broken;
     parallel::sum_in_place (state);
-    de_trial.resize (n_des);
-    node_trial.resize (n_nodes);
+    now.de_trial.resize (n_des);
+    now.node_trial.resize (n_nodes);
     for (std::size_t k = 0; k < n_des; ++k)
-      de_trial[k] = {state[3 * k], state[3 * k + 1], state[3 * k + 2]};
+      now.de_trial[k] = {state[3 * k], state[3 * k + 1], state[3 * k + 2]};
     for (std::size_t J = 0; J < n_nodes; ++J)
-      node_trial[J] = {state[3 * (n_des + J)], state[3 * (n_des + J) + 1], state[3 * (n_des + J) + 2]};
-    n_broken = state.back ();
+      now.node_trial[J] = {state[3 * (n_des + J)], state[3 * (n_des + J) + 1], state[3 * (n_des + J) + 2]};
+    return state.back ();
   }
 
   void
   DemFeCoupling::constrain_velocities (const time::StepTime &step)
   {
     const auto start = std::chrono::steady_clock::now ();
-    std::vector<base::Vec3> de_trial, node_trial;
-    double n_broken = 0.;
-    gather_trial_state (de_trial, node_trial, n_broken);
-    std::vector<base::Vec3> velocity = node_trial;
-    last_iterations = condensed.solve (de_trial, velocity, fixed, settings.multipliers, settings.solver_tolerance);
+    const double n_broken = gather_trial_state ();
+    now.node_velocity = now.node_trial;
+    last_iterations =
+      condensed.solve (now.de_trial, now.node_velocity, fixed, settings.multipliers, settings.solver_tolerance);
     iterations_total += last_iterations;
     iterations_max = std::max (iterations_max, last_iterations);
     solves += 1.;
-    std::vector<base::Vec3> de_velocity (band_ids.size ());
+    now.de_velocity.resize (band_ids.size ());
     for (std::size_t k = 0; k < band_ids.size (); ++k)
-      de_velocity[k] = condensed.interpolate (k, velocity);
-    dissipation += constraint_work (step, de_trial, de_velocity, node_trial, velocity);
+      now.de_velocity[k] = condensed.interpolate (k, now.node_velocity);
+    dissipation += constraint_work (step);
     const time::DofView dofs = solid.dofs ();
     for (const auto &[J, dof] : owned_nodes)
       for (unsigned int c = 0; c < 3; ++c)
         if (fixed[3 * J + c] == 0)
-          dofs.velocity[dof[c]] = velocity[J][c];
+          dofs.velocity[dof[c]] = now.node_velocity[J][c];
     const time::PointView view = dem.points ();
     for (const auto &[k, i] : owned_des)
-      view.velocity[i] = de_velocity[k];
+      view.velocity[i] = now.de_velocity[k];
     check_breakage (n_broken, step.time);
     seconds += std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
   }
 
   double
-  DemFeCoupling::constraint_work (const time::StepTime &step, const std::vector<base::Vec3> &de_trial,
-                                  const std::vector<base::Vec3> &de_velocity,
-                                  const std::vector<base::Vec3> &node_trial,
-                                  const std::vector<base::Vec3> &node_velocity)
+  DemFeCoupling::constraint_work (const time::StepTime &step)
   {
+    const std::vector<base::Vec3> &de_trial = now.de_trial, &de_velocity = now.de_velocity,
+                                  &node_trial = now.node_trial, &node_velocity = now.node_velocity;
     // The constraint's forces R = m (v − v*) / dt, as the reactions of an imposed motion,
     // and their work as the ledger counts every load, ½ dt (R^{n−1} + R^n)·v^{n−1/2}
     // (time::ReactionRecord), with v^{n−1/2} = v* − dt f / m on this rank's points. The
@@ -315,15 +315,16 @@ namespace spall::coupling
     const double inverse_dt = 1. / step.dt;
     double power = 0.;
     const time::PointView view = dem.points ();
-    std::vector<base::Vec3> de_reaction (de_trial.size ());
+    std::vector<base::Vec3> &de_reaction = now.de_reaction, &node_reaction = now.node_reaction;
+    de_reaction.resize (de_trial.size ());
     for (std::size_t k = 0; k < de_trial.size (); ++k)
-      de_reaction[k] = (band_masses[k] * inverse_dt) * (de_velocity[k] - de_trial[k]);
+      de_reaction[k] = (condensed.de_masses ()[k] * inverse_dt) * (de_velocity[k] - de_trial[k]);
     for (const auto &[k, i] : owned_des)
       {
         const base::Vec3 before = de_trial[k] - (step.dt * view.inverse_mass[i]) * view.force[i];
         power += base::dot (de_reaction[k] + last_de_reaction[k], before);
       }
-    std::vector<base::Vec3> node_reaction (node_trial.size ());
+    node_reaction.resize (node_trial.size ());
     for (std::size_t J = 0; J < node_trial.size (); ++J)
       node_reaction[J] = (condensed.node_masses ()[J] * inverse_dt) * (node_velocity[J] - node_trial[J]);
     const time::DofView dofs = solid.dofs ();

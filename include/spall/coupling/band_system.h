@@ -58,9 +58,11 @@ namespace spall::coupling
   private:
     /** y = A x for component values x (one per node). */
     void multiply (const std::vector<double> &x, std::vector<double> &y) const;
-    /** One component's solve by preconditioned conjugate gradients; returns the iterations. */
-    unsigned int conjugate_gradients (const std::vector<double> &b, std::vector<double> &x,
-                                      const std::vector<bool> &free, double tolerance) const;
+    /**
+     * One component's solve of A x = b on the free entries, by preconditioned conjugate
+     * gradients; returns the iterations.
+     */
+    unsigned int conjugate_gradients (double tolerance) const;
 
     std::vector<double> de_mass, node_mass;
     std::vector<std::uint32_t> start;
@@ -68,5 +70,11 @@ namespace spall::coupling
     /** A in compressed rows (columns in increasing order), its diagonal and row sums. */
     std::vector<std::uint32_t> row_start, column;
     std::vector<double> value, diagonal, row_sum;
+    /**
+     * A component's right-hand side, unknowns and free entries, and the iterations'
+     * vectors: kept, so that a step allocates nothing.
+     */
+    mutable std::vector<double> b, x, r, z, p, q;
+    mutable std::vector<bool> free;
   };
 } // namespace spall::coupling

@@ -5,6 +5,7 @@
 #include <spall/coupling/band_weights.h>
 #include <spall/coupling/coupling_settings.h>
 #include <spall/io/frame_series.h>
+#include <spall/time/field_part.h>
 #include <spall/time/interaction.h>
 
 #include <array>
@@ -76,22 +77,19 @@ namespace spall::coupling
     bool warned () const { return warning_time >= 0.; }
 
   private:
-    /** The band DEs, gathered on every rank in the order of their ids. Collective. */
-    void gather_band_des (const std::string &where);
-    /** The band's nodes and shapes from the solid, and the system. Collective. */
-    void build_band_system (const std::string &where);
-    /** Which band nodes' dofs this rank owns, after the solid's layout changed. Collective. */
-    void locate_owned_nodes ();
+    /** The band DEs, gathered on every rank in the order of their ids; returns their masses. Collective. */
+    std::vector<double> gather_band_des (const std::string &where);
+    /** The band's nodes and shapes from the solid, and the system of the DEs of masses @p de_masses. Collective. */
+    void build_band_system (std::vector<double> de_masses, const std::string &where);
+    /** Which band nodes' dofs this rank owns, from the solid's shapes at the band DEs. */
+    void index_owned_nodes (const std::vector<time::PointShape> &shapes);
     /** Which band DEs and band links this rank owns, after the DEs' layout changed. */
     void index_owned_des ();
-    /** The band's trial velocities and broken links, from every rank. Collective. */
-    void gather_trial_state (std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &node_trial,
-                             double &n_broken);
+    /** The band's trial velocities (into now) and its broken links, from every rank. Collective. */
+    double gather_trial_state ();
     void check_breakage (double n_broken, double time);
     /** This rank's share of the energy the step's constraint took (the work of its forces, negated). */
-    double constraint_work (const time::StepTime &step, const std::vector<base::Vec3> &de_trial,
-                            const std::vector<base::Vec3> &de_velocity, const std::vector<base::Vec3> &node_trial,
-                            const std::vector<base::Vec3> &node_velocity);
+    double constraint_work (const time::StepTime &step);
 
     CouplingSettings settings;
     dem::DemPart &dem;
@@ -103,7 +101,6 @@ namespace spall::coupling
     /** Band DEs: ids and positions at t = 0, in id order; the index of each id. */
     std::vector<std::uint64_t> band_ids;
     std::vector<base::Vec3> band_positions;
-    std::vector<double> band_masses;
     std::unordered_map<std::uint64_t, std::uint32_t> band_index;
     /** Band nodes: reference positions; components with an imposed velocity. */
     std::vector<base::Vec3> node_positions;
@@ -120,6 +117,16 @@ namespace spall::coupling
     double seconds = 0.;
     /** The constraint's forces at the last step, for the trapezoidal work (the same on every rank). */
     std::vector<base::Vec3> last_de_reaction, last_node_reaction;
+    /**
+     * One step's band state, kept so that the step allocates nothing: the gathered
+     * buffer, the trial and constrained velocities of the band DEs and nodes, the
+     * constraint's forces.
+     */
+    struct StepState
+    {
+      std::vector<double> gathered;
+      std::vector<base::Vec3> de_trial, node_trial, de_velocity, node_velocity, de_reaction, node_reaction;
+    } now;
     io::FrameSeries frames{"coupling"};
   };
 } // namespace spall::coupling
