@@ -32,7 +32,9 @@ namespace spall::bars
     base::declare_vec3 (prm, "Initial velocity", {}, -1e5, 1e5, "m/s", "Uniform initial velocity V of the bars.");
     base::declare_vec3 (prm, "Initial angular velocity", {}, -1e6, 1e6, "rad/s",
                         "Initial rigid rotation W about 'Rotation centre': v = V + W x (x - c), omega = W.");
-    base::declare_vec3 (prm, "Rotation centre", {}, -1e4, 1e4, "m", "Centre c of the initial rotation.");
+    base::declare_vec3 (prm, "Initial strain rate", {}, -1e6, 1e6, "1/s",
+                        "Initial principal strain rates D along x, y, z about 'Rotation centre': v += D o (x - c).");
+    base::declare_vec3 (prm, "Rotation centre", {}, -1e4, 1e4, "m", "Centre c of the initial rotation and strain rate.");
     base::declare_instances<Steel> (prm, contents, "Bars", "Steel");
     base::declare_instances<StraightBar> (prm, contents, "Bars", "Bar");
     base::declare_instances<BarGrid> (prm, contents, "Bars", "Grid");
@@ -53,8 +55,8 @@ namespace spall::bars
     read_layout (prm, contents, scene_file);
     compute_masses ();
     read_loads_and_probes (prm, contents, mesh, scene_file);
-    set_initial_velocity (base::get_vec3 (prm, "Initial velocity"), base::get_vec3 (prm, "Initial angular velocity"),
-                          base::get_vec3 (prm, "Rotation centre"));
+    set_initial_velocity ({base::get_vec3 (prm, "Initial velocity"), base::get_vec3 (prm, "Initial angular velocity"),
+                           base::get_vec3 (prm, "Initial strain rate"), base::get_vec3 (prm, "Rotation centre")});
     prm.leave_subsection ();
     element_time_step = compute_element_time_step ();
     distribute ();
@@ -157,15 +159,15 @@ namespace spall::bars
   }
 
   void
-  BarPart::set_initial_velocity (const base::Vec3 &v, const base::Vec3 &w, const base::Vec3 &centre)
+  BarPart::set_initial_velocity (const base::HomogeneousMotion &motion)
   {
     // Held nodes take theirs (0 or imposed) in start_half_step.
     for (std::size_t i = 0; i < position.size (); ++i)
       {
         if (inverse_mass[i] > 0.)
-          velocity[i] = v + base::cross (w, position[i] - centre);
+          velocity[i] = motion.at (position[i]);
         if (inverse_inertia[i] > 0.)
-          angular_velocity[i] = w;
+          angular_velocity[i] = motion.angular_velocity;
       }
   }
 

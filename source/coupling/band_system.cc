@@ -1,6 +1,7 @@
 #include <spall/base/exceptions.h>
 #include <spall/coupling/band_system.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -11,6 +12,7 @@ namespace spall::coupling
   BandSystem::build (std::vector<double> de_masses, std::vector<std::uint32_t> de_start,
                      std::vector<Shape> de_shapes, std::vector<double> node_masses)
   {
+    factors.clear ();
     de_mass = std::move (de_masses);
     start = std::move (de_start);
     shapes = std::move (de_shapes);
@@ -39,6 +41,12 @@ namespace spall::coupling
         diagonal[J] = rows[J][J];
         row_start.push_back (static_cast<std::uint32_t> (column.size ()));
       }
+  }
+
+  void
+  BandSystem::set_node_masses (std::vector<double> node_masses)
+  {
+    build (de_mass, start, shapes, std::move (node_masses));
   }
 
   void
@@ -102,11 +110,68 @@ namespace spall::coupling
                              " iterations; raise 'Coupling/Solver tolerance' or take 'Multipliers = lumped'");
   }
 
+  const EnvelopeCholesky &
+  BandSystem::factor_on (const std::vector<bool> &entries) const
+  {
+    const auto found =
+      std::find_if (factors.begin (), factors.end (), [&entries] (const Factor &f) { return f.free == entries; });
+    if (found != factors.end ())
+      return found->cholesky;
+    factors.push_back ({entries, {}});
+    factors.back ().cholesky.factorize (row_start, column, value, entries);
+    return factors.back ().cholesky;
+  }
+
+  void
+  BandSystem::solve_all_free (const std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &velocity) const
+  {
+    b3.resize (n_nodes ());
+    for (std::size_t J = 0; J < n_nodes (); ++J)
+      b3[J] = node_mass[J] * velocity[J];
+    for (std::size_t k = 0; k < n_des (); ++k)
+      for (std::uint32_t a = start[k]; a < start[k + 1]; ++a)
+        b3[shapes[a].node] += (shapes[a].value * de_mass[k]) * de_trial[k];
+    free.assign (n_nodes (), true);
+    factor_on (free).solve (b3, velocity);
+  }
+
+  void
+  BandSystem::factored_solve () const
+  {
+    const EnvelopeCholesky &factor = factor_on (free);
+    // A_ff x_f = b_f − A_fc x_c: the fixed values moved to the right-hand side.
+    const std::size_t n = n_nodes ();
+    r.resize (n);
+    q.resize (n);
+    for (std::size_t J = 0; J < n; ++J)
+      if (free[J])
+        x[J] = 0.;
+    multiply (x, q);
+    for (std::size_t J = 0; J < n; ++J)
+      r[J] = b[J] - q[J];
+    factor.solve (r, x);
+  }
+
+  std::size_t
+  BandSystem::factor_size () const
+  {
+    std::size_t size = 0;
+    for (const Factor &f : factors)
+      size += f.cholesky.envelope_size ();
+    return size;
+  }
+
   unsigned int
   BandSystem::solve (const std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &velocity,
-                     const std::vector<std::uint8_t> &fixed, const MultiplierSolve method,
-                     const double tolerance) const
+                     const std::vector<std::uint8_t> &fixed, const MultiplierSolve method, const BandSolver solver,
+                     const double tolerance, const std::vector<base::Vec3> *guess) const
   {
+    if (method == MultiplierSolve::exact && solver == BandSolver::factorization &&
+        std::all_of (fixed.begin (), fixed.end (), [] (const std::uint8_t f) { return f == 0; }))
+      {
+        solve_all_free (de_trial, velocity);
+        return 0;
+      }
     unsigned int iterations = 0;
     b.resize (n_nodes ());
     x.resize (n_nodes ());
@@ -116,13 +181,15 @@ namespace spall::coupling
         for (std::size_t J = 0; J < n_nodes (); ++J)
           {
             b[J] = node_mass[J] * velocity[J][c];
-            x[J] = velocity[J][c];
             free[J] = fixed[3 * J + c] == 0;
+            x[J] = velocity[J][c] + (guess != nullptr && free[J] ? (*guess)[J][c] : 0.);
           }
         for (std::size_t k = 0; k < n_des (); ++k)
           for (std::uint32_t a = start[k]; a < start[k + 1]; ++a)
             b[shapes[a].node] += shapes[a].value * de_mass[k] * de_trial[k][c];
-        if (method == MultiplierSolve::exact)
+        if (method == MultiplierSolve::exact && solver == BandSolver::factorization)
+          factored_solve ();
+        else if (method == MultiplierSolve::exact)
           iterations = std::max (iterations, conjugate_gradients (tolerance));
         else
           for (std::size_t J = 0; J < n_nodes (); ++J)

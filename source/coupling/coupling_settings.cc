@@ -23,12 +23,16 @@ namespace spall::coupling
                           "for comparison only).");
     base::declare_choice (prm, "Multipliers", "exact", "exact|lumped",
                           "exact: the band's velocities from the condensed system (M_F + N^T M_D N) V = M_F V* + "
-                          "N^T M_D v*, by conjugate gradients; lumped: that system's rows summed into its "
-                          "diagonal (cheaper; loses 1-13 % of a pulse's energy, COUPLING §2).");
+                          "N^T M_D v*, solved to round-off ('Band solver'); lumped: that system's rows summed "
+                          "into its diagonal (cheaper; loses 1-13 % of a pulse's energy, COUPLING §2).");
+    base::declare_choice (prm, "Band solver", "factorization", "factorization|cg",
+                          "How 'Multipliers = exact' solves: a Cholesky factor of the band's system made once "
+                          "(its size in the log and the summary), or conjugate gradients every step (no factor "
+                          "to hold: for bands whose factor would not fit in memory).");
     base::declare_double (prm, "Mass floor", 1e-3, 1e-6, 0.1, "-",
                           "epsilon: a band DE's mass is max(w, epsilon) m, a node's max(sum w_F dm, epsilon M).");
     base::declare_double (prm, "Solver tolerance", 1e-13, 1e-16, 1e-6, "-",
-                          "Relative residual at which the conjugate gradients of 'Multipliers = exact' stop.");
+                          "Relative residual at which the conjugate gradients of 'Band solver = cg' stop.");
     base::declare_double (prm, "Band breakage warning", 0.01, 0., 1., "-",
                           "Fraction of the band's cohesive links broken at which the run is warned: DEs in the "
                           "band follow the FE field, so no crack can open there (COUPLING §4).");
@@ -66,6 +70,7 @@ namespace spall::coupling
     const std::string w = prm.get ("Weights");
     weights = w == "linear" ? WeightShape::linear : w == "cubic" ? WeightShape::cubic : WeightShape::constant;
     multipliers = prm.get ("Multipliers") == "exact" ? MultiplierSolve::exact : MultiplierSolve::lumped;
+    solver = prm.get ("Band solver") == "cg" ? BandSolver::conjugate_gradients : BandSolver::factorization;
     mass_floor = prm.get_double ("Mass floor");
     solver_tolerance = prm.get_double ("Solver tolerance");
     breakage_warning = prm.get_double ("Band breakage warning");

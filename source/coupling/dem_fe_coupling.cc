@@ -11,6 +11,7 @@
 #include <spall/mesh/host_mesh.h>
 #include <spall/parallel/exchange.h>
 #include <spall/parallel/reductions.h>
+#include <spall/time/eigenfrequency_estimate.h>
 
 #include <algorithm>
 #include <chrono>
@@ -212,6 +213,21 @@ namespace spall::coupling
   }
 
   void
+  DemFeCoupling::take_final_node_masses ()
+  {
+    if (node_masses_final)
+      return;
+    node_masses_final = true;
+    const time::DofView dofs = solid.dofs ();
+    std::vector<double> mass (node_positions.size (), 0.);
+    for (const auto &[J, dof] : owned_nodes)
+      mass[J] = dofs.mass[dof[0]];
+    parallel::sum_in_place (mass);
+    if (mass != condensed.node_masses ())
+      condensed.set_node_masses (std::move (mass));
+  }
+
+  void
   DemFeCoupling::index_owned_des ()
   {
     const time::PointView view = dem.points ();
@@ -243,26 +259,21 @@ namespace spall::coupling
       }
   }
 
+  template <typename DeValue, typename NodeValue>
   double
-  DemFeCoupling::gather_trial_state ()
+  DemFeCoupling::gather_band (const DeValue &de_value, const NodeValue &node_value, const double extra)
   {
     // Each entry has one contributor, its owner, and zeros elsewhere: the sum is exact.
     const std::size_t n_des = band_ids.size (), n_nodes = node_positions.size ();
     std::vector<double> &state = now.gathered;
     state.assign (3 * (n_des + n_nodes) + 1, 0.);
-    const time::PointView view = dem.points ();
     for (const auto &[k, i] : owned_des)
       for (unsigned int c = 0; c < 3; ++c)
-        state[3 * k + c] = view.velocity[i][c];
-    const time::DofView dofs = solid.dofs ();
+        state[3 * k + c] = de_value (i, c);
     for (const auto &[J, dof] : owned_nodes)
       for (unsigned int c = 0; c < 3; ++c)
-        state[3 * (n_des + J) + c] = dofs.velocity[dof[c]];
-    const dem::CohesiveLinks &links = dem.links ();
-    double broken = 0.;
-    for (const std::uint32_t l : owned_band_links)
-      broken += links.state[l] == dem::LinkState::broken ? 1. : 0.;
-    state.back () = broken;
+        state[3 * (n_des + J) + c] = node_value (dof[c]);
+    state.back () = extra;
     parallel::sum_in_place (state);
     now.de_trial.resize (n_des);
     now.node_trial.resize (n_nodes);
@@ -273,20 +284,51 @@ namespace spall::coupling
     return state.back ();
   }
 
+  double
+  DemFeCoupling::gather_trial_state ()
+  {
+    const time::PointView view = dem.points ();
+    const time::DofView dofs = solid.dofs ();
+    const dem::CohesiveLinks &links = dem.links ();
+    double broken = 0.;
+    for (const std::uint32_t l : owned_band_links)
+      broken += links.state[l] == dem::LinkState::broken ? 1. : 0.;
+    return gather_band ([&view] (const std::uint32_t i, const unsigned int c) { return view.velocity[i][c]; },
+                        [&dofs] (const std::uint32_t dof) { return dofs.velocity[dof]; }, broken);
+  }
+
+  unsigned int
+  DemFeCoupling::project_band (const bool warm_start)
+  {
+    // The correction V − V* changes little from one step to the next: the last one is
+    // the conjugate gradients' start (the same tolerance, about half the iterations).
+    now.node_velocity = now.node_trial;
+    const bool guessed = warm_start && last_correction.size () == now.node_trial.size ();
+    const unsigned int iterations =
+      condensed.solve (now.de_trial, now.node_velocity, fixed, settings.multipliers, settings.solver,
+                       settings.solver_tolerance, guessed ? &last_correction : nullptr);
+    if (warm_start)
+      {
+        last_correction.resize (now.node_trial.size ());
+        for (std::size_t J = 0; J < now.node_trial.size (); ++J)
+          last_correction[J] = now.node_velocity[J] - now.node_trial[J];
+      }
+    now.de_velocity.resize (band_ids.size ());
+    for (std::size_t k = 0; k < band_ids.size (); ++k)
+      now.de_velocity[k] = condensed.interpolate (k, now.node_velocity);
+    return iterations;
+  }
+
   void
   DemFeCoupling::constrain_velocities (const time::StepTime &step)
   {
     const auto start = std::chrono::steady_clock::now ();
+    take_final_node_masses ();
     const double n_broken = gather_trial_state ();
-    now.node_velocity = now.node_trial;
-    last_iterations =
-      condensed.solve (now.de_trial, now.node_velocity, fixed, settings.multipliers, settings.solver_tolerance);
+    last_iterations = project_band (true);
     iterations_total += last_iterations;
     iterations_max = std::max (iterations_max, last_iterations);
     solves += 1.;
-    now.de_velocity.resize (band_ids.size ());
-    for (std::size_t k = 0; k < band_ids.size (); ++k)
-      now.de_velocity[k] = condensed.interpolate (k, now.node_velocity);
     dissipation += constraint_work (step);
     const time::DofView dofs = solid.dofs ();
     for (const auto &[J, dof] : owned_nodes)
@@ -298,6 +340,28 @@ namespace spall::coupling
       view.velocity[i] = now.de_velocity[k];
     check_breakage (n_broken, step.time);
     seconds += std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+  }
+
+  void
+  DemFeCoupling::project_scaled (time::PowerIterate &iterate)
+  {
+    // y = M^{1/2} v: to velocities, the step's mass-orthogonal projection, and back. The
+    // DEs' rotations stay free, as in the step.
+    take_final_node_masses ();
+    std::vector<double> &de = iterate.y (dem), &fe = iterate.y (solid);
+    const time::PointView view = dem.points ();
+    const time::DofView dofs = solid.dofs ();
+    gather_band (
+      [&] (const std::uint32_t i, const unsigned int c) { return de[6 * i + c] * std::sqrt (view.inverse_mass[i]); },
+      [&] (const std::uint32_t dof) { return fe[dof] * std::sqrt (dofs.inverse_mass[dof]); }, 0.);
+    project_band (false);
+    for (const auto &[J, dof] : owned_nodes)
+      for (unsigned int c = 0; c < 3; ++c)
+        if (fixed[3 * J + c] == 0)
+          fe[dof[c]] = std::sqrt (dofs.mass[dof[c]]) * now.node_velocity[J][c];
+    for (const auto &[k, i] : owned_des)
+      for (unsigned int c = 0; c < 3; ++c)
+        de[6 * i + c] = std::sqrt (view.mass[i]) * now.de_velocity[k][c];
   }
 
   double
@@ -419,7 +483,10 @@ namespace spall::coupling
                                                   : "constant")
         << " weights, " << band_ids.size () << " band DEs on " << node_positions.size () << " FE nodes, "
         << n_band_links << " band links, "
-        << (settings.multipliers == MultiplierSolve::exact ? "exact" : "lumped") << " multipliers\n";
+        << (settings.multipliers == MultiplierSolve::lumped                ? "lumped multipliers"
+            : settings.solver == BandSolver::factorization ? "exact multipliers (a Cholesky factor)"
+                                                            : "exact multipliers (conjugate gradients)")
+        << "\n";
     for (const std::string &w : warnings)
       out << "coupling: warning: " << w << "\n";
   }
@@ -433,6 +500,8 @@ namespace spall::coupling
     s.set ("band nodes", static_cast<double> (node_positions.size ()));
     s.set ("band links", n_band_links);
     s.set ("multipliers", settings.multipliers == MultiplierSolve::exact ? "exact" : "lumped");
+    s.set ("band solver", settings.solver == BandSolver::factorization ? "factorization" : "cg");
+    s.set ("factor entries", static_cast<double> (condensed.factor_size ()));
     s.set ("mean iterations", solves > 0. ? iterations_total / solves : 0.);
     s.set ("largest iterations", iterations_max);
     s.set ("dissipated", parallel::sum (dissipation));
@@ -450,6 +519,7 @@ namespace spall::coupling
       out.put (value);
     out.put (last_de_reaction);
     out.put (last_node_reaction);
+    out.put (last_correction);
     frames.transfer (out);
   }
 
@@ -462,6 +532,7 @@ namespace spall::coupling
       in.get (*value);
     in.get (last_de_reaction);
     in.get (last_node_reaction);
+    in.get (last_correction);
     frames.transfer (in);
     frames.rewrite (output_directory);
   }

@@ -39,7 +39,10 @@ namespace spall::dem
     base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Translation velocity V.");
     base::declare_vec3 (prm, "Angular velocity", {}, -1e7, 1e7, "rad/s",
                         "Rigid rotation rate w: v = V + w x (x - c), and every DE spins at w.");
-    base::declare_vec3 (prm, "Rotation centre", {}, -1e4, 1e4, "m", "Centre c of the rotation.");
+    base::declare_vec3 (prm, "Rotation centre", {}, -1e4, 1e4, "m", "Centre c of the rotation and of the strain rate.");
+    base::declare_vec3 (prm, "Strain rate", {}, -1e6, 1e6, "1/s",
+                        "Principal strain rates D along x, y, z about the centre: v += D o (x - c), a uniform "
+                        "stretching (a patch test, a ring under expansion).");
     base::declare_double (prm, "Random amplitude", 0., 0., 1e5, "m/s",
                           "Adds to each velocity component a uniform random value in [-a, a].");
     base::declare_integer (prm, "Random seed", 1, 0, 2147483647, "Seed of the random velocities.");
@@ -51,9 +54,10 @@ namespace spall::dem
   {
     region = prm.get ("Region");
     checked_group_region (region, where, host);
-    velocity = base::get_vec3 (prm, "Velocity");
-    angular_velocity = base::get_vec3 (prm, "Angular velocity");
-    centre = base::get_vec3 (prm, "Rotation centre");
+    motion.velocity = base::get_vec3 (prm, "Velocity");
+    motion.angular_velocity = base::get_vec3 (prm, "Angular velocity");
+    motion.centre = base::get_vec3 (prm, "Rotation centre");
+    motion.strain_rate = base::get_vec3 (prm, "Strain rate");
     random_amplitude = prm.get_double ("Random amplitude");
     seed = static_cast<unsigned int> (prm.get_integer ("Random seed"));
     mesh = &host;
@@ -69,7 +73,7 @@ namespace spall::dem
       {
         if (!r.contains (p.position[i]))
           continue;
-        Vec3 v = velocity + cross (angular_velocity, p.position[i] - centre);
+        Vec3 v = motion.at (p.position[i]);
         if (random_amplitude > 0.)
           {
             std::mt19937_64 random (seed * 0x9E3779B97F4A7C15ULL + p.global_id[i]);
@@ -78,7 +82,7 @@ namespace spall::dem
               v[d] += unit (random);
           }
         p.velocity[i] = v;
-        p.angular_velocity[i] = angular_velocity;
+        p.angular_velocity[i] = motion.angular_velocity;
       }
   }
 

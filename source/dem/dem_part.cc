@@ -78,6 +78,10 @@ namespace spall::dem
                           "Skin of the contact candidate list; the list is rebuilt when a "
                           "DE has moved by half of it.");
     base::declare_bool (prm, "Write links", false, "Write the links as line cells (links_*.vtu).");
+    base::declare_double (prm, "Mass damping", 0., 0., 1e9, "1/s",
+                          "Mass-proportional damping alpha of the DEs (force -alpha m v, moment -alpha I omega), "
+                          "for quasi-static loading (MODEL 1); 0 (none) by default. Its work is the ledger's "
+                          "'damping'.");
     base::declare_double (prm, "Surface stiffness correction", 0., 0., 5., "-",
                           "Exponent p of the correction of the links near free surfaces (0: none; "
                           "surface_correction.h): their stiffnesses are multiplied so that the layer "
@@ -135,6 +139,7 @@ namespace spall::dem
     const auto lambda_given = number_or_auto (prm, "Interaction coefficient", 1., 3., where);
     const auto compactness_given = number_or_auto (prm, "Compactness", 0.05, 1., where);
     write_links = prm.get_bool ("Write links");
+    mass_damping = prm.get_double ("Mass damping");
     surface_correction.exponent = prm.get_double ("Surface stiffness correction");
     const MicroMacro uncorrected;
     base::check_input (surface_correction.exponent == 0. || law.alpha != uncorrected.alpha ||

@@ -25,6 +25,7 @@ namespace spall::dem
     if (self.gravity)
       time::LoadWork::transfer (self.gravity->work, archive);
     archive.field (self.kinetic_translational).field (self.kinetic_rotational).field (self.force_time);
+    archive.field (self.damped);
     archive.field (self.built_reach).field (self.redistributions).field (self.migrations).field (self.skin_rebuilds);
     self.particle_frames.transfer (archive);
     self.link_frames.transfer (archive);

@@ -54,6 +54,24 @@ namespace spall::dem
       gravity->add_forces (particles, step.increment ());
     for (auto &load : point_loads)
       load.add_forces (particles, step.time, step.increment ());
+    if (mass_damping > 0.)
+      add_damping_forces ();
+  }
+
+  void
+  DemPart::add_damping_forces ()
+  {
+    // -alpha m v and -alpha I omega with the half-step velocities, explicitly (as the
+    // bars' and the solid's), on the free DEs: a force like any other, so that what
+    // reads the forces (the coupling's work, a reaction) sees it.
+    ParticleStore &p = particles;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        if (p.inv_mass[i] > 0.)
+          p.force[i] -= (mass_damping * p.mass[i]) * p.velocity[i];
+        if (p.inv_inertia[i] > 0.)
+          p.moment[i] -= (mass_damping * p.inertia[i]) * p.angular_velocity[i];
+      }
   }
 
   void
@@ -105,6 +123,19 @@ namespace spall::dem
       }
     kinetic_translational = 0.5 * ke_t;
     kinetic_rotational = 0.5 * ke_r;
+    if (mass_damping > 0.)
+      {
+        // The damping force's work over the step, with the mean of the step's velocities.
+        double power = 0.;
+        for (std::size_t i = 0; i < p.n_owned; ++i)
+          {
+            if (p.inv_mass[i] > 0.)
+              power += p.mass[i] * dot (previous_velocity[i], previous_velocity[i] + p.velocity[i]);
+            if (p.inv_inertia[i] > 0.)
+              power += p.inertia[i] * dot (previous_angular_velocity[i], previous_angular_velocity[i] + p.angular_velocity[i]);
+          }
+        damped += 0.5 * step.dt * mass_damping * power;
+      }
     for (auto &motion : imposed)
       motion.record_reactions (particles, previous_velocity, previous_angular_velocity, step);
   }
@@ -117,6 +148,7 @@ namespace spall::dem
     ledger.elastic += cohesive.elastic_energy (particles);
     ledger.dissipate (time::Dissipation::fracture, cohesive.fracture_energy (particles));
     ledger.dissipate (time::Dissipation::friction, cohesive.slip_energy ());
+    ledger.dissipate (time::Dissipation::damping, damped);
     if (contacts)
       {
         ledger.elastic += contacts->elastic_energy (particles);

@@ -8,6 +8,7 @@
 
 #include <spall/base/declare_instances.h>
 #include <spall/base/exceptions.h>
+#include <spall/base/homogeneous_motion.h>
 #include <spall/base/parameters.h>
 #include <spall/fem/cell_shape.h>
 #include <spall/fem/global_cell_order.h>
@@ -19,6 +20,7 @@
 #include <spall/parallel/reductions.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -39,7 +41,13 @@ namespace spall::fem
                           "concrete: the scene's concrete (subsection 'Concrete'), the DEs' material; own: "
                           "'Density', 'Young's modulus' and 'Poisson's ratio' below (a steel block, say).");
     base::ElasticMaterial::declare_parameters (prm, "the solid, with 'Material = own'");
-    base::declare_vec3 (prm, "Initial velocity", {}, -1e5, 1e5, "m/s", "Uniform initial velocity.");
+    base::declare_vec3 (prm, "Initial velocity", {}, -1e5, 1e5, "m/s", "Uniform initial velocity V.");
+    base::declare_vec3 (prm, "Initial angular velocity", {}, -1e7, 1e7, "rad/s",
+                        "Initial rigid rotation W about 'Rotation centre': v = V + W x (x - c) + D o (x - c).");
+    base::declare_vec3 (prm, "Initial strain rate", {}, -1e6, 1e6, "1/s",
+                        "Initial principal strain rates D along x, y, z about 'Rotation centre' (a uniform "
+                        "stretching; DEM/Initial velocity/Strain rate gives the DEs the same).");
+    base::declare_vec3 (prm, "Rotation centre", {}, -1e4, 1e4, "m", "Centre c of the initial rotation and strain rate.");
     base::declare_instances<SolidImposedVelocity> (prm, contents, "Solid", "Imposed velocity");
     base::declare_instances<SolidPointLoad> (prm, contents, "Solid", "Point load");
     base::declare_instances<SolidSurfaceLoad> (prm, contents, "Solid", "Surface load");
@@ -91,7 +99,10 @@ namespace spall::fem
     degree = static_cast<unsigned int> (prm.get_integer ("Degree"));
     material = solid_material (prm, concrete, scene_file + ", subsection 'Solid'");
     operator_kind = operator_kind_of (prm.get ("Operator"));
-    const base::Vec3 initial_velocity = base::get_vec3 (prm, "Initial velocity");
+    const base::HomogeneousMotion initial_motion{base::get_vec3 (prm, "Initial velocity"),
+                                                 base::get_vec3 (prm, "Initial angular velocity"),
+                                                 base::get_vec3 (prm, "Initial strain rate"),
+                                                 base::get_vec3 (prm, "Rotation centre")};
     rayleigh_alpha = prm.get_double ("Rayleigh alpha");
     rayleigh_beta = prm.get_double ("Rayleigh beta");
     read_loads_and_probes (prm, contents, scene_file);
@@ -99,7 +110,7 @@ namespace spall::fem
 
     fe = std::make_unique<dealii::FESystem<3>> (dealii::FE_Q<3> (degree), 3);
     build_on_partition ();
-    set_initial_velocity (initial_velocity);
+    set_initial_velocity (initial_motion);
     element_time_step = parallel::min (compute_element_time_step ());
     if (rayleigh_beta > 0.)
       {
@@ -194,30 +205,75 @@ namespace spall::fem
       probe.select (dof_handler, *host, probe.where);
   }
 
+  namespace
+  {
+    /** Calls @p visit (cell, k, local index) for each dof k of each owned cell that this rank owns. */
+    template <typename Visit>
+    void
+    for_each_owned_dof (const dealii::DoFHandler<3> &dof_handler, const Visit &visit)
+    {
+      const auto &owned = dof_handler.locally_owned_dofs ();
+      std::vector<dealii::types::global_dof_index> cell_dofs (dof_handler.get_fe ().n_dofs_per_cell ());
+      for (const auto &cell : dof_handler.active_cell_iterators ())
+        if (cell->is_locally_owned ())
+          {
+            cell->get_dof_indices (cell_dofs);
+            for (unsigned int k = 0; k < cell_dofs.size (); ++k)
+              if (owned.is_element (cell_dofs[k]))
+                visit (cell, k, owned.index_within_set (cell_dofs[k]));
+          }
+    }
+  } // namespace
+
   std::vector<unsigned int>
   SolidPart::owned_components () const
   {
-    const auto &owned = dof_handler.locally_owned_dofs ();
-    std::vector<unsigned int> component (owned.n_elements (), 0);
-    std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
-    for (const auto &cell : dof_handler.active_cell_iterators ())
-      if (cell->is_locally_owned ())
-        {
-          cell->get_dof_indices (cell_dofs);
-          for (unsigned int k = 0; k < cell_dofs.size (); ++k)
-            if (owned.is_element (cell_dofs[k]))
-              component[owned.index_within_set (cell_dofs[k])] = fe->system_to_component_index (k).first;
-        }
+    std::vector<unsigned int> component (dof_handler.locally_owned_dofs ().n_elements (), 0);
+    for_each_owned_dof (dof_handler, [&] (const auto &, const unsigned int k, const auto local) {
+      component[local] = fe->system_to_component_index (k).first;
+    });
     return component;
   }
 
+  std::vector<base::Vec3>
+  SolidPart::owned_dof_nodes () const
+  {
+    std::vector<base::Vec3> node (dof_handler.locally_owned_dofs ().n_elements ());
+    const dealii::MappingQ1<3> mapping;
+    for_each_owned_dof (dof_handler, [&] (const auto &cell, const unsigned int k, const auto local) {
+      const dealii::Point<3> x = mapping.transform_unit_to_real_cell (cell, fe->unit_support_point (k));
+      node[local] = {x[0], x[1], x[2]};
+    });
+    return node;
+  }
+
   void
-  SolidPart::set_initial_velocity (const base::Vec3 &initial_velocity)
+  SolidPart::set_initial_velocity (const base::HomogeneousMotion &motion)
   {
     // Imposed nodes take theirs in start_half_step.
+    const std::vector<base::Vec3> node = owned_dof_nodes ();
     const std::vector<unsigned int> component = owned_components ();
     for (unsigned int i = 0; i < component.size (); ++i)
-      v.local_element (i) = initial_velocity[component[i]];
+      v.local_element (i) = motion.at (node[i])[component[i]];
+  }
+
+  base::Vec3
+  SolidPart::angular_momentum (const base::Vec3 &about) const
+  {
+    // Σ (x − c) × M v, the nodes at their displaced positions (lumped masses: no spin).
+    const std::vector<base::Vec3> node = owned_dof_nodes ();
+    const std::vector<unsigned int> component = owned_components ();
+    std::map<std::array<double, 3>, std::pair<base::Vec3, base::Vec3>> at_node;
+    for (unsigned int i = 0; i < component.size (); ++i)
+      {
+        auto &[position, momentum] = at_node[{node[i].x, node[i].y, node[i].z}];
+        position[component[i]] = node[i][component[i]] + u.local_element (i);
+        momentum[component[i]] = mass.local_element (i) * v.local_element (i);
+      }
+    base::Vec3 sum;
+    for (const auto &[key, value] : at_node)
+      sum += base::cross (value.first - about, value.second);
+    return sum;
   }
 
   void

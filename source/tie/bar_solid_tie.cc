@@ -11,6 +11,7 @@
 #include <spall/tie/bar_solid_tie.h>
 
 #include <ostream>
+#include <sstream>
 
 namespace spall::tie
 {
@@ -37,6 +38,28 @@ namespace spall::tie
     base::declare_instances<TieSettings> (prm, contents, "", "Tie");
   }
 
+  namespace
+  {
+    /**
+     * Refuses a node tied where the solid holds less than the whole body (@p share < 1):
+     * in a coupling's band or DEM core the DEs carry the bar through the bond, and a weld
+     * there would hang the bar on a solid that holds none or a part of the concrete.
+     */
+    void
+    check_full_share (const double share, const base::Vec3 &x, const std::string &where)
+    {
+      if (share < 1.)
+        {
+          std::ostringstream message;
+          message << where << ", entry 'Bar nodes': the bar node at " << base::to_string (x)
+                  << " lies in the DEM zone of the coupling, where the solid holds " << share
+                  << " of the body; tie only the nodes outside the zone (inside it, the band included, "
+                  << "the bond carries the bar: doc/coupling.md)";
+          throw base::InputError (message.str ());
+        }
+    }
+  } // namespace
+
   BarSolidTie::BarSolidTie (dealii::ParameterHandler &prm, const base::SceneContents &contents,
                             const mesh::HostMesh &mesh, time::FieldPart &solid, time::PointPart &nodes,
                             const std::string &scene_file)
@@ -60,6 +83,7 @@ namespace spall::tie
               base::check_input (points.inverse_mass[i] > 0. && (!tie_rotations || points.inverse_inertia[i] > 0.),
                                  where + ": the bar node at " + base::to_string (points.initial_position[i]) +
                                    " is already held by a support, an imposed velocity or another tie");
+              check_full_share (solid.share_at (points.initial_position[i]), points.initial_position[i], where);
               // From now on its mass and motion are the solid's (its spin too, if tied).
               points.inverse_mass[i] = 0.;
               points.slaved[i] |= time::PointView::translation;

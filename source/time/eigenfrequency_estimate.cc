@@ -35,6 +35,10 @@ namespace spall::time
           s += a[p][k] * b[p][k];
       return parallel::sum (s);
     };
+    // The start vector within the constraints: projected as each iterate will be.
+    PowerIterate start (parts, y, x);
+    for (const auto &interaction : interactions)
+      interaction->project_scaled (start);
     PowerIterate iterate (parts, x, y);
     double lambda = 0.;
     for (unsigned int it = 0; it < max_iterations; ++it)
@@ -49,6 +53,8 @@ namespace spall::time
           parts[p]->apply_scaled_stiffness (x[p], y[p]);
         for (const auto &interaction : interactions)
           interaction->add_scaled_stiffness (iterate);
+        for (const auto &interaction : interactions)
+          interaction->project_scaled (iterate);
         const double rayleigh = dot_all (x, y);
         result.last_change = lambda > 0. ? std::abs (rayleigh - lambda) / lambda : 1.;
         lambda = rayleigh;

@@ -381,6 +381,18 @@ namespace
     EXPECT_NE (m.find ("in the DEM core, where the solid has no stiffness"), std::string::npos) << m;
   }
 
+  TEST (SceneErrors, CouplingRefusesATieInTheDemZone)
+  {
+    // Bar nodes welded where the solid holds a share of the body (the band) or none (the
+    // core): the bond carries the bar there.
+    const std::string m = error_of (coupled_scene ("") +
+                                    "subsection Bars\n subsection Steel\n  set Yield stress = 500e6\n end\n subsection Bar\n  set From = 0.1, 0.1, 0.1\n"
+                                    "  set To = 0.7, 0.1, 0.1\n  set Elements = 6\n end\nend\n"
+                                    "subsection Tie\n set Bar nodes = box 0.25 -1 -1 1 1 1\nend\n");
+    EXPECT_NE (m.find ("subsection 'Tie', entry 'Bar nodes'"), std::string::npos) << m;
+    EXPECT_NE (m.find ("lies in the DEM zone of the coupling"), std::string::npos) << m;
+  }
+
   TEST (SceneErrors, CouplingNeedsDemAndSolid)
   {
     const std::string m = error_of ("subsection DEM\n subsection Packing\n  set Radius = 0.1\n end\nend\n"

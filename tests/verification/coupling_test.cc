@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -63,6 +64,13 @@ namespace
     return with_section_entry (text, "Packing", "Radius", "0.01\n    set File = chain.txt");
   }
 
+  /** @p name prefixed by the running test's: tests run at once must not share an output directory. */
+  std::string
+  in_this_test (const std::string &name)
+  {
+    return std::string (::testing::UnitTest::GetInstance ()->current_test_info ()->name ()) + "_" + name;
+  }
+
   /** The chain's link stiffness and DE mass, and the long-wave speed d sqrt(k / m). */
   struct ChainLaw
   {
@@ -72,7 +80,8 @@ namespace
   ChainLaw
   chain_law ()
   {
-    SceneRun run ("coupling_law", without_section (aligned_chain ("coupling_law", zone_end), "Coupling"));
+    const std::string name = in_this_test ("coupling_law");
+    SceneRun run (name, without_section (aligned_chain (name, zone_end), "Coupling"));
     const auto &dem = run.scene->find_part<spall::dem::DemPart> ();
     const double k = dem.links ().normal_stiffness[0], m = dem.store ().mass[1];
     return {k, m, d * std::sqrt (k / m)};
@@ -83,9 +92,9 @@ namespace
    * (the lattice), with the solid made of the chain's material.
    */
   std::string
-  matched_scene (const std::string &name, const ChainLaw &law, const bool aligned)
+  matched_scene (const std::string &name, const ChainLaw &law, const bool aligned, const double chain_end = zone_end)
   {
-    std::string text = aligned ? aligned_chain (name, zone_end) : read_scene ("coupled_chain.prm");
+    std::string text = aligned ? aligned_chain (name, chain_end) : read_scene ("coupled_chain.prm");
     text = with_section_entry (text, "Solid", "Density", std::to_string (law.m / (d * d * d)));
     return with_section_entry (text, "Solid", "Young's modulus", std::to_string (law.k / d));
   }
@@ -132,16 +141,18 @@ namespace
 
   Crossing
   cross_band (const ChainLaw &law, const double wavelength, const std::string &weights = "linear",
-              const std::string &multipliers = "exact", const bool aligned = true)
+              const std::string &multipliers = "exact", const bool aligned = true,
+              const std::string &solver = "factorization")
   {
     const double period = wavelength / law.c;
     // The pulse's tail a little past the band, its reflection still in the DE zone.
     const double end = 6.2 * period + zone_end / law.c;
-    const std::string name = "coupling_pulse_" + std::to_string (int (wavelength / d + 0.5)) + weights + multipliers +
-                             (aligned ? "" : "_centred");
+    const std::string name = in_this_test ("pulse_") + std::to_string (int (wavelength / d + 0.5)) + weights + multipliers +
+                             (aligned ? "" : "_centred") + (solver == "cg" ? "_cg" : "");
     std::string text = with_entry (matched_scene (name, law, aligned), "End time", std::to_string (end));
     text = with_entry (text, "Time function", pulse_table (law, wavelength));
-    text = with_block (text, "Coupling", "  set Weights = " + weights + "\n  set Multipliers = " + multipliers + "\n");
+    text = with_block (text, "Coupling", "  set Weights = " + weights + "\n  set Multipliers = " + multipliers +
+                                           "\n  set Band solver = " + solver + "\n");
     SceneRun coupled (name, text);
     coupled.run ();
     // The same chain all DEs, the reference without a band.
@@ -182,14 +193,15 @@ namespace
   TEST (Coupling, WeightsAndTheExactSolveMatter)
   {
     // A2 in spirit at h = d: constant weights reflect far more than linear ones, cubic
-    // ones less. With the DEs at the cells' centres, each tied to two planes of nodes,
+    // ones less; the band's factor and its conjugate gradients agree. With the DEs at the cells' centres, each tied to two planes of nodes,
     // the lumped multipliers lose energy and the ledger books the loss as the coupling's
     // (on the planes of nodes lumping is exact: a DE moves one plane).
     const ChainLaw law = chain_law ();
     const Crossing linear = cross_band (law, 10. * d), constant = cross_band (law, 10. * d, "constant"),
                    cubic = cross_band (law, 10. * d, "cubic");
     const Crossing exact = cross_band (law, 10. * d, "linear", "exact", false),
-                   lumped = cross_band (law, 10. * d, "linear", "lumped", false);
+                   lumped = cross_band (law, 10. * d, "linear", "lumped", false),
+                   iterated = cross_band (law, 10. * d, "linear", "exact", false, "cg");
     std::cout << "coupling: lambda = 10 d: reflected " << 100. * linear.reflected << " % (linear), "
               << 100. * cubic.reflected << " % (cubic), " << 100. * constant.reflected
               << " % (constant); DEs at the cells' centres: exact " << 100. * exact.reflected << " % reflected, "
@@ -199,6 +211,10 @@ namespace
     EXPECT_GT (constant.reflected, 100. * linear.reflected);
     EXPECT_LT (cubic.reflected, linear.reflected);
     EXPECT_LT (std::abs (exact.reflected), 1e-3);
+    // The factor and the conjugate gradients (to 1e-13) solve the same system.
+    std::cout << "coupling: the same by conjugate gradients: " << 100. * iterated.reflected << " % reflected, "
+              << iterated.iterations << " iterations at the last step\n";
+    EXPECT_NEAR (iterated.reflected, exact.reflected, 1e-9);
     EXPECT_LT (std::abs (exact.coupling_loss), 1e-12);
     EXPECT_GT (lumped.coupling_loss, 1e-3);
     EXPECT_LT (std::abs (lumped.balance), 1e-2 * lumped.coupling_loss);
@@ -266,6 +282,282 @@ namespace
     EXPECT_LT (spall::base::norm (end - start), 1e-12 * scale);
     // The solid has taken a share: the bands pass it on.
     EXPECT_GT (spall::base::norm (run.scene->find_part<spall::fem::SolidPart> ().momentum ()), 0.1 * scale);
+  }
+
+  /** The power iteration's largest eigenfrequency of scene @p text, with the integrator's critical step estimate. */
+  struct Spectrum
+  {
+    double omega, estimated_dt, dt;
+    unsigned int iterations;
+    double last_change;
+  };
+
+  Spectrum
+  spectrum (const std::string &name, const std::string &text)
+  {
+    std::string scene = with_entry (text, "End time", "1e-7");
+    scene = with_block (scene, "Simulation", "  set Estimate eigenfrequency = true\n  set Power iterations = 3000\n");
+    SceneRun run (name, scene);
+    run.run ();
+    const auto &integrator = run.scene->integrator ();
+    return {integrator.eigenfrequency ().omega_max, integrator.smallest_critical_time_step (), integrator.time_step (),
+            integrator.eigenfrequency ().iterations, integrator.eigenfrequency ().last_change};
+  }
+
+  TEST (Coupling, CoupledStableStepIsThatOfTheParts)
+  {
+    // A5: the true critical step 2 / omega_max of the coupled bar (power iteration on the
+    // constrained operator, the DEs' rotations free) against those of its DEs alone and
+    // of its solid alone: at least 0.97 of the smaller. The links' estimate is no bound
+    // for an assembly (MODEL §1: hence the time step factor); the coupling leaves it the
+    // margin it has for the DEs alone, and the scene's step (factor 0.3) is stable.
+    const std::string bar = coupled_bar ();
+    const Spectrum coupled = spectrum ("coupling_spectrum", bar);
+    const Spectrum des = spectrum ("coupling_spectrum_dem", without_section (without_section (bar, "Coupling"), "Solid"));
+    const Spectrum fe = spectrum ("coupling_spectrum_fe", without_section (without_section (bar, "Coupling"), "DEM"));
+    const double parts_dt = 2. / std::max (des.omega, fe.omega), coupled_dt = 2. / coupled.omega;
+    std::cout << "coupling: true critical step " << coupled_dt << " s coupled (" << coupled.iterations
+              << " iterations, last change " << coupled.last_change << "), " << 2. / des.omega << " s DEs alone, "
+              << 2. / fe.omega << " s solid alone: ratio " << coupled_dt / parts_dt << "; the links' estimate "
+              << coupled.estimated_dt / coupled_dt << " of the true step coupled, " << des.estimated_dt * des.omega / 2.
+              << " for the DEs alone; the scene's step " << coupled.dt / coupled_dt << " of it\n";
+    EXPECT_GE (coupled_dt / parts_dt, 0.97);
+    EXPECT_LE (coupled.estimated_dt / coupled_dt, 1.03 * des.estimated_dt * des.omega / 2.);
+    EXPECT_LT (coupled.dt, coupled_dt);
+  }
+
+  /**
+   * The aligned chain, its DEs up to @p last_de, in a DEM zone that ends at @p zone (the
+   * band's outer edge 3 radii inside it), on @p cells FE cells along the bar, under a
+   * uniform strain rate: every DE and node starts at v = rate (x − d), the first DE held
+   * at rest and the far end pushed by the pressure of that strain, E rate t. The exact
+   * motion keeps those velocities; returns the largest departure from them at the end,
+   * over c epsilon.
+   */
+  double
+  patch_test_error (const std::string &name, const ChainLaw &law, const double zone, const double last_de,
+                    const int cells, const std::string &band)
+  {
+    const double rate = -1., end = 4e-4;
+    std::string text = with_entry (matched_scene (name, law, true, last_de + 0.5 * d), "End time", std::to_string (end));
+    text = with_entry (text, "Zone", "box -1 -1 -1 " + std::to_string (zone) + " 1 1");
+    text = with_entry (text, "Subdivisions", std::to_string (cells) + ", 1, 1");
+    text = with_entry (text, "Band width", band);
+    text = with_entry (text, "Velocity", "0, 0, 0");
+    text = with_block (text, "DEM", "  subsection Initial velocity\n    set Strain rate = " + std::to_string (rate) +
+                                      ", 0, 0\n    set Rotation centre = 0.02, 0, 0\n  end\n");
+    std::ostringstream solid;
+    solid.precision (17);
+    solid << "  set Initial strain rate = " << rate << ", 0, 0\n  set Rotation centre = 0.02, 0, 0\n"
+          << "  subsection Surface load\n    set Region = box 2.799999 -1 -1 3 1 1\n    set Pressure = "
+          << -rate * law.k / d << "\n    set Time function = table 0:0, 1:1\n  end\n";
+    text = with_block (text, "Solid", solid.str ());
+    SceneRun run (name, text);
+    run.run ();
+    double error = 0.;
+    const auto &p = run.scene->find_part<spall::dem::DemPart> ().store ();
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      error = std::max (error, spall::base::norm (p.velocity[i] - spall::base::Vec3{rate * (p.initial_position[i].x - d), 0., 0.}));
+    auto &solid_part = const_cast<spall::fem::SolidPart &> (run.scene->find_part<spall::fem::SolidPart> ());
+    const std::vector<spall::base::Vec3> nodes = solid_part.owned_dof_nodes ();
+    const std::vector<unsigned int> component = solid_part.owned_components ();
+    const spall::time::DofView dofs = solid_part.dofs ();
+    for (std::size_t k = 0; k < nodes.size (); ++k)
+      if (solid_part.share_at (nodes[k]) > 0.)
+        error = std::max (error, std::abs (dofs.velocity[k] - (component[k] == 0 ? rate * (nodes[k].x - d) : 0.)));
+    return error / (law.c * std::abs (rate) * end);
+  }
+
+  TEST (Coupling, UniformStrainPassesTheBandUnchanged)
+  {
+    // A3: with the DEs on the planes of nodes, linear weights and the band's edges on
+    // planes of nodes too (the zone ends at 1.39 m: the band from 1.28 to 1.36 m, the
+    // last DE at its outer edge), the band's ghost forces cancel: the spurious velocity
+    // is round-off, <= 1e-10 c epsilon (the chain's own: 9e-11 in the DEM core, where a
+    // link's D − D0 is taken from positions of 1 m; 6e-12 at the band). With the edges
+    // inside cells (the zone of
+    // coupled_chain.prm, ending at 1.4 m: Gauss points on either side of a kink of the
+    // weight, and a link at the mass floor past the outer edge) and with h = 2.5 d (the
+    // DEs off the nodes), <= 3 % c epsilon (COUPLING §3: 0.8-1.4 % in 1D).
+    const ChainLaw law = chain_law ();
+    const double aligned = patch_test_error ("coupling_patch_aligned", law, 1.39, 1.36, 140, "4 diameters");
+    const double mid_cell = patch_test_error ("coupling_patch_mid_cell", law, zone_end, 1.38, 140, "4 diameters");
+    const double coarse = patch_test_error ("coupling_patch_coarse", law, zone_end, 1.38, 56, "8 diameters");
+    std::cout << "coupling: uniform strain, spurious velocity " << aligned << " c epsilon (h = d, the band's edges "
+              << "on planes of nodes), " << mid_cell << " (its edges inside cells), " << coarse
+              << " (h = 2.5 d, W = 8 d)\n";
+    EXPECT_LT (aligned, 1e-10);
+    EXPECT_LT (mid_cell, 3e-2);
+    EXPECT_LT (coarse, 3e-2);
+  }
+
+  /** Σ (x − c) × m̃ v + I ω over the DEs and Σ (x − c) × M̃ V over the nodes, about @p c. */
+  spall::base::Vec3
+  angular_momentum (const SceneRun &run, const spall::base::Vec3 &c)
+  {
+    const auto &p = run.scene->find_part<spall::dem::DemPart> ().store ();
+    spall::base::Vec3 sum = run.scene->find_part<spall::fem::SolidPart> ().angular_momentum (c);
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      sum += p.mass[i] * spall::base::cross (p.position[i] - c, p.velocity[i]) + p.inertia[i] * p.angular_velocity[i];
+    return sum;
+  }
+
+  TEST (Coupling, RigidRotationKeepsItsAngularMomentum)
+  {
+    // A6, the rotation: the whole bar, DEs and solid, set spinning about its centre as
+    // one rigid body. The constraint keeps each band DE on the FE field, x_k = Σ N X,
+    // so its forces have no moment: Σ m̃ v and the angular momentum stay what they
+    // were. The rotation is small, 1.6e-7 rad over the run: the solid's small-strain
+    // elasticity is not rotation-invariant, and its moments grow as the angle squared
+    // (5e-12 of the angular momentum at 1.6e-6 rad).
+    const spall::base::Vec3 centre{0.3, 0.05, 0.05}, spin{2e-4, -1e-4, 1.5e-4};
+    std::ostringstream motion;
+    motion.precision (17);
+    motion << spin.x << ", " << spin.y << ", " << spin.z;
+    std::ostringstream about;
+    about << centre.x << ", " << centre.y << ", " << centre.z;
+    std::string text = with_entry (coupled_bar (), "Pressure", "0");
+    text = with_block (text, "DEM", "  subsection Initial velocity\n    set Angular velocity = " + motion.str () +
+                                      "\n    set Rotation centre = " + about.str () + "\n  end\n");
+    text = with_block (text, "Solid", "  set Initial angular velocity = " + motion.str () +
+                                        "\n  set Rotation centre = " + about.str () + "\n");
+    SceneRun run ("coupling_rotation", text);
+    const spall::base::Vec3 start = angular_momentum (run, centre), linear_start = momentum (run);
+    run.run ();
+    const spall::base::Vec3 end = angular_momentum (run, centre), linear_end = momentum (run);
+    std::cout << "coupling: angular momentum " << spall::base::to_string (start) << " at the start, "
+              << spall::base::to_string (end) << " after " << run.scene->integrator ().n_steps_done ()
+              << " steps; linear " << spall::base::to_string (linear_start) << ", "
+              << spall::base::to_string (linear_end) << "\n";
+    std::cout << "coupling: angular momentum kept to " << spall::base::norm (end - start) / spall::base::norm (start)
+              << " relative\n";
+    EXPECT_LT (spall::base::norm (end - start), 1e-12 * spall::base::norm (start));
+    // A rigid rotation about the centre of mass has no linear momentum: it stays round-off.
+    EXPECT_LT (spall::base::norm (linear_end - linear_start), 1e-12 * spall::base::norm (start) / 0.3);
+  }
+
+  /** E = k_N / d of the simple cubic lattice (d = 12.5 mm) of scene @p text, from its median link. */
+  double
+  lattice_modulus (const std::string &name, const std::string &text)
+  {
+    SceneRun lattice (in_this_test (name), without_section (without_section (text, "Coupling"), "Solid"));
+    std::vector<double> stiffness = lattice.scene->find_part<spall::dem::DemPart> ().links ().normal_stiffness;
+    std::nth_element (stiffness.begin (), stiffness.begin () + stiffness.size () / 2, stiffness.end ());
+    return stiffness[stiffness.size () / 2] / 0.0125;
+  }
+
+  TEST (Coupling, BarCarriesItsForceThroughTheBand)
+  {
+    // Item 4 of [coupling]: a bar bonded in the DEM zone, the band included, and welded
+    // to the solid past it (coupled_tie.prm), in a prism pulled at its FE end. The solid
+    // is the lattice's material (E = k_N / d, the median link's). The bar's force runs
+    // on through the band: at its inner edge, in it and just past the zone within 2 % of
+    // the far field's; there the bar takes its share of the composite section,
+    // E_s A_s / (E_s A_s + E_c A_c) of the pull (within 5 %: a weld to a line of nodes
+    // of 25 mm cells is softer than the section).
+    std::string text = read_scene ("coupled_tie.prm");
+    const double modulus = lattice_modulus ("coupling_tie_lattice", without_section (text, "Tie"));
+    text = with_section_entry (text, "Solid", "Young's modulus", std::to_string (modulus));
+    SceneRun run ("coupling_tie", text);
+    run.run ();
+    auto last = [&run] (const std::string &probe) { return run.column ("bars: bar force " + probe).back (); };
+    const double core = last ("in the core"), inner = last ("at the band's inner edge"), band = last ("in the band"),
+                 past = last ("past the band"), far = last ("in the far field");
+    const double steel = 200e9 * M_PI * 0.008 * 0.008, concrete = modulus * (0.01 - M_PI * 0.008 * 0.008);
+    const double share = 20000. * steel / (steel + concrete);
+    std::cout << "coupling: bar force " << core << " N in the core, " << inner << " N at the band's inner edge, "
+              << band << " N in the band, " << past << " N past it, " << far << " N in the far field (the welded "
+              << "composite's share " << share << " N); across the band " << 100. * (inner / far - 1.) << " %, "
+              << 100. * (band / far - 1.) << " %, " << 100. * (past / far - 1.) << " % of the far field's\n";
+    for (const double through : {inner, band, past})
+      EXPECT_NEAR (through / far, 1., 0.02);
+    EXPECT_NEAR (far / share, 1., 0.05);
+  }
+
+  /** coupled_prism.prm with the solid of the lattice's modulus (returned in @p modulus). */
+  std::string
+  matched_prism (double &modulus)
+  {
+    const std::string text = read_scene ("coupled_prism.prm");
+    modulus = lattice_modulus ("coupling_prism_lattice", text);
+    return with_section_entry (text, "Solid", "Young's modulus", std::to_string (modulus));
+  }
+
+  TEST (Coupling, StaticPrismMatchesTheContinuum)
+  {
+    // A4: the prism of coupled_prism.prm, DEs in its held half and FE in the other,
+    // pushed by 2 MPa on its far face, every part mass-damped to rest. Its end moves
+    // as the continuum's, P L / E with L from the held DE layer (x = R) to the face,
+    // within 2 % (the lattice is exactly E = k_N / d); the DEs' mean stress in the core
+    // is the pressure within 1 %.
+    double modulus = 0.;
+    std::string text = with_block (matched_prism (modulus), "DEM",
+                                   "  subsection Probe\n    set Name = core stress\n    set Region = box 0.1 -1 -1 0.2 1 1\n"
+                                   "    set Quantity = stress\n    set Component = xx\n    set Volume = 0.001\n  end\n");
+    SceneRun run ("coupling_static_prism", text);
+    run.run ();
+    const double end = run.column ("solid: end displacement").back (), stress = run.column ("dem: core stress").back ();
+    const double continuum = -2e6 * (0.6 - 0.0062499) / modulus;
+    std::cout << "coupling: static prism, end displacement " << end << " m against " << continuum << " m ("
+              << 100. * (end / continuum - 1.) << " %), the DEs' stress in the core " << stress << " Pa\n";
+    EXPECT_NEAR (end / continuum, 1., 0.02);
+    EXPECT_NEAR (stress / -2e6, 1., 0.01);
+  }
+
+  /** The Gaussian velocity pulse of A7: @p sigma wide, its peak at 4 sigma, as a time table. */
+  std::string
+  gaussian_pulse (const double sigma)
+  {
+    std::ostringstream table;
+    table.precision (17);
+    table << "table ";
+    const int n = 200;
+    for (int i = 0; i <= n; ++i)
+      {
+        const double t = 8. * sigma * i / n, phase = (t - 4. * sigma) / sigma;
+        table << t << ":" << std::exp (-0.5 * phase * phase) << ", ";
+      }
+    table << 8. * sigma * (1. + 1e-3) << ":0";
+    return table.str ();
+  }
+
+  TEST (Coupling, PulseFromTheDemHalfPassesIntoTheSolid)
+  {
+    // A7: a Gaussian velocity pulse (sigma 15 us: most of its energy at wavelengths above
+    // 10 d and 5 h) from the held end of the prism, undamped, through the band into the
+    // solid. Against the same prism all DEs, the energy left in the DEM core once the
+    // pulse has passed is <= 1 % of the incident; against it all FE, the peak velocity
+    // in the far field within 3 %; the ledger closes within 0.5 %.
+    double modulus = 0.;
+    std::string text = with_entry (with_entry (matched_prism (modulus), "End time", "2.3e-4"), "Pressure", "0");
+    text = with_entry (with_entry (text, "Mass damping", "0"), "Rayleigh alpha", "0");
+    const std::string pulse = gaussian_pulse (1.5e-5);
+    text = with_entry (with_entry (text, "Velocity", "1, 0, 0"), "Time function", pulse);
+    SceneRun coupled ("coupling_prism_pulse", text);
+    coupled.run ();
+    SceneRun des ("coupling_prism_pulse_dem", with_entry (without_section (without_section (text, "Coupling"), "Solid"),
+                                                          "Zone", "all"));
+    des.run ();
+    std::string all_fe = without_section (without_section (text, "Coupling"), "DEM");
+    all_fe = with_block (all_fe, "Solid", "  subsection Imposed velocity\n    set Region = box -1 -1 -1 1e-6 1 1\n"
+                                           "    set Velocity = 1, 0, 0\n    set Time function = " + pulse + "\n  end\n");
+    SceneRun fe ("coupling_prism_pulse_fe", all_fe);
+    fe.run ();
+    const double incident = des.scene->integrator ().ledger ().external_work;
+    const double x_core = 0.3 - 3. * 0.0062499 - 0.05;
+    const double left = (energy_before (coupled.scene->find_part<spall::dem::DemPart> (), x_core) -
+                         energy_before (des.scene->find_part<spall::dem::DemPart> (), x_core)) /
+                        incident;
+    auto peak = [] (const std::vector<double> &v) { return *std::max_element (v.begin (), v.end ()); };
+    const double coupled_peak = peak (coupled.column ("solid: velocity in the far field")),
+                 fe_peak = peak (fe.column ("solid: velocity in the far field"));
+    const double balance = coupled.scene->integrator ().ledger ().balance_error (0.) / incident;
+    std::cout << "coupling: pulse from the DEs, " << 100. * left << " % of the incident energy left in the DEM core, "
+              << "far-field peak " << coupled_peak << " m/s against " << fe_peak << " m/s all FE ("
+              << 100. * (coupled_peak / fe_peak - 1.) << " %), ledger error " << balance << "\n";
+    EXPECT_LT (std::abs (left), 1e-2);
+    EXPECT_NEAR (coupled_peak / fe_peak, 1., 0.03);
+    EXPECT_LT (std::abs (balance), 5e-3);
   }
 
   /** The bar with weak cohesive links and a strong pulse: links break in the bands. */

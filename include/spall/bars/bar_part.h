@@ -8,6 +8,7 @@
 #include <spall/bars/network_distribution.h>
 #include <spall/bars/rotation.h>
 #include <spall/bars/steel.h>
+#include <spall/base/homogeneous_motion.h>
 #include <spall/base/scene_contents.h>
 #include <spall/io/frame_series.h>
 #include <spall/time/point_part.h>
@@ -138,8 +139,8 @@ namespace spall::bars
     void read_loads_and_probes (dealii::ParameterHandler &prm, const base::SceneContents &contents,
                                 const mesh::HostMesh &mesh, const std::string &scene_file);
     void compute_masses ();
-    /** Velocity @p v plus the rigid rotation @p w about @p centre, on the free nodes. */
-    void set_initial_velocity (const base::Vec3 &v, const base::Vec3 &w, const base::Vec3 &centre);
+    /** @p motion on the free nodes (their spin its rotation). */
+    void set_initial_velocity (const base::HomogeneousMotion &motion);
     double compute_element_time_step () const;
     /**
      * Element @p e's deformation, response and nodal forces at positions @p x and

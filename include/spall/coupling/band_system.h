@@ -2,6 +2,7 @@
 
 #include <spall/base/vec3.h>
 #include <spall/coupling/coupling_settings.h>
+#include <spall/coupling/envelope_cholesky.h>
 
 #include <cstdint>
 #include <vector>
@@ -36,6 +37,9 @@ namespace spall::coupling
     void build (std::vector<double> de_mass, std::vector<std::uint32_t> start, std::vector<Shape> shapes,
                 std::vector<double> node_mass);
 
+    /** The system with the band nodes' masses @p node_mass instead (a tie added some). */
+    void set_node_masses (std::vector<double> node_mass);
+
     std::size_t n_des () const { return de_mass.size (); }
     std::size_t n_nodes () const { return node_mass.size (); }
     const std::vector<double> &node_masses () const { return node_mass; }
@@ -44,13 +48,19 @@ namespace spall::coupling
     /**
      * The constrained velocities of the band nodes, @p velocity (V* in, V out, 3 per
      * node), from the DEs' trial velocities @p de_trial; where @p fixed[3 J + c] is set
-     * (an imposed velocity) V keeps its value. Exact: conjugate gradients with a Jacobi
-     * preconditioner to a relative residual @p tolerance; lumped: A's rows summed into
-     * its diagonal. Returns the iterations (0 for lumped); throws base::UnstableRun if the
-     * iterations do not converge.
+     * (an imposed velocity) V keeps its value. Exact: by the Cholesky factor of A on the
+     * free entries (made at the first solve with those entries), or by conjugate
+     * gradients with a Jacobi preconditioner to a relative residual @p tolerance, started
+     * from V* + @p guess (a correction V − V*, or none); lumped: A's rows summed into its
+     * diagonal. Returns the CG iterations (0 otherwise); throws base::UnstableRun if they
+     * do not converge.
      */
     unsigned int solve (const std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &velocity,
-                        const std::vector<std::uint8_t> &fixed, MultiplierSolve method, double tolerance) const;
+                        const std::vector<std::uint8_t> &fixed, MultiplierSolve method, BandSolver solver,
+                        double tolerance, const std::vector<base::Vec3> *guess = nullptr) const;
+
+    /** The entries of the Cholesky factors made so far (0 before the first factored solve). */
+    std::size_t factor_size () const;
 
     /** v_k = Σ_J N_kJ V_J. */
     base::Vec3 interpolate (std::size_t k, const std::vector<base::Vec3> &velocity) const;
@@ -63,6 +73,12 @@ namespace spall::coupling
      * gradients; returns the iterations.
      */
     unsigned int conjugate_gradients (double tolerance) const;
+    /** x on the free entries from A x = b, by the factor of A there; x holds the fixed values. */
+    void factored_solve () const;
+    /** The factor of A on the entries @p free, made the first time they are asked for. */
+    const EnvelopeCholesky &factor_on (const std::vector<bool> &free) const;
+    /** The exact solve of every component at once, no entry imposed: V = A^{-1} (M̃_F V* + Nᵀ M̃_D v*). */
+    void solve_all_free (const std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &velocity) const;
 
     std::vector<double> de_mass, node_mass;
     std::vector<std::uint32_t> start;
@@ -76,5 +92,13 @@ namespace spall::coupling
      */
     mutable std::vector<double> b, x, r, z, p, q;
     mutable std::vector<bool> free;
+    /** A's Cholesky factor on each set of free entries met (one, unless components are imposed apart). */
+    struct Factor
+    {
+      std::vector<bool> free;
+      EnvelopeCholesky cholesky;
+    };
+    mutable std::vector<Factor> factors;
+    mutable std::vector<base::Vec3> b3;
   };
 } // namespace spall::coupling

@@ -14,10 +14,19 @@ namespace spall::coupling
   /** How the band's constraint is solved (COUPLING §2, step 3). */
   enum class MultiplierSolve
   {
-    /** The condensed band system (M_F + Nᵀ M_D N) V = ..., by conjugate gradients to round-off. */
+    /** The condensed band system (M_F + Nᵀ M_D N) V = ..., solved to round-off (BandSolver). */
     exact,
     /** Its rows summed into the diagonal: cheaper, loses 1–13 % of a pulse (COUPLING §2). */
     lumped
+  };
+
+  /** How the exact band system is solved. */
+  enum class BandSolver
+  {
+    /** A Cholesky factor made once (EnvelopeCholesky), two triangular sweeps a step. */
+    factorization,
+    /** Jacobi-preconditioned conjugate gradients to 'Solver tolerance', from the last correction. */
+    conjugate_gradients
   };
 
   /** Subsection `Coupling` of a scene file: the overlap band between the DEM zone and the FE solid. */
@@ -28,6 +37,7 @@ namespace spall::coupling
     bool width_in_diameters = false;
     WeightShape weights = WeightShape::linear;
     MultiplierSolve multipliers = MultiplierSolve::exact;
+    BandSolver solver = BandSolver::factorization;
     /** epsilon of m̃ = max(w, epsilon) m and of the FE masses. */
     double mass_floor = 1e-3;
     /** Relative residual at which the conjugate gradients stop. */

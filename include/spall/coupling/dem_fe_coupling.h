@@ -58,6 +58,8 @@ namespace spall::coupling
     void prepare (const time::StepTime &step) override;
     void constrain_velocities (const time::StepTime &step) override;
     void add_energies (time::EnergyLedger &ledger) const override;
+    /** The band's constraint in the power iteration: the step's projection, on M^{1/2} v. */
+    void project_scaled (time::PowerIterate &iterate) override;
 
     /** The band (coupling_*.pvtu): its DEs and nodes with their weights, s and the constraint's forces. */
     void write_output (const std::string &directory, unsigned int index, double time) override;
@@ -83,10 +85,30 @@ namespace spall::coupling
     void build_band_system (std::vector<double> de_masses, const std::string &where);
     /** Which band nodes' dofs this rank owns, from the solid's shapes at the band DEs. */
     void index_owned_nodes (const std::vector<time::PointShape> &shapes);
+    /**
+     * The band nodes' masses as the step will use them, read once, at the first
+     * constraint (once every interaction has prepared the step) or power iteration: a
+     * tie, made after the coupling, adds its bar nodes' masses to the solid's, and adds
+     * them anew in its prepare() when a restart repartitions the solid. Collective.
+     */
+    void take_final_node_masses ();
     /** Which band DEs and band links this rank owns, after the DEs' layout changed. */
     void index_owned_des ();
+    /**
+     * Gathers into now.de_trial and now.node_trial the band's values of every rank,
+     * @p de_value (owned DE, component) and @p node_value (owned dof), and sums
+     * @p extra over the ranks (returned). Collective.
+     */
+    template <typename DeValue, typename NodeValue>
+    double gather_band (const DeValue &de_value, const NodeValue &node_value, double extra);
     /** The band's trial velocities (into now) and its broken links, from every rank. Collective. */
     double gather_trial_state ();
+    /**
+     * The band's constrained velocities (now.node_velocity, now.de_velocity) from its
+     * trial ones; returns the CG iterations. With @p warm_start the solve starts from the
+     * last step's correction, and keeps this one.
+     */
+    unsigned int project_band (bool warm_start);
     void check_breakage (double n_broken, double time);
     /** This rank's share of the energy the step's constraint took (the work of its forces, negated). */
     double constraint_work (const time::StepTime &step);
@@ -110,6 +132,7 @@ namespace spall::coupling
     std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> owned_nodes;
     std::vector<std::uint32_t> owned_band_links;
     std::size_t dem_layout = 0, solid_layout = 0;
+    bool node_masses_final = false;
     double n_band_links = 0.;
     // What the run has done: dissipation (this rank's), solver work and breakage (the same on every rank).
     double dissipation = 0., broken_share = 0., warning_time = -1.;
@@ -117,6 +140,8 @@ namespace spall::coupling
     double seconds = 0.;
     /** The constraint's forces at the last step, for the trapezoidal work (the same on every rank). */
     std::vector<base::Vec3> last_de_reaction, last_node_reaction;
+    /** The band nodes' last correction V − V*, the next solve's start (the same on every rank). */
+    std::vector<base::Vec3> last_correction;
     /**
      * One step's band state, kept so that the step allocates nothing: the gathered
      * buffer, the trial and constrained velocities of the band DEs and nodes, the

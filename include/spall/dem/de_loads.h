@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/base/homogeneous_motion.h>
 #include <spall/base/time_function.h>
 #include <spall/dem/de_group.h>
 #include <spall/dem/particle_store.h>
@@ -37,7 +38,7 @@ namespace spall::dem
     void apply (ParticleStore &particles) const;
 
     std::string region = "all";
-    Vec3 velocity, angular_velocity, centre;
+    base::HomogeneousMotion motion;
     double random_amplitude = 0.;
     unsigned int seed = 1;
     const mesh::HostMesh *mesh = nullptr;

@@ -120,6 +120,8 @@ namespace spall::dem
     const MicroMacro &elastic_law () const { return law; }
 
   private:
+    /** The mass damping's forces and moments on the free DEs (DEM/Mass damping). */
+    void add_damping_forces ();
     /** Reads the micro-macro constants of `Concrete` into law, with the scene's @p concrete. */
     void read_law (dealii::ParameterHandler &prm, const base::ElasticMaterial &concrete, const std::string &scene_file);
     /** The cohesive law, rate effect and rolling resistance subsections, and the contacts. */
@@ -215,6 +217,8 @@ namespace spall::dem
     std::vector<RigidWall> walls;
     std::vector<DemProbe> probes;
     double kinetic_translational = 0., kinetic_rotational = 0.;
+    /** Mass-proportional damping alpha, and the energy it took (this rank's). */
+    double mass_damping = 0., damped = 0.;
     bool is_root, write_links = false, rotations_blocked = false;
     /** Time of the last force evaluation: the time of the state the outputs describe. */
     double force_time = 0.;

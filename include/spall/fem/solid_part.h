@@ -6,6 +6,7 @@
 #include <deal.II/fe/fe_values.h>
 
 #include <spall/base/elastic_material.h>
+#include <spall/base/homogeneous_motion.h>
 #include <spall/base/scene_contents.h>
 #include <spall/fem/elasticity_operator.h>
 #include <spall/fem/solid_loads.h>
@@ -95,8 +96,15 @@ namespace spall::fem
     const base::ElasticMaterial &elastic_material () const { return material; }
     /** Σ M v over the owned dofs, by component: this rank's share of the linear momentum. */
     base::Vec3 momentum () const;
+    /** Σ (x − c) × M v over the owned nodes, x displaced: this rank's share of the angular momentum about @p about. */
+    base::Vec3 angular_momentum (const base::Vec3 &about) const;
+    /** The node (reference position) of each owned dof, by local index. */
+    std::vector<base::Vec3> owned_dof_nodes () const;
+    /** The vector component (0, 1, 2) of each owned dof, by local index. */
+    std::vector<unsigned int> owned_components () const;
     /** The coupling's weight w_F (empty without a coupling). */
     const PointWeight &coupling_weight () const { return fe_weight; }
+    double share_at (const base::Vec3 &x) const override { return fe_weight ? fe_weight (x) : 1.; }
 
     time::DofView dofs () override;
     std::vector<time::PointShape> locate (const std::vector<base::Vec3> &points,
@@ -127,14 +135,12 @@ namespace spall::fem
     void add_weighted_masses (const dealii::FEValues<3> &values, const dealii::DoFHandler<3>::active_cell_iterator &cell,
                               const std::vector<dealii::types::global_dof_index> &cell_dofs,
                               const std::vector<double> &cell_mass, Vector &weighted) const;
-    void set_initial_velocity (const base::Vec3 &velocity);
+    void set_initial_velocity (const base::HomogeneousMotion &motion);
     /** The nodal forces of @p load at g = 1, on this rank's faces. */
     void integrate_surface_load (SolidSurfaceLoad &load) const;
     double compute_element_time_step () const;
     /** Velocity of dof @p k of imposed group @p g at @p time. */
     double imposed_velocity (std::size_t g, std::size_t k, double time) const;
-    /** The vector component (0, 1, 2) of each owned dof, by local index. */
-    std::vector<unsigned int> owned_components () const;
     /** The position of owned dof @p local (its node, displaced). */
     base::Vec3 dof_position (unsigned int local) const;
 

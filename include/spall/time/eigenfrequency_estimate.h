@@ -43,7 +43,8 @@ namespace spall::time
 
   /**
    * Estimates the largest eigenfrequency of the assembled linearised operator of every
-   * part and interaction by power iteration (MODEL §1): the per-link critical step is
+   * part and interaction by power iteration (MODEL §1; the interactions' springs added,
+   * their velocity constraints projected out): the per-link critical step is
    * not a proof of stability of the assembly, this is the check. Stops when the
    * Rayleigh quotient changes by less than @p tolerance or after @p max_iterations.
    * Deterministic (each part draws the start vector from the global numbering of its

@@ -58,6 +58,11 @@ namespace spall::time
      */
     virtual std::vector<PointShape> locate (const std::vector<base::Vec3> &points,
                                             std::vector<unsigned int> &n_cells) const = 0;
+    /**
+     * The share of the body's energy the part holds at @p x (a reference position): 1,
+     * or less where it shares the body with a DEM zone (the coupling's w_F).
+     */
+    virtual double share_at (const base::Vec3 &) const { return 1.; }
   };
 
   /**

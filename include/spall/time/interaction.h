@@ -61,6 +61,13 @@ namespace spall::time
     virtual void add_energies (EnergyLedger &) const {}
     /** Power iteration: adds the action of its springs to the parts' y. Collective. */
     virtual void add_scaled_stiffness (PowerIterate &) const {}
+    /**
+     * Power iteration: projects the parts' y onto the velocities its constraints allow,
+     * orthogonally in the iteration's coordinates M^{1/2} v (the mass-orthogonal
+     * projection of the step), so that the iteration runs on P A P, the operator the
+     * constrained step integrates. Collective.
+     */
+    virtual void project_scaled (PowerIterate &) {}
 
     virtual void write_output (const std::string & /*directory*/, unsigned int /*index*/, double /*time*/) {}
     virtual std::vector<std::string> history_columns () const { return {}; }
