@@ -229,15 +229,16 @@ namespace spall::bond
   BondInteraction::compute_time_step ()
   {
     // Each spring between its DE and the bar side (bond_bar_mass: the two nodes with
-    // the weights of the foot, or of the anchor and the lever h/D of the couple).
-    const time::PointView de = des.points ();
+    // the weights of the foot, or of the anchor and the lever h/D of the couple). A DE
+    // of a coupling band counts with its whole mass: the FE field it follows carries
+    // what the band's weight took from it.
     const auto &m = bars.masses ();
     const auto &nodes = bars.element_nodes ();
     link_time_step = std::numeric_limits<double>::max ();
     for (std::size_t l = 0; l < links.size (); ++l)
       {
         BondLink &link = links[l];
-        const double m_c = de.mass[local_de[l]];
+        const double m_c = des.physical_mass (local_de[l]);
         const double m_a = m[nodes[link.element][0]], m_b = m[nodes[link.element][1]];
         const double w = link.s0 / link.d0;
         const double normal_side = bond_bar_mass (m_a, m_b, w);

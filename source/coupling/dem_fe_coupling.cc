@@ -50,6 +50,32 @@ namespace spall::coupling
                           where + ", the DEM zone '" + zone.description () + "'");
     }
 
+    /**
+     * The largest edge of the band DEs' host cells: along each axis the smallest gap
+     * between the distinct coordinates of a DE's nodes (a DE on a face has the nodes of
+     * both cells), the largest over the axes and the DEs.
+     */
+    double
+    largest_cell (const std::vector<base::Vec3> &nodes, const std::vector<std::uint32_t> &start,
+                  const std::vector<BandSystem::Shape> &shapes)
+    {
+      double largest = 0.;
+      for (std::size_t k = 0; k + 1 < start.size (); ++k)
+        for (unsigned int axis = 0; axis < 3; ++axis)
+          {
+            std::vector<double> at;
+            for (std::uint32_t a = start[k]; a < start[k + 1]; ++a)
+              at.push_back (nodes[shapes[a].node][axis]);
+            std::sort (at.begin (), at.end ());
+            double gap = 0.;
+            for (std::size_t i = 1; i < at.size (); ++i)
+              if (at[i] - at[i - 1] > 1e-9 * (std::abs (at[i]) + 1e-3) && (gap == 0. || at[i] - at[i - 1] < gap))
+                gap = at[i] - at[i - 1];
+            largest = std::max (largest, gap);
+          }
+      return largest;
+    }
+
     /** |a − b| / b. */
     double
     relative_difference (const double a, const double b)
@@ -74,6 +100,7 @@ namespace spall::coupling
     last_node_reaction.assign (node_positions.size (), base::Vec3{});
     index_owned_des ();
     n_band_links = parallel::sum (static_cast<double> (owned_band_links.size ()));
+    check_band_cells (mean_radius (dem.store ()));
     for (const auto &[name, a, b] :
          {std::make_tuple ("Young's modulus", solid_material.youngs_modulus, concrete.youngs_modulus),
           std::make_tuple ("density", solid_material.density, concrete.density)})
@@ -85,6 +112,26 @@ namespace spall::coupling
                << "the same material, or raise 'Material mismatch warning'";
           warnings.push_back (text.str ());
         }
+  }
+
+  void
+  DemFeCoupling::check_band_cells (const double radius)
+  {
+    // COUPLING §3: the band should be two cells wide at least (W >= 2 h), with cells of
+    // 1–2 DE diameters (a wave shorter than 3 h reflects whatever the weights).
+    std::ostringstream size;
+    size << "the band's FE cells are up to " << band_cell_size << " m (" << band_cell_size / (2. * radius)
+         << " mean DE diameters) for a band " << band.width () << " m wide";
+    base::check_input (band_cell_size <= band.width () * (1. + 1e-9),
+                       where + ", entry 'Band width': " + size.str () +
+                         ": a band narrower than one cell cannot carry the weights; refine the mesh at the DEM "
+                         "zone's surface (cells of 1-2 DE diameters) or widen the band");
+    if (band_cell_size > 0.5 * band.width () * (1. + 1e-3))
+      warnings.push_back (size.str () + ": fewer than two cells across it (COUPLING §3: W >= 2 h); widen the band "
+                                        "or refine the mesh there");
+    if (band_cell_size > 4. * radius * (1. + 1e-3))
+      warnings.push_back (size.str () + ": waves shorter than 3 cells reflect at the band (COUPLING §3); cells of "
+                                        "1-2 DE diameters there keep them");
   }
 
   std::vector<double>
@@ -191,6 +238,7 @@ namespace spall::coupling
         for (unsigned int c = 0; c < 3; ++c)
           fixed[3 * J + c] = node_data[4 * J + 1 + c] != 0. ? 1 : 0;
       }
+    band_cell_size = largest_cell (node_positions, start, all_shapes);
     condensed.build (std::move (de_masses), std::move (start), std::move (all_shapes), std::move (node_mass));
   }
 
@@ -498,6 +546,7 @@ namespace spall::coupling
     s.set ("band width", band.width ());
     s.set ("band DEs", static_cast<double> (band_ids.size ()));
     s.set ("band nodes", static_cast<double> (node_positions.size ()));
+    s.set ("band cell size", band_cell_size);
     s.set ("band links", n_band_links);
     s.set ("multipliers", settings.multipliers == MultiplierSolve::exact ? "exact" : "lumped");
     s.set ("band solver", settings.solver == BandSolver::factorization ? "factorization" : "cg");

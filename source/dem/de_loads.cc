@@ -1,12 +1,14 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <spall/base/component_list.h>
 #include <spall/base/exceptions.h>
 #include <spall/base/parameters.h>
 #include <spall/dem/de_loads.h>
 #include <spall/mesh/region.h>
 #include <spall/parallel/reductions.h>
 
+#include <array>
 #include <random>
 
 namespace spall::dem
@@ -155,15 +157,10 @@ namespace spall::dem
       }
     gradient_origin = base::get_vec3 (prm, "Gradient origin");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
-    const std::string components_text = prm.get ("Free components");
-    if (components_text != "none")
-      for (const std::string &item : dealii::Utilities::split_string_list (components_text, ','))
-        {
-          base::check_input (item == "x" || item == "y" || item == "z",
-                             where + ", entry 'Free components': '" + item +
-                               "' is not x, y or z (allowed: 'none' or a list of x, y, z)");
-          free[item[0] - 'x'] = true;
-        }
+    const std::array<bool, 3> listed =
+      base::parse_component_list (prm.get ("Free components"), where + ", entry 'Free components'");
+    for (unsigned int c = 0; c < 3; ++c)
+      free[c] = listed[c];
     rotations_free = prm.get ("Rotations") == "free";
     applied_force = base::get_vec3 (prm, "Applied force");
     force_function = base::TimeFunction::parse (prm.get ("Force function"), where + ", entry 'Force function'");

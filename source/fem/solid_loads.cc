@@ -1,5 +1,6 @@
 #include <deal.II/base/parameter_handler.h>
 
+#include <spall/base/component_list.h>
 #include <spall/base/parameters.h>
 #include <spall/fem/solid_loads.h>
 #include <spall/mesh/region.h>
@@ -14,6 +15,9 @@ namespace spall::fem
     base::declare_vec3 (prm, "Velocity", {}, -1e5, 1e5, "m/s", "Imposed velocity V (0 clamps the nodes).");
     base::declare_string (prm, "Time function", "constant",
                           "Multiplier f(t) of V: " + base::TimeFunction::syntax () + ".");
+    base::declare_string (prm, "Components", "x, y, z",
+                          "The components imposed, a list of x, y, z; the others stay free (a roller: 'z' "
+                          "along a line of nodes under a beam).");
   }
 
   void
@@ -23,6 +27,9 @@ namespace spall::fem
     region = prm.get ("Region");
     velocity = base::get_vec3 (prm, "Velocity");
     function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
+    components = base::parse_component_list (prm.get ("Components"), where + ", entry 'Components'");
+    base::check_input (components[0] || components[1] || components[2],
+                       where + ", entry 'Components': 'none' imposes nothing; list at least one of x, y, z");
   }
   void
   SolidPointLoad::declare_parameters (dealii::ParameterHandler &prm)

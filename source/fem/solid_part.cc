@@ -183,6 +183,7 @@ namespace spall::fem
     for (auto &motion : imposed)
       {
         motion.group = DofGroup::select (dof_handler, motion.region, *host, motion.where);
+        motion.group.keep_components (motion.components);
         for (const auto dof : motion.group.dofs)
           {
             base::check_input (inverse_mass[dof] != 0., motion.where + ": a node is already driven by another "

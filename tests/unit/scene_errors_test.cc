@@ -393,6 +393,30 @@ namespace
     EXPECT_NE (m.find ("lies in the DEM zone of the coupling"), std::string::npos) << m;
   }
 
+  TEST (SceneErrors, SolidImposedVelocityComponentsAreXYZ)
+  {
+    const std::string solid = "subsection Solid\n subsection Imposed velocity\n  set Region = box -1 -1 -1 0.1 1 1\n"
+                              "  set Components = ";
+    std::string m = error_of (solid + "z, w\n end\nend\n");
+    EXPECT_NE (m.find ("subsection 'Solid/Imposed velocity', entry 'Components': 'w' is not x, y or z"),
+               std::string::npos)
+      << m;
+    m = error_of (solid + "none\n end\nend\n");
+    EXPECT_NE (m.find ("'none' imposes nothing"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, CouplingRefusesABandNarrowerThanItsCells)
+  {
+    std::string text = coupled_scene ("");
+    text.replace (text.find ("Subdivisions = 8, 2, 2"), std::string ("Subdivisions = 8, 2, 2").size (),
+                  "Subdivisions = 2, 1, 1");
+    const std::string m = error_of (text);
+    EXPECT_NE (m.find ("subsection 'Coupling', entry 'Band width': the band's FE cells are up to 0.4 m"),
+               std::string::npos)
+      << m;
+    EXPECT_NE (m.find ("a band narrower than one cell"), std::string::npos) << m;
+  }
+
   TEST (SceneErrors, CouplingNeedsDemAndSolid)
   {
     const std::string m = error_of ("subsection DEM\n subsection Packing\n  set Radius = 0.1\n end\nend\n"

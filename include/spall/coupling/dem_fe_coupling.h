@@ -83,6 +83,8 @@ namespace spall::coupling
     std::vector<double> gather_band_des (const std::string &where);
     /** The band's nodes and shapes from the solid, and the system of the DEs of masses @p de_masses. Collective. */
     void build_band_system (std::vector<double> de_masses, const std::string &where);
+    /** Refuses a band narrower than its FE cells; warns of fewer than two across it, of cells above 2 DE diameters (@p radius). */
+    void check_band_cells (double radius);
     /** Which band nodes' dofs this rank owns, from the solid's shapes at the band DEs. */
     void index_owned_nodes (const std::vector<time::PointShape> &shapes);
     /**
@@ -134,6 +136,8 @@ namespace spall::coupling
     std::size_t dem_layout = 0, solid_layout = 0;
     bool node_masses_final = false;
     double n_band_links = 0.;
+    /** The largest edge of the band DEs' host cells. */
+    double band_cell_size = 0.;
     // What the run has done: dissipation (this rank's), solver work and breakage (the same on every rank).
     double dissipation = 0., broken_share = 0., warning_time = -1.;
     double iterations_total = 0., solves = 0., iterations_max = 0., last_iterations = 0.;

@@ -19,6 +19,7 @@
 #include <spall/time/point_part.h>
 
 #include <functional>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -94,6 +95,13 @@ namespace spall::dem
     void after_repartition () override;
     std::size_t layout () const override { return redistributions; }
     time::PointView points () override;
+    /** 4 rho pi R^3 / (3 c), the DE's mass before a coupling band weighted it. */
+    double
+    physical_mass (const std::size_t i) override
+    {
+      const double r = particles.radius[i];
+      return 4. * density * M_PI * r * r * r / (3. * compactness);
+    }
 
     void write_output (const std::string &directory, unsigned int index, double time) override;
     std::vector<std::string> history_columns () const override;

@@ -5,6 +5,7 @@
 
 #include <spall/base/vec3.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,20 @@ namespace spall::fem
     /** Selects the owned dofs of @p dof_handler with support point in @p region_spec. Collective. */
     static DofGroup select (const dealii::DoFHandler<3> &dof_handler, const std::string &region_spec,
                             const mesh::HostMesh &mesh, const std::string &where);
+    /** Drops the dofs of the components not in @p keep. */
+    void
+    keep_components (const std::array<bool, 3> &keep)
+    {
+      std::size_t kept = 0;
+      for (std::size_t k = 0; k < dofs.size (); ++k)
+        if (keep[components[k]])
+          {
+            dofs[kept] = dofs[k];
+            components[kept++] = components[k];
+          }
+      dofs.resize (kept);
+      components.resize (kept);
+    }
   };
 
 } // namespace spall::fem

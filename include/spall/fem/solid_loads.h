@@ -6,6 +6,7 @@
 #include <spall/time/imposed_reaction.h>
 #include <spall/time/load_work.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,9 @@ namespace spall::fem
     std::string name, region, where;
     base::Vec3 velocity;
     base::TimeFunction function;
-    /** This rank's dofs in the region (chosen anew after a repartition). */
+    /** Which components are imposed (entry 'Components'). */
+    std::array<bool, 3> components{{true, true, true}};
+    /** This rank's dofs of those components in the region (chosen anew after a repartition). */
     DofGroup group;
     /** The reaction of this rank's dofs and its work. */
     time::ReactionRecord reaction;

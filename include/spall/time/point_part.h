@@ -80,6 +80,12 @@ namespace spall::time
   public:
     virtual PointView points () = 0;
     /**
+     * The mass of point @p i (held by this rank) as the body has it: its own mass, unless
+     * a coupling band weighted it (a band DE moves with the FE field, which carries the
+     * rest): what a spring attached to the point sees, for its critical step.
+     */
+    virtual double physical_mass (std::size_t i) { return points ().mass[i]; }
+    /**
      * Called once at set-up by each interaction that will add forces to the points, so
      * that a part alone pays nothing for the sums that gather them across ranks.
      */
