@@ -123,7 +123,8 @@ namespace spall::coupling
   }
 
   void
-  BandSystem::solve_all_free (const std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &velocity) const
+  BandSystem::assemble_right_hand_side (const std::vector<base::Vec3> &de_trial,
+                                        const std::vector<base::Vec3> &velocity) const
   {
     b3.resize (n_nodes ());
     for (std::size_t J = 0; J < n_nodes (); ++J)
@@ -131,8 +132,6 @@ namespace spall::coupling
     for (std::size_t k = 0; k < n_des (); ++k)
       for (std::uint32_t a = start[k]; a < start[k + 1]; ++a)
         b3[shapes[a].node] += (shapes[a].value * de_mass[k]) * de_trial[k];
-    free.assign (n_nodes (), true);
-    factor_on (free).solve (b3, velocity);
   }
 
   void
@@ -166,10 +165,13 @@ namespace spall::coupling
                      const std::vector<std::uint8_t> &fixed, const MultiplierSolve method, const BandSolver solver,
                      const double tolerance, const std::vector<base::Vec3> *guess) const
   {
+    assemble_right_hand_side (de_trial, velocity);
     if (method == MultiplierSolve::exact && solver == BandSolver::factorization &&
         std::all_of (fixed.begin (), fixed.end (), [] (const std::uint8_t f) { return f == 0; }))
       {
-        solve_all_free (de_trial, velocity);
+        // No entry imposed: the three components in one pair of sweeps.
+        free.assign (n_nodes (), true);
+        factor_on (free).solve (b3, velocity);
         return 0;
       }
     unsigned int iterations = 0;
@@ -180,13 +182,10 @@ namespace spall::coupling
       {
         for (std::size_t J = 0; J < n_nodes (); ++J)
           {
-            b[J] = node_mass[J] * velocity[J][c];
+            b[J] = b3[J][c];
             free[J] = fixed[3 * J + c] == 0;
             x[J] = velocity[J][c] + (guess != nullptr && free[J] ? (*guess)[J][c] : 0.);
           }
-        for (std::size_t k = 0; k < n_des (); ++k)
-          for (std::uint32_t a = start[k]; a < start[k + 1]; ++a)
-            b[shapes[a].node] += shapes[a].value * de_mass[k] * de_trial[k][c];
         if (method == MultiplierSolve::exact && solver == BandSolver::factorization)
           factored_solve ();
         else if (method == MultiplierSolve::exact)

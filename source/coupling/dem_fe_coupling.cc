@@ -349,13 +349,16 @@ namespace spall::coupling
   DemFeCoupling::project_band (const bool warm_start)
   {
     // The correction V − V* changes little from one step to the next: the last one is
-    // the conjugate gradients' start (the same tolerance, about half the iterations).
+    // the conjugate gradients' start (the same tolerance; 20.9 iterations a step on the
+    // slab of bench/coupling/slab.prm, 22.3 from V*). The factor needs no guess.
     now.node_velocity = now.node_trial;
-    const bool guessed = warm_start && last_correction.size () == now.node_trial.size ();
+    const bool iterated =
+      settings.multipliers == MultiplierSolve::exact && settings.solver == BandSolver::conjugate_gradients;
+    const bool guessed = iterated && warm_start && last_correction.size () == now.node_trial.size ();
     const unsigned int iterations =
       condensed.solve (now.de_trial, now.node_velocity, fixed, settings.multipliers, settings.solver,
                        settings.solver_tolerance, guessed ? &last_correction : nullptr);
-    if (warm_start)
+    if (iterated && warm_start)
       {
         last_correction.resize (now.node_trial.size ());
         for (std::size_t J = 0; J < now.node_trial.size (); ++J)

@@ -77,8 +77,9 @@ namespace spall::coupling
     void factored_solve () const;
     /** The factor of A on the entries @p free, made the first time they are asked for. */
     const EnvelopeCholesky &factor_on (const std::vector<bool> &free) const;
-    /** The exact solve of every component at once, no entry imposed: V = A^{-1} (M̃_F V* + Nᵀ M̃_D v*). */
-    void solve_all_free (const std::vector<base::Vec3> &de_trial, std::vector<base::Vec3> &velocity) const;
+    /** b3 = M̃_F V* + Nᵀ M̃_D v*, the three components at once. */
+    void assemble_right_hand_side (const std::vector<base::Vec3> &de_trial,
+                                   const std::vector<base::Vec3> &velocity) const;
 
     std::vector<double> de_mass, node_mass;
     std::vector<std::uint32_t> start;

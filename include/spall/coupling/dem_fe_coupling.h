@@ -107,8 +107,8 @@ namespace spall::coupling
     double gather_trial_state ();
     /**
      * The band's constrained velocities (now.node_velocity, now.de_velocity) from its
-     * trial ones; returns the CG iterations. With @p warm_start the solve starts from the
-     * last step's correction, and keeps this one.
+     * trial ones; returns the CG iterations. With @p warm_start the conjugate gradients
+     * (Band solver = cg) start from the last step's correction, and keep this one.
      */
     unsigned int project_band (bool warm_start);
     void check_breakage (double n_broken, double time);
