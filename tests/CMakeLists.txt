@@ -108,6 +108,9 @@ add_mpi_comparison(coupled_bar tests/mpi/coupled_bar.prm --min-repartitions 1)
 # A bar bonded to the DEs and welded to the solid past the band, every part mass-damped:
 # the bond, the tie's masses in the band's system and the DEs' damping on 2 and 3 ranks.
 add_mpi_comparison(coupled_tie tests/verification/coupled_tie.prm)
+# Rigid bodies in contact with the DEs ([impact]): the bodies' totals as exact sums.
+add_mpi_comparison(sphere_on_block tests/verification/sphere_on_block.prm)
+add_mpi_comparison(projectile_on_block tests/mpi/projectile_on_block.prm)
 add_test(NAME mpi/same_packing/layered_packing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_packing.sh $<TARGET_FILE:spall>
                  ${PROJECT_SOURCE_DIR}/tests/mpi/layered_packing.prm ${CMAKE_CURRENT_BINARY_DIR}/mpi_output/same_packing 2,3,4)
@@ -168,6 +171,9 @@ add_restart_test(coupled_bar tests/mpi/coupled_bar.prm 1 verification)
 add_restart_test(coupled_bar tests/mpi/coupled_bar.prm 3 mpi)
 # The CG's warm start (the last correction) and the DEs' damped energy.
 add_restart_test(coupled_tie tests/verification/coupled_tie.prm 2 mpi)
+# A rigid body's state and the friction forces of its contacts with the DEs ([impact]).
+add_restart_test(projectile_on_block tests/mpi/projectile_on_block.prm 1 verification)
+add_restart_test(projectile_on_block tests/mpi/projectile_on_block.prm 3 mpi)
 # spall study stability on the one-link oscillator: its limit is c_stab = 1 (label unit).
 add_test(NAME cli/study_stability
          COMMAND spall study stability ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.prm

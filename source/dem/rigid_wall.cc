@@ -127,7 +127,6 @@ namespace spall::dem
     const Vec3 wall_velocity = dt > 0. ? (1. / dt) * advance : Vec3{};
     total_force = Vec3{};
     elastic = 0.;
-    next_contacts.clear ();
     for (std::size_t i = 0; i < p.n_owned; ++i)
       {
         const SurfacePoint surface = shape.locate (p.position[i], at);
@@ -141,31 +140,20 @@ namespace spall::dem
         work_done += k * mean_overlap (overlap_before, overlap) * dot (advance, normal);
         if (overlap <= 0.)
           continue; // opened during the step
-        const double f_n = k * overlap;
-        const auto found = std::lower_bound (contacts.begin (), contacts.end (), p.global_id[i],
-                                             [] (const Contact &c, const std::uint64_t id) { return c.id < id; });
-        const Vec3 f_s_before = found != contacts.end () && found->id == p.global_id[i] ? found->shear : Vec3{};
-        Vec3 f_s = f_s_before;
+        const Vec3 f_s_before = memory.shear_of (p.global_id[i]);
         const Vec3 arm = -distance * normal; // centre to the contact point on the surface
+        const Vec3 v_c = p.velocity[i] + cross (p.angular_velocity[i], arm) - wall_velocity;
+        const SurfaceContactForce c = surface_contact_force (friction, normal, overlap, k, f_s_before, v_c, dt);
+        friction_work += c.friction_work;
         if (dt != 0.)
-          {
-            const Vec3 v_c = p.velocity[i] + cross (p.angular_velocity[i], arm) - wall_velocity;
-            // The last step's force, in the tangent plane of this one.
-            const Vec3 carried = f_s_before - dot (f_s_before, normal) * normal;
-            friction_work += friction.update_shear (f_s, carried, v_c - dot (v_c, normal) * normal, dt, k, f_n);
-            work_done += 0.5 * dot (f_s_before + f_s, advance - dot (advance, normal) * normal);
-          }
-        next_contacts.push_back ({p.global_id[i], f_s});
-        const Vec3 f = f_n * normal + f_s;
-        p.force[i] += f;
-        p.moment[i] += cross (arm, f);
-        total_force += f;
-        const double k_s = friction.stiffness_ratio * k;
-        elastic += 0.5 * f_n * f_n / k + (k_s > 0. ? 0.5 * norm_square (f_s) / k_s : 0.);
+          work_done += 0.5 * dot (f_s_before + c.shear, advance - dot (advance, normal) * normal);
+        memory.keep (p.global_id[i], c.shear);
+        p.force[i] += c.force;
+        p.moment[i] += cross (arm, c.force);
+        total_force += c.force;
+        elastic += c.elastic;
       }
-    std::sort (next_contacts.begin (), next_contacts.end (),
-               [] (const Contact &a, const Contact &b) { return a.id < b.id; });
-    contacts.swap (next_contacts);
+    memory.finish_step ();
   }
 
   std::size_t
@@ -193,7 +181,7 @@ namespace spall::dem
   void
   RigidWall::save (io::ArchiveWriter &out) const
   {
-    out.put (contacts);
+    memory.save (out);
     out.put (total_force);
     out.put (elastic);
     out.put (friction_work);
@@ -203,7 +191,7 @@ namespace spall::dem
   void
   RigidWall::load (io::ArchiveReader &in)
   {
-    in.get (contacts);
+    memory.load (in);
     in.get (total_force);
     in.get (elastic);
     in.get (friction_work);
@@ -213,13 +201,6 @@ namespace spall::dem
   void
   RigidWall::redistribute (const ParticleStore &p)
   {
-    const std::vector<Contact> all = parallel::all_gather (contacts);
-    std::vector<std::uint64_t> owned (p.global_id.begin (), p.global_id.begin () + p.n_owned);
-    std::sort (owned.begin (), owned.end ());
-    contacts.clear ();
-    for (const Contact &c : all)
-      if (std::binary_search (owned.begin (), owned.end (), c.id))
-        contacts.push_back (c);
-    std::sort (contacts.begin (), contacts.end (), [] (const Contact &a, const Contact &b) { return a.id < b.id; });
+    memory.redistribute (p.global_id.data (), p.n_owned);
   }
 } // namespace spall::dem

@@ -159,7 +159,7 @@ namespace spall::io
     void
     write_cells (std::ostream &out, const PointsAndLines &grid)
     {
-      constexpr std::uint8_t vtk_vertex = 1, vtk_line = 3;
+      constexpr std::uint8_t vtk_vertex = 1, vtk_line = 3, vtk_triangle = 5;
       std::vector<std::int64_t> connectivity, offsets;
       std::vector<std::uint8_t> types;
       if (grid.with_vertex_cells)
@@ -179,6 +179,18 @@ namespace spall::io
           offsets.push_back (static_cast<std::int64_t> (connectivity.size ()));
           types.push_back (vtk_line);
         }
+      for (const auto &triangle : grid.triangles)
+        {
+          for (const std::uint32_t corner : triangle)
+            {
+              if (corner >= grid.points.size ())
+                throw std::runtime_error ("write_vtu: a triangle refers to point " + std::to_string (corner) +
+                                          ", beyond the " + std::to_string (grid.points.size ()) + " points");
+              connectivity.push_back (static_cast<std::int64_t> (corner));
+            }
+          offsets.push_back (static_cast<std::int64_t> (connectivity.size ()));
+          types.push_back (vtk_triangle);
+        }
       out << "      <Cells>\n";
       write_data_array (out, "Int64", "connectivity", 1, as_bytes (connectivity));
       write_data_array (out, "Int64", "offsets", 1, as_bytes (offsets));
@@ -189,7 +201,7 @@ namespace spall::io
     std::size_t
     n_cells (const PointsAndLines &grid)
     {
-      return (grid.with_vertex_cells ? grid.points.size () : 0) + grid.lines.size ();
+      return (grid.with_vertex_cells ? grid.points.size () : 0) + grid.lines.size () + grid.triangles.size ();
     }
 
     std::string

@@ -2,11 +2,14 @@
 // comes after: the one place that wires spall's parts together (doc/layout.md, "Adding
 // a part").
 #include <spall/bars/bar_part.h>
+#include <spall/base/exceptions.h>
 #include <spall/bond/bond_interaction.h>
+#include <spall/contact/de_rigid_contact.h>
 #include <spall/coupling/dem_fe_coupling.h>
 #include <spall/dem/dem_part.h>
 #include <spall/fem/solid_part.h>
 #include <spall/mesh/region.h>
+#include <spall/rigid/rigid_bodies.h>
 #include <spall/scene/wiring_table.h>
 #include <spall/tie/bar_solid_tie.h>
 
@@ -17,6 +20,33 @@ namespace spall::scene
 {
   namespace
   {
+    /**
+     * The contacts of a scene's `Contact` subsections: each names the DEs and a rigid
+     * body (the pairs built so far), checked here against the parts the scene has.
+     */
+    std::unique_ptr<time::Interaction>
+    make_contact (SceneBuild &b)
+    {
+      const std::vector<contact::ContactSettings> all = contact::ContactSettings::parse_all (b.prm, b.contents, b.scene_file);
+      auto *des = b.registry.find<time::PointPart> ("dem");
+      auto *bodies = b.registry.find<rigid::RigidBodies> ("rigid");
+      std::vector<std::size_t> body_of_pair;
+      for (const contact::ContactSettings &s : all)
+        {
+          for (const std::string &name : {s.first, s.second})
+            base::check_input ((name == "DEM" && des) || (bodies && bodies->find (name) < bodies->size ()),
+                               s.where + ", entry 'Parts': '" + name + "' is not a part of the scene (a contact "
+                                 "names 'DEM' or one of its 'Rigid body [N]' subsections)");
+          const bool dem_first = s.first == "DEM";
+          base::check_input (dem_first != (s.second == "DEM"),
+                             s.where + ", entry 'Parts': contact between '" + s.first + "' and '" + s.second +
+                               "' is not built yet; spall has contact between 'DEM' and a 'Rigid body'");
+          body_of_pair.push_back (bodies->find (dem_first ? s.second : s.first));
+        }
+      auto *dem_part = b.registry.find<dem::DemPart> ("dem");
+      return std::make_unique<contact::DeRigidContact> (all, body_of_pair, *des, dem_part->elastic_law (), *bodies);
+    }
+
     std::vector<WiringRow>
     make_table ()
     {
@@ -46,6 +76,15 @@ namespace spall::scene
         return std::make_unique<bars::BarPart> (b.prm, b.contents, b.host, b.scene_file);
       };
       rows.push_back (bars);
+
+      WiringRow rigid;
+      rigid.subsection = "Rigid body";
+      rigid.repeatable = true;
+      rigid.declare = rigid::RigidBodies::declare_parameters;
+      rigid.make_part = [] (SceneBuild &b) -> std::unique_ptr<time::Part> {
+        return std::make_unique<rigid::RigidBodies> (b.prm, b.contents, b.scene_file);
+      };
+      rows.push_back (rigid);
 
       WiringRow coupling;
       coupling.subsection = "Coupling";
@@ -95,6 +134,14 @@ namespace spall::scene
                                                    *b.registry.find<time::PointPart> ("bars"), b.scene_file);
       };
       rows.push_back (tie);
+
+      WiringRow contact;
+      contact.subsection = "Contact";
+      contact.repeatable = true;
+      contact.purpose = "puts two parts in contact";
+      contact.declare = contact::ContactSettings::declare_parameters;
+      contact.make_interaction = make_contact;
+      rows.push_back (contact);
 
       check_wiring_table (rows);
       return rows;

@@ -28,6 +28,7 @@ namespace spall::time
       std::ostringstream text;
       text << (p.kind == FastestPoint::Kind::fe_dof     ? "FE degree of freedom "
                : p.kind == FastestPoint::Kind::bar_node ? "bar node "
+               : p.kind == FastestPoint::Kind::rigid_body ? "rigid body "
                                                         : "DE ")
            << p.id << " at ("
            << p.position.x << ", " << p.position.y << ", " << p.position.z << ") m moves at " << p.speed << " m/s";

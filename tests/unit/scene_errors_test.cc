@@ -424,4 +424,32 @@ namespace
     EXPECT_NE (m.find ("Coupling"), std::string::npos) << m;
     EXPECT_NE (m.find ("Solid"), std::string::npos) << m;
   }
+
+  TEST (SceneErrors, BadRigidBodiesAreRefusedNamingTheEntry)
+  {
+    std::string m = error_of (dem + "subsection Rigid body 2\n set Shape = cylinder\n set Radius = 0.05\n"
+                                    " set Length = 0.04\n set Nose = hemispherical\nend\n");
+    EXPECT_NE (m.find ("subsection 'Rigid body 2', entry 'Length': the cylinder must be longer than its nose (0.05 m"),
+               std::string::npos)
+      << m;
+    m = error_of (dem + "subsection Rigid body\n set Principal moments = 1, 1, 3\nend\n");
+    EXPECT_NE (m.find ("entry 'Principal moments': each must be > 0 and at most the sum of the other two"),
+               std::string::npos)
+      << m;
+    m = error_of (dem + "subsection Rigid body\n set Imposed components = x, q\nend\n");
+    EXPECT_NE (m.find ("entry 'Imposed components': 'q' is not x, y or z"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, ContactsNameTwoPartsOfTheScene)
+  {
+    std::string m = error_of (dem + "subsection Rigid body\nend\nsubsection Contact 3\n set Parts = DEM, Rigid body 4\nend\n");
+    EXPECT_NE (m.find ("subsection 'Contact 3', entry 'Parts': 'Rigid body 4' is not a part of the scene"),
+               std::string::npos)
+      << m;
+    m = error_of (dem + "subsection Rigid body\nend\nsubsection Contact\n set Parts = DEM\nend\n");
+    EXPECT_NE (m.find ("entry 'Parts': name two parts"), std::string::npos) << m;
+    m = error_of (dem + "subsection Rigid body\nend\nsubsection Rigid body 2\nend\nsubsection Contact\n"
+                        " set Parts = Rigid body, Rigid body 2\nend\n");
+    EXPECT_NE (m.find ("contact between 'Rigid body' and 'Rigid body 2' is not built yet"), std::string::npos) << m;
+  }
 } // namespace

@@ -5,6 +5,7 @@
 #include <spall/dem/micro_macro.h>
 #include <spall/io/archive.h>
 #include <spall/dem/particle_store.h>
+#include <spall/dem/surface_contact.h>
 #include <spall/dem/wall_shape.h>
 
 #include <string>
@@ -82,14 +83,7 @@ namespace spall::dem
     MicroMacro law;
     FrictionalContactLaw friction;
     double stiffness_factor = 1.;
-    /** The shear force of a DE in contact. */
-    struct Contact
-    {
-      std::uint64_t id;
-      Vec3 shear;
-    };
-    /** The contacts of the last step sorted by id, and those being made (reused memory). */
-    std::vector<Contact> contacts, next_contacts;
+    SurfaceContactMemory memory;
     Vec3 total_force;
     double elastic = 0., friction_work = 0., work_done = 0.;
   };

@@ -4,6 +4,7 @@
 
 #include <spall/io/archive.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -22,9 +23,10 @@ namespace spall::io
   };
 
   /**
-   * An unstructured grid made only of vertices (one VTK_VERTEX cell per point, for DEs)
-   * and of two-point lines (VTK_LINE, for links and bars), with point and cell data.
-   * Cells are: first every vertex cell (if with_vertex_cells), then the lines.
+   * An unstructured grid made only of vertices (one VTK_VERTEX cell per point, for DEs),
+   * two-point lines (VTK_LINE, for links and bars) and triangles (VTK_TRIANGLE, the
+   * surfaces of rigid bodies), with point and cell data. Cells are: first every vertex
+   * cell (if with_vertex_cells), then the lines, then the triangles.
    */
   struct PointsAndLines
   {
@@ -32,6 +34,8 @@ namespace spall::io
     bool with_vertex_cells = true;
     /** Pairs of point indices. */
     std::vector<std::pair<std::uint32_t, std::uint32_t>> lines;
+    /** Triples of point indices, counter-clockwise seen from outside. */
+    std::vector<std::array<std::uint32_t, 3>> triangles;
     std::vector<DataArray> point_data;
     /** One value set per cell, in the cell order above. */
     std::vector<DataArray> cell_data;

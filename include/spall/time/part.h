@@ -31,12 +31,13 @@ namespace spall::time
       none,
       de,
       fe_dof,
-      bar_node
+      bar_node,
+      rigid_body
     };
     double kinetic_energy = 0., speed = 0.;
     base::Vec3 position;
     Kind kind = Kind::none;
-    /** The DE's global id, the FE degree of freedom's global index or the bar node's index. */
+    /** The DE's global id, the FE degree of freedom's global index, the bar node's or the rigid body's index. */
     std::uint64_t id = 0;
 
     /** Keeps the point of larger kinetic energy (a non-finite one wins: the watchdog names it). */
