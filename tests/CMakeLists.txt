@@ -111,6 +111,8 @@ add_mpi_comparison(coupled_tie tests/verification/coupled_tie.prm)
 # Rigid bodies in contact with the DEs ([impact]): the bodies' totals as exact sums.
 add_mpi_comparison(sphere_on_block tests/verification/sphere_on_block.prm)
 add_mpi_comparison(projectile_on_block tests/mpi/projectile_on_block.prm)
+add_mpi_comparison(riera_block tests/verification/riera_block.prm)
+add_mpi_comparison(box_on_fe_slab tests/mpi/box_on_fe_slab.prm)
 add_test(NAME mpi/same_packing/layered_packing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_packing.sh $<TARGET_FILE:spall>
                  ${PROJECT_SOURCE_DIR}/tests/mpi/layered_packing.prm ${CMAKE_CURRENT_BINARY_DIR}/mpi_output/same_packing 2,3,4)
@@ -174,6 +176,8 @@ add_restart_test(coupled_tie tests/verification/coupled_tie.prm 2 mpi)
 # A rigid body's state and the friction forces of its contacts with the DEs ([impact]).
 add_restart_test(projectile_on_block tests/mpi/projectile_on_block.prm 1 verification)
 add_restart_test(projectile_on_block tests/mpi/projectile_on_block.prm 3 mpi)
+add_restart_test(riera_block tests/verification/riera_block.prm 2 mpi)
+add_restart_test(box_on_fe_slab tests/mpi/box_on_fe_slab.prm 3 mpi)
 # spall study stability on the one-link oscillator: its limit is c_stab = 1 (label unit).
 add_test(NAME cli/study_stability
          COMMAND spall study stability ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.prm

@@ -28,13 +28,14 @@ namespace spall::contact
       declare_parameters (dealii::ParameterHandler &prm)
       {
         base::declare_string (prm, "Parts", "DEM, Rigid body",
-                              "The two parts in contact, by their subsections: 'DEM' and a 'Rigid body [N]' "
-                              "(the DEs and a projectile, a support, a platen).");
+                              "The two parts in contact, by their subsections: a 'Rigid body [N]' (a projectile, "
+                              "a support, a platen) and 'DEM' (the DEs) or 'Solid' (the FE solid's nodes).");
         base::declare_double (prm, "Friction coefficient", 0.45, 0., 10., "-",
                               "Coulomb friction between the two (steel on concrete: 0.45).");
         base::declare_double (prm, "Stiffness factor", 1., 1e-6, 1e6, "-",
-                              "Contact stiffness over that of a link of the DE to its mirror image (1); the "
-                              "time step follows the stiffest contact.");
+                              "Contact stiffness over the reference: with the DEs a link of the DE to its mirror "
+                              "image, with the solid 0.2 m omega_e^2 at a node of mass m (omega_e = 2/dt of its "
+                              "elements); the time step follows the stiffest contact.");
       }
     };
   } // namespace
@@ -138,8 +139,7 @@ namespace spall::contact
     const rigid::Quaternion to_body = rigid::conjugate (bodies.orientation (b));
     const double reach = body.shape.bounding_radius ();
     const double dt = step.increment ();
-    pair.force.clear ();
-    pair.elastic = pair.largest_overlap = pair.active = 0.;
+    pair.accounts.start_step ();
     for (std::size_t i = 0; i < p.n_owned; ++i)
       {
         const Vec3 offset = p.position[i] - centre;
@@ -159,14 +159,7 @@ namespace spall::contact
         pair.memory.keep (p.global_id[i], c.shear);
         time::add_point_force (p, i, c.force);
         p.moment[i] += cross (arm, c.force);
-        const Vec3 reaction = -1. * c.force;
-        body_view.shared_force[b].add (reaction);
-        body_view.shared_moment[b].add (cross (at_body, reaction));
-        pair.force.add (reaction);
-        pair.elastic += c.elastic;
-        pair.friction_work += c.friction_work;
-        pair.largest_overlap = std::max (pair.largest_overlap, overlap);
-        pair.active += 1.;
+        pair.accounts.record (c, overlap, body_view, b, at_body);
       }
     pair.memory.finish_step ();
   }
@@ -175,24 +168,7 @@ namespace spall::contact
   DeRigidContact::add_energies (time::EnergyLedger &ledger) const
   {
     for (const Pair &pair : pairs)
-      {
-        ledger.elastic += pair.elastic;
-        ledger.dissipate (time::Dissipation::friction, pair.friction_work);
-      }
-  }
-
-  base::Vec3
-  DeRigidContact::force_on_body (const std::size_t p) const
-  {
-    std::vector<base::ExactVec3> total{pairs[p].force};
-    parallel::sum_in_place (total);
-    return total[0].value ();
-  }
-
-  double
-  DeRigidContact::penetration (const std::size_t p) const
-  {
-    return parallel::max (pairs[p].largest_overlap);
+      pair.accounts.add_energies (ledger);
   }
 
   std::vector<std::string>
@@ -200,19 +176,15 @@ namespace spall::contact
   {
     std::vector<std::string> names;
     for (const Pair &pair : pairs)
-      for (const char *c : {" force x", " force y", " force z", " penetration", " contacts"})
-        names.push_back (pair.name + c);
+      ContactAccounts::add_columns (pair.name, names);
     return names;
   }
 
   void
   DeRigidContact::add_history_values (std::vector<double> &values) const
   {
-    for (std::size_t p = 0; p < pairs.size (); ++p)
-      {
-        const Vec3 f = force_on_body (p);
-        values.insert (values.end (), {f.x, f.y, f.z, penetration (p), parallel::sum (pairs[p].active)});
-      }
+    for (const Pair &pair : pairs)
+      pair.accounts.add_values (values);
   }
 
   void
@@ -223,10 +195,10 @@ namespace spall::contact
       {
         io::JsonObject &o = s.child (pair.name);
         o.set ("body", bodies.body (pair.body).name);
+        o.set ("with", "DEM");
         o.set ("friction coefficient", pair.friction.tan_friction);
         o.set ("stiffness factor", pair.stiffness_factor);
-        o.set ("friction work", parallel::sum (pair.friction_work));
-        o.set ("contacts at the end", parallel::sum (pair.active));
+        pair.accounts.add_summary (o);
       }
   }
 
@@ -237,8 +209,7 @@ namespace spall::contact
     for (const Pair &pair : pairs)
       {
         pair.memory.save (out);
-        out.field (pair.force).field (pair.elastic).field (pair.largest_overlap).field (pair.active);
-        out.field (pair.friction_work);
+        ContactAccounts::transfer (pair.accounts, out);
       }
   }
 
@@ -249,8 +220,7 @@ namespace spall::contact
     for (Pair &pair : pairs)
       {
         pair.memory.load (in);
-        in.field (pair.force).field (pair.elastic).field (pair.largest_overlap).field (pair.active);
-        in.field (pair.friction_work);
+        ContactAccounts::transfer (pair.accounts, in);
       }
     // Each rank keeps the friction forces of the DEs it holds after the restart.
     seen_layout = des.layout ();

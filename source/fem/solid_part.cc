@@ -51,6 +51,8 @@ namespace spall::fem
     base::declare_instances<SolidImposedVelocity> (prm, contents, "Solid", "Imposed velocity");
     base::declare_instances<SolidPointLoad> (prm, contents, "Solid", "Point load");
     base::declare_instances<SolidSurfaceLoad> (prm, contents, "Solid", "Surface load");
+    base::declare_vec3 (prm, "Gravity", {}, -1e3, 1e3, "m/s^2",
+                        "Acceleration of gravity: a force M g on every free degree of freedom (0: none).");
     base::declare_double (prm, "Rayleigh alpha", 0., 0., 1e9, "1/s", "Mass-proportional damping: C = alpha M + beta K.");
     base::declare_double (prm, "Rayleigh beta", 0., 0., 1., "s", "Stiffness-proportional damping.");
     base::declare_instances<SolidProbe> (prm, contents, "Solid", "Probe");
@@ -103,6 +105,7 @@ namespace spall::fem
                                                  base::get_vec3 (prm, "Initial angular velocity"),
                                                  base::get_vec3 (prm, "Initial strain rate"),
                                                  base::get_vec3 (prm, "Rotation centre")};
+    gravity = base::get_vec3 (prm, "Gravity");
     rayleigh_alpha = prm.get_double ("Rayleigh alpha");
     rayleigh_beta = prm.get_double ("Rayleigh beta");
     read_loads_and_probes (prm, contents, scene_file);
@@ -246,6 +249,17 @@ namespace spall::fem
       node[local] = {x[0], x[1], x[2]};
     });
     return node;
+  }
+
+  const std::vector<unsigned int> &
+  SolidPart::dof_components () const
+  {
+    if (component_cache_layout != layout ())
+      {
+        component_cache = owned_components ();
+        component_cache_layout = layout ();
+      }
+    return component_cache;
   }
 
   void

@@ -54,7 +54,7 @@ namespace spall::fem
   std::vector<std::string>
   SolidPart::history_columns () const
   {
-    std::vector<std::string> columns;
+    std::vector<std::string> columns = {"momentum x", "momentum y", "momentum z"};
     for (const auto &motion : imposed)
       for (const std::string &c : time::reaction_columns (motion.name))
         columns.push_back (c);
@@ -66,7 +66,8 @@ namespace spall::fem
   void
   SolidPart::add_history_values (std::vector<double> &values) const
   {
-    std::vector<double> sums;
+    const base::Vec3 p = momentum ();
+    std::vector<double> sums = {p.x, p.y, p.z};
     for (const auto &motion : imposed)
       for (unsigned int d = 0; d < 3; ++d)
         sums.push_back (motion.reaction.total ()[d]);
@@ -77,10 +78,10 @@ namespace spall::fem
         sums.push_back (count);
       }
     parallel::sum_in_place (sums);
-    const std::size_t n_reactions = 3 * imposed.size ();
-    values.insert (values.end (), sums.begin (), sums.begin () + n_reactions);
-    for (std::size_t p = 0; p < probes.size (); ++p)
-      values.push_back (sums[n_reactions + 2 * p] / sums[n_reactions + 2 * p + 1]);
+    const std::size_t n_sums = 3 + 3 * imposed.size ();
+    values.insert (values.end (), sums.begin (), sums.begin () + n_sums);
+    for (std::size_t k = 0; k < probes.size (); ++k)
+      values.push_back (sums[n_sums + 2 * k] / sums[n_sums + 2 * k + 1]);
   }
 
   void
@@ -105,6 +106,7 @@ namespace spall::fem
       time::LoadWork::transfer (load.work, archive);
     for (auto &load : self.surface_loads)
       time::LoadWork::transfer (load.work, archive);
+    time::LoadWork::transfer (self.gravity_work, archive);
     self.frames.transfer (archive);
   }
 

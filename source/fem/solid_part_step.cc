@@ -71,6 +71,19 @@ namespace spall::fem
           }
         load.work.add (factor, unit_power, step.increment ());
       }
+    if (norm_square (gravity) > 0.)
+      {
+        const std::vector<unsigned int> &component = dof_components ();
+        double power = 0.;
+        for (unsigned int i = 0; i < component.size (); ++i)
+          if (inverse_mass.local_element (i) > 0.)
+            {
+              const double f = mass.local_element (i) * gravity[component[i]];
+              force.local_element (i) += f;
+              power += f * v.local_element (i);
+            }
+        gravity_work.add (1., power, step.increment ());
+      }
   }
 
   void
@@ -138,6 +151,7 @@ namespace spall::fem
       ledger.external_work += load.work.work_done ();
     for (const auto &load : surface_loads)
       ledger.external_work += load.work.work_done ();
+    ledger.external_work += gravity_work.work_done ();
     ledger.dissipate (time::Dissipation::damping, damped);
   }
 

@@ -211,7 +211,7 @@ namespace spall::rigid
           }
         for (const auto &t : triangles)
           {
-            grid.triangles.push_back ({t[0] + offset, t[1] + offset, t[2] + offset});
+            grid.triangles.push_back ({{t[0] + offset, t[1] + offset, t[2] + offset}});
             which.values.push_back (static_cast<double> (b));
           }
       }

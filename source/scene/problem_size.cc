@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -43,6 +44,8 @@ namespace spall::scene
     prm.enter_subsection ("Packing");
     const std::string type = prm.get ("Type");
     const double radius = prm.get_double ("Radius");
+    // A random loose packing stops at its `Maximum number of DEs`.
+    const double most = type == "random loose" ? prm.get_double ("Maximum number of DEs") : 1e300;
     prm.leave_subsection ();
     prm.leave_subsection ();
     if (type == "file")
@@ -51,7 +54,7 @@ namespace spall::scene
     zone.clip_box (lower, upper);
     const base::Vec3 size = upper - lower;
     const double volume = std::max (size.x, 0.) * std::max (size.y, 0.) * std::max (size.z, 0.);
-    const double n_des = 0.64 * volume / (4. / 3. * M_PI * radius * radius * radius);
+    const double n_des = std::min (most, 0.64 * volume / (4. / 3. * M_PI * radius * radius * radius));
     if (n_des <= limit.max_des ())
       return;
     std::ostringstream m;

@@ -21,7 +21,10 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace spall::scene
 {
@@ -298,18 +301,31 @@ namespace spall::scene
       part->describe (log); // collective; rank 0 writes
     for (const auto &interaction : registry.interactions ())
       interaction->describe (log);
-    double critical = 1e300;
+    // Each part's and interaction's critical step: what each model costs in steps.
+    std::vector<std::pair<std::string, double>> steps_of;
     for (const auto &part : registry.parts ())
-      critical = std::min (critical, part->critical_time_step ());
+      steps_of.emplace_back (part->name (), parallel::min (part->critical_time_step ()));
     for (const auto &interaction : registry.interactions ())
-      critical = std::min (critical, interaction->critical_time_step ());
-    critical = parallel::min (critical);
+      steps_of.emplace_back (interaction->name (), parallel::min (interaction->critical_time_step ()));
+    double critical = 1e300;
+    for (const auto &[name, step] : steps_of)
+      critical = std::min (critical, step);
     const double dt = simulation.time_step_factor * critical;
     const double steps = std::ceil (simulation.end_time / dt - 1e-9);
     const double seconds = estimated_wall_seconds (steps);
     const double memory = parallel::max (resident_memory ());
     if (!is_root)
       return;
+    log << "critical steps:";
+    for (const auto &[name, step] : steps_of)
+      {
+        log << ' ' << name << ' ';
+        if (step < 1e300 && step < std::numeric_limits<double>::max ())
+          log << step << " s" << (step == critical ? " (sets dt)" : "");
+        else
+          log << "none";
+        log << (&step == &steps_of.back ().second ? "\n" : ",");
+      }
     log << "time step: dt = " << dt << " s = " << simulation.time_step_factor << " x smallest critical step "
         << critical << " s; " << steps
         << " steps to " << simulation.end_time << " s\n"

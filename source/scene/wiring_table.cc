@@ -4,11 +4,14 @@
 #include <spall/bars/bar_part.h>
 #include <spall/base/exceptions.h>
 #include <spall/bond/bond_interaction.h>
+#include <spall/contact/contact_group.h>
 #include <spall/contact/de_rigid_contact.h>
+#include <spall/contact/solid_rigid_contact.h>
 #include <spall/coupling/dem_fe_coupling.h>
 #include <spall/dem/dem_part.h>
 #include <spall/fem/solid_part.h>
 #include <spall/mesh/region.h>
+#include <spall/projectile/riera_load.h>
 #include <spall/rigid/rigid_bodies.h>
 #include <spall/scene/wiring_table.h>
 #include <spall/tie/bar_solid_tie.h>
@@ -21,30 +24,43 @@ namespace spall::scene
   namespace
   {
     /**
-     * The contacts of a scene's `Contact` subsections: each names the DEs and a rigid
-     * body (the pairs built so far), checked here against the parts the scene has.
+     * The contacts of a scene's `Contact` subsections: each names a rigid body and the
+     * DEs or the solid (the pairs built so far), checked here against the parts the
+     * scene has; one interaction per kind of pair, grouped when there are both.
      */
     std::unique_ptr<time::Interaction>
     make_contact (SceneBuild &b)
     {
       const std::vector<contact::ContactSettings> all = contact::ContactSettings::parse_all (b.prm, b.contents, b.scene_file);
-      auto *des = b.registry.find<time::PointPart> ("dem");
+      auto *des = b.registry.find<dem::DemPart> ("dem");
+      auto *solid = b.registry.find<fem::SolidPart> ("solid");
       auto *bodies = b.registry.find<rigid::RigidBodies> ("rigid");
-      std::vector<std::size_t> body_of_pair;
+      auto is_body = [bodies] (const std::string &name) { return bodies && bodies->find (name) < bodies->size (); };
+      std::vector<contact::ContactSettings> with_des, with_solid;
+      std::vector<std::size_t> des_bodies, solid_bodies;
       for (const contact::ContactSettings &s : all)
         {
           for (const std::string &name : {s.first, s.second})
-            base::check_input ((name == "DEM" && des) || (bodies && bodies->find (name) < bodies->size ()),
+            base::check_input ((name == "DEM" && des) || (name == "Solid" && solid) || is_body (name),
                                s.where + ", entry 'Parts': '" + name + "' is not a part of the scene (a contact "
-                                 "names 'DEM' or one of its 'Rigid body [N]' subsections)");
-          const bool dem_first = s.first == "DEM";
-          base::check_input (dem_first != (s.second == "DEM"),
+                                 "names 'DEM', 'Solid' or one of its 'Rigid body [N]' subsections)");
+          const bool body_first = is_body (s.first), body_second = is_body (s.second);
+          base::check_input (body_first != body_second,
                              s.where + ", entry 'Parts': contact between '" + s.first + "' and '" + s.second +
-                               "' is not built yet; spall has contact between 'DEM' and a 'Rigid body'");
-          body_of_pair.push_back (bodies->find (dem_first ? s.second : s.first));
+                               "' is not built yet; spall has contact between a 'Rigid body' and 'DEM' or 'Solid'");
+          const std::string &other = body_first ? s.second : s.first;
+          const std::size_t body = bodies->find (body_first ? s.first : s.second);
+          (other == "DEM" ? with_des : with_solid).push_back (s);
+          (other == "DEM" ? des_bodies : solid_bodies).push_back (body);
         }
-      auto *dem_part = b.registry.find<dem::DemPart> ("dem");
-      return std::make_unique<contact::DeRigidContact> (all, body_of_pair, *des, dem_part->elastic_law (), *bodies);
+      std::vector<std::unique_ptr<time::Interaction>> kinds;
+      if (!with_des.empty ())
+        kinds.push_back (std::make_unique<contact::DeRigidContact> (with_des, des_bodies, *des, des->elastic_law (), *bodies));
+      if (!with_solid.empty ())
+        kinds.push_back (std::make_unique<contact::SolidRigidContact> (with_solid, solid_bodies, *solid, *bodies));
+      if (kinds.size () == 1)
+        return std::move (kinds.front ());
+      return std::make_unique<contact::ContactGroup> (std::move (kinds));
     }
 
     std::vector<WiringRow>
@@ -142,6 +158,18 @@ namespace spall::scene
       contact.declare = contact::ContactSettings::declare_parameters;
       contact.make_interaction = make_contact;
       rows.push_back (contact);
+
+      WiringRow riera;
+      riera.subsection = "Riera load";
+      riera.repeatable = true;
+      riera.requires = {"DEM"};
+      riera.purpose = "crushes a soft missile on the DEs of its footprint";
+      riera.declare = projectile::RieraLoad::declare_parameters;
+      riera.make_interaction = [] (SceneBuild &b) -> std::unique_ptr<time::Interaction> {
+        return std::make_unique<projectile::RieraLoad> (b.prm, b.contents, b.host, *b.registry.find<time::PointPart> ("dem"),
+                                                        b.scene_file);
+      };
+      rows.push_back (riera);
 
       check_wiring_table (rows);
       return rows;

@@ -450,6 +450,7 @@ namespace
     EXPECT_NE (m.find ("entry 'Parts': name two parts"), std::string::npos) << m;
     m = error_of (dem + "subsection Rigid body\nend\nsubsection Rigid body 2\nend\nsubsection Contact\n"
                         " set Parts = Rigid body, Rigid body 2\nend\n");
-    EXPECT_NE (m.find ("contact between 'Rigid body' and 'Rigid body 2' is not built yet"), std::string::npos) << m;
+    EXPECT_NE (m.find ("contact between 'Rigid body' and 'Rigid body 2' is not built yet; spall has contact between a "
+                        "'Rigid body' and 'DEM' or 'Solid'"), std::string::npos) << m;
   }
 } // namespace

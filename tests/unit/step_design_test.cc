@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <algorithm>
 #include <stdexcept>
 
 namespace
@@ -25,12 +26,17 @@ namespace
     std::vector<std::string> order;
     for (const auto &row : table)
       order.push_back (row.subsection);
-    EXPECT_EQ (order, (std::vector<std::string>{"DEM", "Solid", "Bars", "Coupling", "Bond", "Tie"}));
+    EXPECT_EQ (order, (std::vector<std::string>{"DEM", "Solid", "Bars", "Rigid body", "Coupling", "Bond", "Tie",
+                                                 "Contact", "Riera load"}));
 
     // A row that needs a part below it, or a part after an interaction, is refused.
-    std::vector<spall::scene::WiringRow> swapped = {table[3], table[0], table[2]};
+    auto row = [&table] (const std::string &subsection) {
+      return *std::find_if (table.begin (), table.end (),
+                            [&subsection] (const auto &r) { return r.subsection == subsection; });
+    };
+    std::vector<spall::scene::WiringRow> swapped = {row ("Coupling"), row ("DEM"), row ("Bars")};
     EXPECT_THROW (spall::scene::check_wiring_table (swapped), std::logic_error);
-    std::vector<spall::scene::WiringRow> late_part = {table[0], table[2], table[3], table[1]};
+    std::vector<spall::scene::WiringRow> late_part = {row ("DEM"), row ("Bars"), row ("Coupling"), row ("Solid")};
     EXPECT_THROW (spall::scene::check_wiring_table (late_part), std::logic_error);
   }
 

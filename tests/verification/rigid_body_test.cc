@@ -176,6 +176,42 @@ namespace
     EXPECT_NEAR (peak, *std::min_element (f_body.begin (), f_body.end ()), 1e-9 * std::abs (peak));
   }
 
+  TEST (Contact, ASphereBouncesOffAnFeBlockKeepingTheMomentum)
+  {
+    SceneRun run ("sphere_on_fe_block", read_scene ("sphere_on_fe_block.prm"));
+    run.run ();
+    const double M = run.scene->find_part<spall::rigid::RigidBodies> ().body (0).mass, V = -2.;
+    const double v_body = run.column ("rigid: Rigid body velocity z").back ();
+    const double p_solid = run.column ("solid: momentum z").back ();
+    const double impulse = run.column ("rigid: Rigid body impulse z").back ();
+    const auto contacts = run.column ("contact: Contact contacts");
+    std::cout << "sphere on the FE block: body " << v_body << " m/s, block momentum " << p_solid
+              << " against the impulse " << -impulse << "; total " << M * v_body + p_solid << " against " << M * V
+              << "; up to " << *std::max_element (contacts.begin (), contacts.end ())
+              << " nodes in contact; energy error " << energy_error (run) / incident_energy (run) << "\n";
+    EXPECT_NEAR (M * v_body + p_solid, M * V, 1e-13 * M * std::abs (V));
+    EXPECT_NEAR (p_solid, -impulse, 1e-13 * M * std::abs (V));
+    EXPECT_GT (v_body, 0.) << "it bounces";
+    EXPECT_LT (std::abs (energy_error (run)), 1e-3 * incident_energy (run));
+  }
+
+  TEST (Contact, AnFeBlockSlidesDownAnInclineAtTheCoulombRate)
+  {
+    SceneRun run ("fe_block_on_incline", read_scene ("fe_block_on_incline.prm"));
+    run.run ();
+    const double g = 9.81, sine = 0.5, cosine = std::sqrt (0.75), mu = 0.2, mass = 2500. * 0.04 * 0.04 * 0.02;
+    const auto t = run.column ("time"), px = run.column ("solid: momentum x");
+    const std::size_t from = t.size () / 4;
+    const double a = (px.back () - px[from]) / (t.back () - t[from]) / mass;
+    const double scale = run.column ("kinetic translational").back () + run.column ("dissipated: friction").back ();
+    std::cout << "FE block: a = " << a << " m/s^2 against g (sin - mu cos) = " << g * (sine - mu * cosine)
+              << "; ledger " << energy_error (run) / scale << " of its energy\n";
+    EXPECT_NEAR (a, g * (sine - mu * cosine), 0.01 * g * (sine - mu * cosine));
+    // The nodes' contacts open and close as the block rocks (each a step's error: 1.6e-3
+    // of its energy at c = 0.2, 3.0e-4 at c = 0.1).
+    EXPECT_LT (std::abs (energy_error (run)), 5e-3 * scale);
+  }
+
   /** The DE on the incline with friction coefficient @p mu: its centre's acceleration, and its spin at the end. */
   std::pair<double, double>
   incline (const std::string &name, const std::string &mu)

@@ -2,6 +2,7 @@
 
 #include <spall/base/exact_sum.h>
 #include <spall/base/scene_contents.h>
+#include <spall/contact/contact_accounts.h>
 #include <spall/dem/micro_macro.h>
 #include <spall/dem/surface_contact.h>
 #include <spall/time/interaction.h>
@@ -75,11 +76,6 @@ namespace spall::contact
     void save_state (io::ArchiveWriter &out) const override;
     void load_state (io::ArchiveReader &in, const std::string &output_directory) override;
 
-    /** The force of the DEs on the body of pair @p p at the last step, summed over the ranks. Collective. */
-    base::Vec3 force_on_body (std::size_t p) const;
-    /** The largest overlap of a DE into the body of pair @p p at the last step, over the ranks. Collective. */
-    double penetration (std::size_t p) const;
-
   private:
     struct Pair
     {
@@ -88,11 +84,7 @@ namespace spall::contact
       dem::FrictionalContactLaw friction;
       double stiffness_factor = 1.;
       dem::SurfaceContactMemory memory;
-      /** This rank's figures at the last step. */
-      base::ExactVec3 force;
-      double elastic = 0., largest_overlap = 0., active = 0.;
-      /** This rank's friction work since t = 0. */
-      double friction_work = 0.;
+      ContactAccounts accounts;
     };
     double stiffness (const Pair &pair, double radius) const
     {

@@ -170,6 +170,13 @@ namespace spall::fem
     std::vector<SolidProbe> probes;
     /** Rayleigh damping C = alpha M + beta K, its force (allocated only when on) and the energy it took (this rank). */
     double rayleigh_alpha = 0., rayleigh_beta = 0., damped = 0.;
+    /** The acceleration of gravity (0: none), its force M g on the free dofs, and its work. */
+    base::Vec3 gravity;
+    time::LoadWork gravity_work;
+    /** owned_components(), kept until the layout changes (the gravity's loop needs it each step). */
+    const std::vector<unsigned int> &dof_components () const;
+    mutable std::vector<unsigned int> component_cache;
+    mutable std::size_t component_cache_layout = static_cast<std::size_t> (-1);
     Vector damping_force;
     double element_time_step = 0., kinetic = 0.;
     std::size_t repartitions = 0;

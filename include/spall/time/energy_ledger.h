@@ -14,7 +14,7 @@ namespace spall::time
     friction,
     /** The steel–concrete bond's slip and detachment. */
     bond,
-    /** Plastic work of the bars' steel. */
+    /** Plastic work of the bars' steel, and the crushing of a Riera missile (projectile::RieraLoad). */
     plasticity,
     /** Viscous damping of the FE solid, the bars and the bond. */
     damping,
