@@ -83,7 +83,7 @@ namespace spall::projectile
     base::for_each_instance (prm, contents, "", "Riera load", scene_file, [&] (const std::string &name, const std::string &where) {
       RieraMissile m;
       m.name = name;
-      m.footprint = mesh::Region::parse (prm.get ("Footprint"), where + ", entry 'Footprint'", mesh);
+      footprints.emplace_back (mesh::Region::parse (prm.get ("Footprint"), where + ", entry 'Footprint'", mesh));
       const Vec3 direction = base::get_vec3 (prm, "Direction");
       base::check_input (norm (direction) > 0., where + ", entry 'Direction': the direction must not be zero");
       m.direction = (1. / norm (direction)) * direction;
@@ -103,26 +103,13 @@ namespace spall::projectile
       s.velocity = m.initial_velocity;
       states.push_back (s);
     });
-    find_footprints ();
-    for (std::size_t m = 0; m < missiles.size (); ++m)
-      base::check_input (footprint_size[m] > 0., scene_file + ", subsection '" + missiles[m].name +
-                                                   "', entry 'Footprint': no DE of the target lies in it");
-    target.receive_point_forces ();
-  }
-
-  void
-  RieraLoad::find_footprints ()
-  {
-    const time::PointView p = target.points ();
-    footprint_des.assign (missiles.size (), {});
-    footprint_size.assign (missiles.size (), 0.);
     for (std::size_t m = 0; m < missiles.size (); ++m)
       {
-        for (std::size_t i = 0; i < p.n_owned; ++i)
-          if (missiles[m].footprint.contains (p.initial_position[i]))
-            footprint_des[m].push_back (static_cast<std::uint32_t> (i));
-        footprint_size[m] = parallel::sum (static_cast<double> (footprint_des[m].size ()));
+        footprints[m].find (target);
+        base::check_input (footprints[m].size () > 0., scene_file + ", subsection '" + missiles[m].name +
+                                                         "', entry 'Footprint': no DE of the target lies in it");
       }
+    target.receive_point_forces ();
   }
 
   void
@@ -131,18 +118,8 @@ namespace spall::projectile
     if (target.layout () == seen_layout)
       return;
     seen_layout = target.layout ();
-    find_footprints ();
-  }
-
-  double
-  RieraLoad::footprint_velocity (const std::size_t m) const
-  {
-    const time::PointView p = target.points ();
-    std::vector<base::ExactSum> sum (1);
-    for (const std::uint32_t i : footprint_des[m])
-      sum[0].add (dot (p.velocity[i], missiles[m].direction));
-    parallel::sum_in_place (sum);
-    return sum[0].value () / footprint_size[m];
+    for (Footprint &footprint : footprints)
+      footprint.find (target);
   }
 
   void
@@ -154,7 +131,7 @@ namespace spall::projectile
       {
         const RieraMissile &missile = missiles[m];
         State &s = states[m];
-        const double v_target = footprint_velocity (m), last_force = s.force;
+        const double v_target = footprints[m].mean_velocity (p, missile.direction), last_force = s.force;
         if (!s.finished)
           {
             s.crushed = std::min (missile.length, s.crushed + dt * (s.velocity - v_target));
@@ -169,9 +146,7 @@ namespace spall::projectile
         // The trapezoid of the target's work, as its kinetic energy takes it.
         s.work += 0.5 * (last_force + s.force) * dt * v_target;
         s.impulse += (step.advancing ? step.dt : 0.5 * step.dt) * s.force;
-        const Vec3 share = (s.force / footprint_size[m]) * missile.direction;
-        for (const std::uint32_t i : footprint_des[m])
-          time::add_point_force (p, i, share);
+        footprints[m].push (p, s.force * missile.direction);
         if (s.finished)
           continue;
         // The uncrushed part, slowed by the crushing force: v^{n+1/2} from v^{n-1/2}.
@@ -211,7 +186,7 @@ namespace spall::projectile
   {
     for (std::size_t m = 0; m < missiles.size (); ++m)
       out << missiles[m].name << ": a missile of " << missiles[m].mass << " kg and " << missiles[m].length
-          << " m at " << missiles[m].initial_velocity << " m/s on " << footprint_size[m]
+          << " m at " << missiles[m].initial_velocity << " m/s on " << footprints[m].size ()
           << " DEs of its footprint, alpha " << missiles[m].alpha << '\n';
   }
 
@@ -244,7 +219,7 @@ namespace spall::projectile
         s.set ("crushed length", states[m].crushed);
         s.set ("velocity", states[m].velocity);
         s.set ("impulse", states[m].impulse);
-        s.set ("footprint DEs", footprint_size[m]);
+        s.set ("footprint DEs", footprints[m].size ());
         s.set ("finished", states[m].finished);
       }
   }
@@ -262,6 +237,7 @@ namespace spall::projectile
     in.section ("riera");
     in.get (states);
     seen_layout = target.layout ();
-    find_footprints ();
+    for (Footprint &footprint : footprints)
+      footprint.find (target);
   }
 } // namespace spall::projectile

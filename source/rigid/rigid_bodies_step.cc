@@ -13,7 +13,14 @@ namespace spall::rigid
     for (std::size_t b = 0; b < bodies.size (); ++b)
       {
         centre[b] += dt * velocities[b];
-        attitude[b] = advance_free_rotation (attitude[b], momentum[b], bodies[b].moments, dt);
+        if (bodies[b].rotation_imposed)
+          {
+            // A held spin turns the body at its angular velocity, whatever its inertia.
+            attitude[b] = bars::normalised (bars::quaternion_from_rotation_vector (dt * bodies[b].imposed_spin) * attitude[b]);
+            momentum[b] = momentum_of_spin (b, bodies[b].imposed_spin);
+          }
+        else
+          attitude[b] = advance_free_rotation (attitude[b], momentum[b], bodies[b].moments, dt);
         spin[b] = rigid::angular_velocity (attitude[b], bodies[b].moments, momentum[b]);
       }
   }

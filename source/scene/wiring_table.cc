@@ -11,6 +11,7 @@
 #include <spall/dem/dem_part.h>
 #include <spall/fem/solid_part.h>
 #include <spall/mesh/region.h>
+#include <spall/projectile/crushable_pad.h>
 #include <spall/projectile/riera_load.h>
 #include <spall/rigid/rigid_bodies.h>
 #include <spall/scene/wiring_table.h>
@@ -170,6 +171,21 @@ namespace spall::scene
                                                         b.scene_file);
       };
       rows.push_back (riera);
+
+      WiringRow pad;
+      pad.subsection = "Pad";
+      pad.repeatable = true;
+      pad.requires = {"DEM"};
+      pad.purpose = "puts a crushable pad between a rigid body and the DEs";
+      pad.declare = projectile::CrushablePad::declare_parameters;
+      pad.make_interaction = [] (SceneBuild &b) -> std::unique_ptr<time::Interaction> {
+        auto *bodies = b.registry.find<rigid::RigidBodies> ("rigid");
+        base::check_input (bodies != nullptr, b.scene_file + ": subsection 'Pad' sits on a rigid body; the scene has "
+                                                             "no 'Rigid body [N]' subsection");
+        return std::make_unique<projectile::CrushablePad> (b.prm, b.contents, b.host,
+                                                           *b.registry.find<time::PointPart> ("dem"), *bodies, b.scene_file);
+      };
+      rows.push_back (pad);
 
       check_wiring_table (rows);
       return rows;

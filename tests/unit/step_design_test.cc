@@ -27,7 +27,7 @@ namespace
     for (const auto &row : table)
       order.push_back (row.subsection);
     EXPECT_EQ (order, (std::vector<std::string>{"DEM", "Solid", "Bars", "Rigid body", "Coupling", "Bond", "Tie",
-                                                 "Contact", "Riera load"}));
+                                                 "Contact", "Riera load", "Pad"}));
 
     // A row that needs a part below it, or a part after an interaction, is refused.
     auto row = [&table] (const std::string &subsection) {

@@ -119,6 +119,14 @@ namespace
               << " turns about L): orientation off the closed form by " << difference << "\n";
     EXPECT_LT (difference, 1e-9);
 
+    // The held spin: exp(t w) q0, whatever the box's inertia.
+    const spall::rigid::Quaternion turned = spall::bars::quaternion_from_rotation_vector (T * Vec3{3., 4., 12.});
+    const spall::rigid::Quaternion &q3 = bodies.orientation (2);
+    const double held = std::min (std::abs (q3.w - turned.w) + norm (q3.v - turned.v),
+                                  std::abs (q3.w + turned.w) + norm (q3.v + turned.v));
+    std::cout << "imposed spin: orientation off exp(t w) by " << held << "\n";
+    EXPECT_LT (held, 1e-9);
+
     for (const std::string body : {"Rigid body", "Rigid body 2"})
       {
         const auto energy = run.column ("rigid: " + body + " kinetic energy");
@@ -136,7 +144,9 @@ namespace
         std::cout << body << ": angular momentum kept to " << momentum_drift << ", energy to " << energy_drift << "\n";
         EXPECT_LT (momentum_drift, 1e-13) << body;
         if (body == "Rigid body 2")
-          EXPECT_LT (energy_drift, 1e-6) << "the box's spin energy: the splitting's error, bounded";
+          {
+            EXPECT_LT (energy_drift, 1e-6) << "the box's spin energy: the splitting's error, bounded";
+          }
       }
   }
 

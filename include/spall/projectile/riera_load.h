@@ -5,6 +5,7 @@
 #include <spall/base/time_function.h>
 #include <spall/base/vec3.h>
 #include <spall/mesh/region.h>
+#include <spall/projectile/footprint.h>
 #include <spall/time/interaction.h>
 #include <spall/time/point_part.h>
 
@@ -29,7 +30,6 @@ namespace spall::projectile
     double length = 0., mass = 0., alpha = 1., initial_velocity = 0.;
     /** The unit direction of travel. */
     Vec3 direction;
-    mesh::Region footprint;
 
     /** The uncrushed mass once @p x is crushed: M − ∫_0^x μ. */
     double uncrushed_mass (const double x) const { return mass - mass_per_length.integral (x); }
@@ -87,16 +87,10 @@ namespace spall::projectile
       double kinetic = 0., initial_kinetic = 0., work = 0.;
       bool finished = false;
     };
-    /** The owned DEs of each footprint and the footprint's size over the ranks. Collective. */
-    void find_footprints ();
-    /** The footprint's mean velocity along the direction of travel (every rank the same). Collective. */
-    double footprint_velocity (std::size_t m) const;
-
     time::PointPart &target;
     std::vector<RieraMissile> missiles;
+    std::vector<Footprint> footprints;
     std::vector<State> states;
-    std::vector<std::vector<std::uint32_t>> footprint_des;
-    std::vector<double> footprint_size;
     std::size_t seen_layout = 0;
   };
 } // namespace spall::projectile
