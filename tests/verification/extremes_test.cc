@@ -1,5 +1,6 @@
 // Stability at the extremes ([study]), each case asserting a measured bound:
 // - a rigid sphere hits a bonded, breakable block at 5, 50, 250 and 500 m/s;
+// - the block thrown at 250 m/s onto a held rigid body: no DE passes through its face;
 // - tens of revolutions of a bonded assembly;
 // - contact and rolling stiffnesses from 1e-3 to 1e3 of the links';
 // - R_max/R_min from 1.5 to 5.
@@ -123,6 +124,40 @@ namespace
   }
 
   INSTANTIATE_TEST_SUITE_P (Extremes, SphereImpact, ::testing::Values (5., 50., 250., 500.));
+
+  // -------------------------------------------------------------------------------
+  // The breakable block thrown at 250 m/s onto the face of a held rigid box (a rigid
+  // body, friction 0.45, [impact]) for 8 mm of travel. Bounds: no DE ever goes deeper
+  // into the box than the smallest radius, and none lies behind its face at the end
+  // (the contact's stiffness is in the step: a DE stops within v dt_crit / 2); the
+  // energy never exceeds what the run received by more than 1e-3 of it.
+  // -------------------------------------------------------------------------------
+  TEST (Extremes, NoDePassesThroughARigidFaceAt250MetresPerSecond)
+  {
+    const double v = 250., face = -0.0005;
+    std::string text = with_entry (with_entry (breakable_block (), "End time", text_of (0.008 / v)), "Velocity",
+                                   "0, 0, " + text_of (-v));
+    text += "subsection Rigid body\n set Shape = box\n set Half size = 1, 1, 0.05\n set Position = 0.027, 0.027, " +
+            text_of (face - 0.05) + "\n set Imposed components = x, y, z\n set Rotation = imposed\nend\n"
+            "subsection Contact\n set Parts = DEM, Rigid body\nend\n";
+    SceneRun run ("block_on_rigid_face", text);
+    run.run ();
+    const auto &p = dem_of (run).store ();
+    double smallest = 1e300, lowest = 1e300;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        smallest = std::min (smallest, p.radius[i]);
+        lowest = std::min (lowest, p.position[i].z - face);
+      }
+    const auto depth = run.column ("contact: Contact penetration");
+    const double deepest = *std::max_element (depth.begin (), depth.end ());
+    const double gain = relative_energy_gain (run);
+    std::cout << "250 m/s on a rigid face: deepest overlap " << deepest / smallest << " of the smallest radius, lowest "
+              << "centre " << lowest << " m above the face at the end, energy gain " << gain << "\n";
+    EXPECT_LT (deepest, smallest);
+    EXPECT_GT (lowest, 0.);
+    EXPECT_LT (gain, 1e-3);
+  }
 
   // -------------------------------------------------------------------------------
   // Revolutions of a bonded assembly (a 2.7 cm cube of about 70 DEs, no contacts) about
