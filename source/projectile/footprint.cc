@@ -27,11 +27,11 @@ namespace spall::projectile
   double
   Footprint::mean_velocity (const time::PointView &target, const base::Vec3 &direction) const
   {
-    std::vector<base::ExactSum> sum (1);
+    velocity_sum[0].clear ();
     for (const std::uint32_t i : owned)
-      sum[0].add (dot (target.velocity[i], direction));
-    parallel::sum_in_place (sum);
-    return sum[0].value () / n_des;
+      velocity_sum[0].add (dot (target.velocity[i], direction));
+    parallel::sum_in_place (velocity_sum);
+    return velocity_sum[0].value () / n_des;
   }
 
   void

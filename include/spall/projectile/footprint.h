@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/base/exact_sum.h>
 #include <spall/base/vec3.h>
 #include <spall/mesh/region.h>
 #include <spall/time/point_part.h>
@@ -35,5 +36,7 @@ namespace spall::projectile
     mesh::Region region;
     std::vector<std::uint32_t> owned;
     double n_des = 0., lightest = 0.;
+    /** The velocity's sum, kept so that the step allocates nothing. */
+    mutable std::vector<base::ExactSum> velocity_sum = std::vector<base::ExactSum> (1);
   };
 } // namespace spall::projectile
