@@ -113,6 +113,9 @@ add_mpi_comparison(sphere_on_block tests/verification/sphere_on_block.prm)
 add_mpi_comparison(projectile_on_block tests/mpi/projectile_on_block.prm)
 add_mpi_comparison(riera_block tests/verification/riera_block.prm)
 add_mpi_comparison(box_on_fe_slab tests/mpi/box_on_fe_slab.prm)
+add_mpi_comparison(de_block_on_fe_slab tests/verification/de_block_on_fe_slab.prm)
+add_mpi_comparison(block_on_fe_slab tests/mpi/block_on_fe_slab.prm)
+add_mpi_comparison(spheres_on_supported_block tests/mpi/spheres_on_supported_block.prm)
 add_mpi_comparison(pad_block tests/verification/pad_block.prm)
 add_test(NAME mpi/same_packing/layered_packing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_packing.sh $<TARGET_FILE:spall>
@@ -179,6 +182,9 @@ add_restart_test(projectile_on_block tests/mpi/projectile_on_block.prm 1 verific
 add_restart_test(projectile_on_block tests/mpi/projectile_on_block.prm 3 mpi)
 add_restart_test(riera_block tests/verification/riera_block.prm 2 mpi)
 add_restart_test(box_on_fe_slab tests/mpi/box_on_fe_slab.prm 3 mpi)
+add_restart_test(block_on_fe_slab tests/mpi/block_on_fe_slab.prm 3 mpi)
+add_restart_test(spheres_on_supported_block tests/mpi/spheres_on_supported_block.prm 2 mpi)
+add_restart_test(de_block_on_fe_slab tests/verification/de_block_on_fe_slab.prm 1 verification)
 add_restart_test(pad_block tests/verification/pad_block.prm 2 mpi)
 # spall study stability on the one-link oscillator: its limit is c_stab = 1 (label unit).
 add_test(NAME cli/study_stability

@@ -153,24 +153,19 @@ namespace spall::contact
   void
   SolidRigidContact::add_energies (time::EnergyLedger &ledger) const
   {
-    for (const Pair &pair : pairs)
-      pair.accounts.add_energies (ledger);
+    add_pair_energies (pairs, ledger);
   }
 
   std::vector<std::string>
   SolidRigidContact::history_columns () const
   {
-    std::vector<std::string> names;
-    for (const Pair &pair : pairs)
-      ContactAccounts::add_columns (pair.name, names);
-    return names;
+    return pair_columns (pairs);
   }
 
   void
   SolidRigidContact::add_history_values (std::vector<double> &values) const
   {
-    for (const Pair &pair : pairs)
-      pair.accounts.add_values (values);
+    add_pair_values (pairs, values);
   }
 
   void

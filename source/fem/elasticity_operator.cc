@@ -24,7 +24,7 @@ namespace spall::fem
     chosen = kind != Kind::automatic ? kind : Kind::cell_matrices;
     base::check_input (!weight || chosen != Kind::matrix_free,
                        "subsection 'Solid', entry 'Operator': matrix-free does not take the weights of a DEM-FE "
-                       "coupling yet; choose 'auto', 'assembled' or 'cell matrices'");
+                       "coupling or of a 'Region' with void cells yet; choose 'auto', 'assembled' or 'cell matrices'");
     lambda = material.lame_lambda ();
     mu = material.shear_modulus ();
     no_constraints.clear ();

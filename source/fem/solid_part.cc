@@ -31,6 +31,10 @@ namespace spall::fem
   {
     prm.enter_subsection ("Solid");
     base::declare_integer (prm, "Degree", 1, 1, 2, "Polynomial degree of the FE_Q elements.");
+    base::declare_string (prm, "Region", "all",
+                          "The cells of the host mesh the solid fills: those whose centre lies in this region "
+                          "(all: every cell). The others are void (no stiffness, no mass; where the DEM zone or "
+                          "the air is). The region must follow the cells' faces.");
     base::declare_choice (prm, "Operator", "auto", "auto|matrix-free|assembled|cell matrices",
                           "How K u is computed: matrix-free (deal.II MatrixFree), an assembled "
                           "Trilinos matrix, or element by element with one stored matrix per distinct "
@@ -101,6 +105,9 @@ namespace spall::fem
     degree = static_cast<unsigned int> (prm.get_integer ("Degree"));
     material = solid_material (prm, concrete, scene_file + ", subsection 'Solid'");
     operator_kind = operator_kind_of (prm.get ("Operator"));
+    if (prm.get ("Region") != "all")
+      region = std::make_shared<mesh::Region> (
+        mesh::Region::parse (prm.get ("Region"), scene_file + ", subsection 'Solid', entry 'Region'", mesh));
     const base::HomogeneousMotion initial_motion{base::get_vec3 (prm, "Initial velocity"),
                                                  base::get_vec3 (prm, "Initial angular velocity"),
                                                  base::get_vec3 (prm, "Initial strain rate"),
@@ -112,6 +119,7 @@ namespace spall::fem
     prm.leave_subsection ();
 
     fe = std::make_unique<dealii::FESystem<3>> (dealii::FE_Q<3> (degree), 3);
+    check_region_follows_cells (scene_file);
     build_on_partition ();
     set_initial_velocity (initial_motion);
     element_time_step = parallel::min (compute_element_time_step ());
@@ -125,6 +133,65 @@ namespace spall::fem
   }
 
   SolidPart::~SolidPart () = default;
+
+  void
+  SolidPart::check_region_follows_cells (const std::string &scene_file) const
+  {
+    if (!region)
+      return;
+    const std::string where = scene_file + ", subsection 'Solid', entry 'Region': region '" + region->description () + "'";
+    const dealii::QGauss<3> gauss (degree + 1);
+    const PointWeight inside = [this] (const base::Vec3 &x) { return region->contains (x) ? 1. : 0.; };
+    std::size_t filled = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators ())
+      if (cell->is_locally_owned ())
+        {
+          const bool full = fills_cell (cell);
+          filled += full ? 1 : 0;
+          const dealii::Point<3> c = cell->center ();
+          base::check_input (all_equal (quadrature_weights (cell, gauss, inside), full ? 1. : 0.),
+                             where + " cuts the cell of centre (" + base::to_string (base::Vec3{c[0], c[1], c[2]}) +
+                               "): the solid fills whole cells (those whose centre lies in it); make the region "
+                               "follow the cells' faces");
+        }
+    base::check_input (parallel::sum (filled) > 0, where + " holds the centre of no cell of the host mesh");
+  }
+
+  bool
+  SolidPart::fills (const base::Vec3 &centre) const
+  {
+    return !region || region->contains (centre);
+  }
+
+  double
+  SolidPart::share_at (const base::Vec3 &x) const
+  {
+    if (region && !region->contains (x))
+      return 0.;
+    return fe_weight ? fe_weight (x) : 1.;
+  }
+
+  PointWeight
+  SolidPart::energy_weight () const
+  {
+    if (!region)
+      return fe_weight;
+    return [region = region, w = fe_weight] (const base::Vec3 &x) { return !region->contains (x) ? 0. : w ? w (x) : 1.; };
+  }
+
+  void
+  SolidPart::update_motion_ghosts ()
+  {
+    u.update_ghost_values ();
+    v.update_ghost_values ();
+  }
+
+  void
+  SolidPart::drop_motion_ghosts ()
+  {
+    u.zero_out_ghost_values ();
+    v.zero_out_ghost_values ();
+  }
 
   void
   SolidPart::read_loads_and_probes (dealii::ParameterHandler &prm, const base::SceneContents &contents,
@@ -160,7 +227,8 @@ namespace spall::fem
   SolidPart::build_on_partition ()
   {
     dof_handler.distribute_dofs (*fe);
-    elasticity.reinit (dof_handler, degree, material, operator_kind, fe_weight ? &fe_weight : nullptr);
+    const PointWeight weight = energy_weight ();
+    elasticity.reinit (dof_handler, degree, material, operator_kind, weight ? &weight : nullptr);
     for (Vector *w : {&u, &v, &previous_v, &force, &internal, &mass, &inverse_mass, &last_reaction})
       elasticity.initialize_vector (*w);
     if (rayleigh_alpha > 0. || rayleigh_beta > 0.)
@@ -189,8 +257,10 @@ namespace spall::fem
         motion.group.keep_components (motion.components);
         for (const auto dof : motion.group.dofs)
           {
-            base::check_input (inverse_mass[dof] != 0., motion.where + ": a node is already driven by another "
-                                                                       "imposed velocity; their regions must not overlap");
+            // A node of the void (no mass) is still anyway.
+            base::check_input (inverse_mass[dof] != 0. || mass[dof] == 0.,
+                               motion.where + ": a node is already driven by another imposed velocity; their regions "
+                                              "must not overlap");
             inverse_mass[dof] = 0.;
           }
       }
@@ -269,7 +339,7 @@ namespace spall::fem
     const std::vector<base::Vec3> node = owned_dof_nodes ();
     const std::vector<unsigned int> component = owned_components ();
     for (unsigned int i = 0; i < component.size (); ++i)
-      v.local_element (i) = motion.at (node[i])[component[i]];
+      v.local_element (i) = mass.local_element (i) > 0. ? motion.at (node[i])[component[i]] : 0.;
   }
 
   base::Vec3
@@ -304,6 +374,7 @@ namespace spall::fem
     std::vector<dealii::types::global_dof_index> cell_dofs (fe->n_dofs_per_cell ());
     // Summed over the owned and ghost cells in their global order: the same masses for
     // any partition (global_cell_order.h). With a coupling, the weighted sums beside.
+    // Void cells add nothing: a node only they hold keeps no mass.
     Vector sums, weighted;
     initialize_relevant_vector (dof_handler, sums);
     if (fe_weight)
@@ -312,6 +383,8 @@ namespace spall::fem
     std::unique_ptr<dealii::FEValues<3>> fresh;
     for (const auto &cell : cells_in_global_order (dof_handler))
       {
+        if (!fills_cell (cell))
+          continue;
         // A coupled solid's masses are summed to the bit on every rank (the band's
         // system takes them as they are): each cell then has an FEValues of its own, as
         // one reused takes the Jacobians of the cell it saw last for a translate of it.
@@ -337,8 +410,9 @@ namespace spall::fem
     if (fe_weight)
       for (unsigned int i = 0; i < mass.locally_owned_size (); ++i)
         mass.local_element (i) = std::max (weighted.local_element (i), mass_floor * mass.local_element (i));
+    // A node of the void only (no mass) stays where it is.
     for (unsigned int i = 0; i < mass.locally_owned_size (); ++i)
-      inverse_mass.local_element (i) = 1. / mass.local_element (i);
+      inverse_mass.local_element (i) = mass.local_element (i) > 0. ? 1. / mass.local_element (i) : 0.;
   }
 
 
@@ -391,7 +465,7 @@ namespace spall::fem
           {
             const auto centre = cell->face (f)->center ();
             const base::Vec3 x{centre[0], centre[1], centre[2]};
-            if (!region.contains (x))
+            if (!region.contains (x) || !fills_cell (cell))
               continue;
             base::check_input (!fe_weight || fe_weight (x) > 0.,
                                load.where + ": region '" + load.region + "' holds a boundary face at " +
@@ -470,7 +544,7 @@ namespace spall::fem
     std::map<CellShapeKey, double> by_shape;
     double dt = 1e300;
     for (const auto &cell : dof_handler.active_cell_iterators ())
-      if (cell->is_locally_owned ())
+      if (cell->is_locally_owned () && fills_cell (cell))
         {
           const CellShapeKey key = cell_shape_key (cell);
           auto found = by_shape.find (key);

@@ -21,6 +21,11 @@ namespace spall::fem
     const StressPostprocessor stress (material);
     dealii::DataOut<3> out;
     out.attach_dof_handler (dof_handler);
+    // The cells the solid fills: the void ones hold nothing to see.
+    if (region)
+      out.set_cell_selection ([this] (const dealii::Triangulation<3>::cell_iterator &cell) {
+        return cell->is_active () && cell->is_locally_owned () && fills_cell (cell);
+      });
     const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> vector (
       3, dealii::DataComponentInterpretation::component_is_part_of_vector);
     u.update_ghost_values ();

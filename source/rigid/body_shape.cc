@@ -1,6 +1,7 @@
 #include <deal.II/base/quadrature_lib.h>
 
 #include <spall/rigid/body_shape.h>
+#include <spall/rigid/triangle_surface.h>
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,22 @@ namespace spall::rigid
     s.nose = nose;
     s.ogive_calibres = ogive_calibres;
     return s;
+  }
+
+  BodyShape
+  BodyShape::mesh (std::shared_ptr<const TriangleSurface> surface, const std::string &file)
+  {
+    BodyShape s;
+    s.shape_kind = Kind::mesh;
+    s.mesh_surface = std::move (surface);
+    s.mesh_file = file;
+    return s;
+  }
+
+  bars::Mat3
+  BodyShape::frame_axes () const
+  {
+    return shape_kind == Kind::mesh ? mesh_surface->axes () : bars::Mat3{};
   }
 
   double
@@ -143,6 +160,8 @@ namespace spall::rigid
     const Vec3 q = x + origin;
     if (shape_kind == Kind::cylinder)
       return locate_in_cylinder (q);
+    if (shape_kind == Kind::mesh)
+      return mesh_surface->locate (q);
     dem::WallShape wall;
     wall.kind = shape_kind == Kind::sphere ? dem::WallShape::Kind::sphere : dem::WallShape::Kind::box;
     wall.radius = radius;
@@ -154,7 +173,13 @@ namespace spall::rigid
   BodyShape::unit_density_properties () const
   {
     MassProperties p;
-    if (shape_kind == Kind::sphere)
+    if (shape_kind == Kind::mesh)
+      {
+        // Already in its principal frame, the centroid at the origin.
+        p.volume = mesh_surface->volume ();
+        p.principal_moments = mesh_surface->principal_moments ();
+      }
+    else if (shape_kind == Kind::sphere)
       {
         p.volume = 4. / 3. * M_PI * radius * radius * radius;
         p.principal_moments = 0.4 * p.volume * radius * radius * Vec3{1., 1., 1.};
@@ -210,6 +235,8 @@ namespace spall::rigid
       return radius;
     if (shape_kind == Kind::box)
       return norm (half_size);
+    if (shape_kind == Kind::mesh)
+      return mesh_surface->bounding_radius () + norm (origin);
     // The profile's corners and its arc, sampled (a bound for the contact search: the
     // margin covers the chords).
     const double c = origin.z, side_end = length - nose_length ();
@@ -231,6 +258,14 @@ namespace spall::rigid
   Vec3
   BodyShape::nose_tip () const
   {
+    if (shape_kind == Kind::mesh)
+      {
+        // The corner farthest along +z: where a pad on a mesh body bears.
+        double top = 0.;
+        for (const Vec3 &c : mesh_surface->corners ())
+          top = std::max (top, c.z);
+        return Vec3{0., 0., top} - origin;
+      }
     return (shape_kind == Kind::cylinder ? Vec3{0., 0., length} : Vec3{}) - origin;
   }
 
@@ -276,6 +311,13 @@ namespace spall::rigid
     corners.clear ();
     triangles.clear ();
     std::vector<std::pair<double, double>> profile;
+    if (shape_kind == Kind::mesh)
+      {
+        for (const Vec3 &c : mesh_surface->corners ())
+          corners.push_back (c - origin);
+        triangles = mesh_surface->triangles ();
+        return;
+      }
     if (shape_kind == Kind::box)
       {
         for (unsigned int c = 0; c < 8; ++c)
@@ -321,6 +363,9 @@ namespace spall::rigid
       out << "sphere of radius " << radius << " m";
     else if (shape_kind == Kind::box)
       out << "box of sides " << 2. * half_size.x << " x " << 2. * half_size.y << " x " << 2. * half_size.z << " m";
+    else if (shape_kind == Kind::mesh)
+      out << "surface mesh of " << mesh_surface->triangles ().size () << " triangles ('" << mesh_file << "', "
+          << mesh_surface->volume () << " m^3)";
     else
       {
         static const char *noses[] = {"a flat", "a hemispherical", "an ogive"};

@@ -7,8 +7,10 @@
 #include <spall/base/parameters.h>
 #include <spall/base/text.h>
 #include <spall/rigid/rigid_bodies.h>
+#include <spall/rigid/triangle_surface.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <ostream>
 
@@ -27,9 +29,15 @@ namespace spall::rigid
       static void
       declare_parameters (dealii::ParameterHandler &prm)
       {
-        base::declare_choice (prm, "Shape", "sphere", "sphere|box|cylinder",
+        base::declare_choice (prm, "Shape", "sphere", "sphere|box|cylinder|mesh",
                               "sphere of Radius; box of Half size; cylinder of Radius and Length along the "
-                              "body's axis, with its Nose at +Axis.");
+                              "body's axis, with its Nose at +Axis; mesh: the closed surface of Mesh file.");
+        base::declare_string (prm, "Mesh file", "",
+                              "Shape = mesh: a gmsh file (format 2.2 or 4.1, ASCII) of the body's closed "
+                              "surface, triangles or quadrilaterals, relative to the scene; its frame is the "
+                              "body's, turned so that its z axis lies along Axis.");
+        base::declare_double (prm, "Mesh scale", 1., 1e-9, 1e9, "-",
+                              "Shape = mesh: the factor from the file's units to metres (1e-3 for mm).");
         base::declare_double (prm, "Radius", 0.05, 0., 1e3, "m", "Sphere, cylinder: its radius.");
         base::declare_vec3 (prm, "Half size", {0.05, 0.05, 0.05}, 0., 1e3, "m",
                             "Box: half its sides along the body's axes x, y, z.");
@@ -64,6 +72,10 @@ namespace spall::rigid
                               "Multiplier f(t) of Imposed velocity: " + base::TimeFunction::syntax () + ".");
         base::declare_choice (prm, "Rotation", "free", "free|imposed",
                               "free: it turns under the moments on it; imposed: it keeps its Angular velocity.");
+        base::declare_double (prm, "Young's modulus", 210e9, 1e6, 1e13, "Pa",
+                              "Its material's, for the Hertz contact with another rigid body (steel: 210e9).");
+        base::declare_double (prm, "Poisson's ratio", 0.3, 0., 0.5, "-",
+                              "Its material's, for the Hertz contact with another rigid body.");
       }
     };
 
@@ -79,9 +91,25 @@ namespace spall::rigid
     }
 
     BodyShape
-    read_shape (dealii::ParameterHandler &prm, const std::string &where)
+    read_shape (dealii::ParameterHandler &prm, const std::string &where, const std::string &scene_file)
     {
       const std::string kind = prm.get ("Shape");
+      if (kind == "mesh")
+        {
+          const std::string file = prm.get ("Mesh file");
+          base::check_input (!file.empty (), where + ", entry 'Mesh file': 'Shape = mesh' needs the gmsh file of "
+                                                     "the body's surface");
+          const std::filesystem::path path = std::filesystem::path (file).is_absolute ()
+                                               ? std::filesystem::path (file)
+                                               : std::filesystem::path (scene_file).parent_path () / file;
+          std::vector<Vec3> corners;
+          std::vector<std::array<std::uint32_t, 3>> triangles;
+          const std::string entry = where + ", entry 'Mesh file'";
+          read_gmsh_surface (path.string (), prm.get_double ("Mesh scale"), entry, corners, triangles);
+          return BodyShape::mesh (
+            std::make_shared<TriangleSurface> (std::move (corners), std::move (triangles), entry + " ('" + file + "')"),
+            file);
+        }
       if (kind == "box")
         {
           const Vec3 h = base::get_vec3 (prm, "Half size");
@@ -121,15 +149,18 @@ namespace spall::rigid
     : root (dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0)
   {
     base::for_each_instance (prm, contents, "", "Rigid body", scene_file,
-                             [&] (const std::string &name, const std::string &where) { read_body (prm, name, where); });
+                             [&] (const std::string &name, const std::string &where) {
+                               read_body (prm, name, where, scene_file);
+                             });
   }
 
   void
-  RigidBodies::read_body (dealii::ParameterHandler &prm, const std::string &name, const std::string &where)
+  RigidBodies::read_body (dealii::ParameterHandler &prm, const std::string &name, const std::string &where,
+                          const std::string &scene_file)
   {
     RigidBody b;
     b.name = name;
-    b.shape = read_shape (prm, where);
+    b.shape = read_shape (prm, where, scene_file);
     const MassProperties unit = b.shape.unit_density_properties ();
     b.shape.centre_on_mass ();
     const double given_mass = prm.get_double ("Mass");
@@ -154,6 +185,8 @@ namespace spall::rigid
     b.function = base::TimeFunction::parse (prm.get ("Time function"), where + ", entry 'Time function'");
     b.rotation_imposed = prm.get ("Rotation") == "imposed";
     b.imposed_spin = base::get_vec3 (prm, "Angular velocity");
+    b.youngs_modulus = prm.get_double ("Young's modulus");
+    b.poisson_ratio = prm.get_double ("Poisson's ratio");
     b.reaction = time::ReactionRecord (name);
     bodies.push_back (b);
 
@@ -162,7 +195,10 @@ namespace spall::rigid
     centre.push_back (initial_centre.back ());
     velocities.push_back (base::get_vec3 (prm, "Velocity"));
     previous_velocity.push_back (velocities.back ());
-    attitude.push_back (orientation_from_axis (axis));
+    // The body's frame is its shape's principal one: a mesh's lies turned in its file.
+    const bars::Mat3 frame = b.shape.frame_axes ();
+    attitude.push_back (orientation_from_axis (axis) *
+                        bars::quaternion_from_rotation_vector (bars::rotation_vector (frame)));
     spin.push_back (b.imposed_spin);
     momentum.push_back (momentum_of_spin (bodies.size () - 1, b.imposed_spin));
     previous_momentum.push_back (momentum.back ());

@@ -4,7 +4,9 @@
 #include <spall/bars/bar_part.h>
 #include <spall/base/exceptions.h>
 #include <spall/bond/bond_interaction.h>
+#include <spall/contact/body_body_contact.h>
 #include <spall/contact/contact_group.h>
+#include <spall/contact/de_solid_contact.h>
 #include <spall/contact/de_rigid_contact.h>
 #include <spall/contact/solid_rigid_contact.h>
 #include <spall/coupling/dem_fe_coupling.h>
@@ -39,6 +41,9 @@ namespace spall::scene
       auto is_body = [bodies] (const std::string &name) { return bodies && bodies->find (name) < bodies->size (); };
       std::vector<contact::ContactSettings> with_des, with_solid;
       std::vector<std::size_t> des_bodies, solid_bodies;
+      std::unique_ptr<contact::ContactSettings> face_pair;
+      std::vector<contact::ContactSettings> body_pairs;
+      std::vector<std::array<std::size_t, 2>> body_indices;
       for (const contact::ContactSettings &s : all)
         {
           for (const std::string &name : {s.first, s.second})
@@ -46,9 +51,40 @@ namespace spall::scene
                                s.where + ", entry 'Parts': '" + name + "' is not a part of the scene (a contact "
                                  "names 'DEM', 'Solid' or one of its 'Rigid body [N]' subsections)");
           const bool body_first = is_body (s.first), body_second = is_body (s.second);
+          if (!body_first && !body_second && s.first != s.second)
+            {
+              base::check_input (!face_pair, s.where + ", entry 'Parts': the DEs and the solid's faces are in "
+                                                       "contact already (" + (face_pair ? face_pair->where : "") + ")");
+              const auto &built = b.registry.interactions ();
+              base::check_input (std::none_of (built.begin (), built.end (), [] (const auto &i) {
+                                   return dynamic_cast<const coupling::DemFeCoupling *> (i.get ()) != nullptr;
+                                 }),
+                                 s.where + ", entry 'Parts': the 'Coupling' ties the DEs to the solid already; "
+                                           "a contact between them would push where the coupling holds");
+              face_pair = std::make_unique<contact::ContactSettings> (s);
+              continue;
+            }
+          if (body_first && body_second)
+            {
+              const std::size_t first = bodies->find (s.first), second = bodies->find (s.second);
+              const auto is_sphere = [bodies] (const std::size_t b) {
+                return bodies->body (b).shape.kind () == rigid::BodyShape::Kind::sphere;
+              };
+              base::check_input (first != second, s.where + ", entry 'Parts': '" + s.first + "' twice; name two parts");
+              base::check_input (is_sphere (first) || is_sphere (second),
+                                 s.where + ", entry 'Parts': contact between two rigid bodies is built with one of "
+                                           "them a sphere (Hertz); '" + s.first + "' and '" + s.second +
+                                   "' are a " + bodies->body (first).shape.describe () + " and a " +
+                                   bodies->body (second).shape.describe ());
+              body_pairs.push_back (s);
+              body_indices.push_back (is_sphere (first) ? std::array<std::size_t, 2>{first, second}
+                                                        : std::array<std::size_t, 2>{second, first});
+              continue;
+            }
           base::check_input (body_first != body_second,
                              s.where + ", entry 'Parts': contact between '" + s.first + "' and '" + s.second +
-                               "' is not built yet; spall has contact between a 'Rigid body' and 'DEM' or 'Solid'");
+                               "' is not built yet; spall has contact between a 'Rigid body' and 'DEM', 'Solid' or "
+                               "another 'Rigid body', and between 'DEM' and 'Solid'");
           const std::string &other = body_first ? s.second : s.first;
           const std::size_t body = bodies->find (body_first ? s.first : s.second);
           (other == "DEM" ? with_des : with_solid).push_back (s);
@@ -59,6 +95,10 @@ namespace spall::scene
         kinds.push_back (std::make_unique<contact::DeRigidContact> (with_des, des_bodies, *des, des->elastic_law (), *bodies));
       if (!with_solid.empty ())
         kinds.push_back (std::make_unique<contact::SolidRigidContact> (with_solid, solid_bodies, *solid, *bodies));
+      if (!body_pairs.empty ())
+        kinds.push_back (std::make_unique<contact::BodyBodyContact> (body_pairs, body_indices, *bodies));
+      if (face_pair)
+        kinds.push_back (std::make_unique<contact::DeSolidContact> (*face_pair, *des, des->elastic_law (), *solid));
       if (kinds.size () == 1)
         return std::move (kinds.front ());
       return std::make_unique<contact::ContactGroup> (std::move (kinds));

@@ -48,6 +48,10 @@ namespace spall::tie
     void
     check_full_share (const double share, const base::Vec3 &x, const std::string &where)
     {
+      if (share == 0.)
+        throw base::InputError (where + ", entry 'Bar nodes': the bar node at " + base::to_string (x) +
+                                " lies where the solid has no stiffness (a void cell outside 'Solid/Region', or "
+                                "a coupling's DEM core): tie only the nodes inside the solid and outside the core");
       if (share < 1.)
         {
           std::ostringstream message;

@@ -448,9 +448,49 @@ namespace
       << m;
     m = error_of (dem + "subsection Rigid body\nend\nsubsection Contact\n set Parts = DEM\nend\n");
     EXPECT_NE (m.find ("entry 'Parts': name two parts"), std::string::npos) << m;
-    m = error_of (dem + "subsection Rigid body\nend\nsubsection Rigid body 2\nend\nsubsection Contact\n"
-                        " set Parts = Rigid body, Rigid body 2\nend\n");
-    EXPECT_NE (m.find ("contact between 'Rigid body' and 'Rigid body 2' is not built yet; spall has contact between a "
-                        "'Rigid body' and 'DEM' or 'Solid'"), std::string::npos) << m;
+    m = error_of (dem + "subsection Rigid body\n set Shape = box\nend\nsubsection Rigid body 2\n set Shape = cylinder\nend\n"
+                        "subsection Contact\n set Parts = Rigid body, Rigid body 2\nend\n");
+    EXPECT_NE (m.find ("entry 'Parts': contact between two rigid bodies is built with one of them a sphere (Hertz); "
+                       "'Rigid body' and 'Rigid body 2' are a box of sides"), std::string::npos) << m;
+    m = error_of (dem + "subsection Rigid body\nend\nsubsection Contact\n set Parts = Rigid body, Rigid body\nend\n");
+    EXPECT_NE (m.find ("entry 'Parts': 'Rigid body' twice; name two parts"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, AMeshBodyNeedsItsFile)
+  {
+    std::string m = error_of (dem + "subsection Rigid body\n set Shape = mesh\nend\n");
+    EXPECT_NE (m.find ("subsection 'Rigid body', entry 'Mesh file': 'Shape = mesh' needs the gmsh file"),
+               std::string::npos) << m;
+    m = error_of (dem + "subsection Rigid body\n set Shape = mesh\n set Mesh file = no_such.msh\nend\n");
+    EXPECT_NE (m.find ("entry 'Mesh file': cannot open the mesh file"), std::string::npos) << m;
+    EXPECT_NE (m.find ("no_such.msh"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, SolidRegionFollowsTheCellsAndHoldsOne)
+  {
+    const std::string mesh = "subsection Mesh\n set Subdivisions = 2, 2, 2\nend\n";
+    std::string m = error_of (mesh + dem + "subsection Solid\n set Region = box -1 -1 -1 2 2 0.3\nend\n");
+    EXPECT_NE (m.find ("subsection 'Solid', entry 'Region': region 'box -1 -1 -1 2 2 0.3' cuts the cell of centre "
+                       "(0.25, 0.25, 0.25): the solid fills whole cells"), std::string::npos) << m;
+    m = error_of (mesh + dem + "subsection Solid\n set Region = sphere 0.5 0.5 0.5 0.1\nend\n");
+    EXPECT_NE (m.find ("entry 'Region': region 'sphere 0.5 0.5 0.5 0.1' holds the centre of no cell"), std::string::npos)
+      << m;
+    // A bar welded where the solid is void.
+    m = error_of (mesh + dem + "subsection Solid\n set Region = box -1 -1 -1 2 2 0.5\nend\n"
+                  "subsection Bars\n subsection Steel\n  set Yield stress = 500e6\n end\n subsection Bar\n"
+                  "  set From = 0.1, 0.5, 0.75\n  set To = 0.9, 0.5, 0.75\n  set Elements = 4\n end\nend\n"
+                  "subsection Tie\n set Bar nodes = all\nend\n");
+    EXPECT_NE (m.find ("subsection 'Tie', entry 'Bar nodes': the bar node at"), std::string::npos) << m;
+    EXPECT_NE (m.find ("lies where the solid has no stiffness (a void cell outside 'Solid/Region'"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, DesTouchTheSolidOnceAndNotThroughACoupling)
+  {
+    const std::string pair = "subsection Contact\n set Parts = DEM, Solid\nend\n";
+    std::string m = error_of (dem + "subsection Solid\nend\n" + pair + "subsection Contact 2\n set Parts = Solid, DEM\nend\n");
+    EXPECT_NE (m.find ("subsection 'Contact 2', entry 'Parts': the DEs and the solid's faces are in contact already "
+                       "("), std::string::npos) << m;
+    m = error_of (coupled_scene ("") + pair);
+    EXPECT_NE (m.find ("the 'Coupling' ties the DEs to the solid already"), std::string::npos) << m;
   }
 } // namespace

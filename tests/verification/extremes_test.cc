@@ -1,6 +1,7 @@
 // Stability at the extremes ([study]), each case asserting a measured bound:
 // - a rigid sphere hits a bonded, breakable block at 5, 50, 250 and 500 m/s;
-// - the block thrown at 250 m/s onto a held rigid body: no DE passes through its face;
+// - the block thrown at 250 m/s onto a held rigid body and onto an FE slab: no DE
+//   passes through the face;
 // - tens of revolutions of a bonded assembly;
 // - contact and rolling stiffnesses from 1e-3 to 1e3 of the links';
 // - R_max/R_min from 1.5 to 5.
@@ -8,6 +9,7 @@
 // SPALL_LONG_TESTS=1 makes the rotation and the radius-ratio runs ten times longer.
 #include <spall/base/text.h>
 #include <spall/dem/dem_part.h>
+#include <spall/fem/solid_part.h>
 
 #include <gtest/gtest.h>
 
@@ -125,6 +127,28 @@ namespace
 
   INSTANTIATE_TEST_SUITE_P (Extremes, SphereImpact, ::testing::Values (5., 50., 250., 500.));
 
+  /** The block of a run thrown onto a face at height @p face: checks that no DE went through it. */
+  void
+  expect_no_de_through (const SceneRun &run, const double face, const std::string &what)
+  {
+    const auto &p = dem_of (run).store ();
+    double smallest = 1e300, lowest = 1e300;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      {
+        smallest = std::min (smallest, p.radius[i]);
+        lowest = std::min (lowest, p.position[i].z - face);
+      }
+    const auto depth = run.column ("contact: Contact penetration");
+    const double deepest = *std::max_element (depth.begin (), depth.end ());
+    const double gain = relative_energy_gain (run);
+    std::cout << "250 m/s on " << what << ": deepest overlap " << deepest / smallest << " of the smallest radius, "
+              << "lowest centre " << lowest << " m above the face (at " << face << " m) at the end, energy gain "
+              << gain << "\n";
+    EXPECT_LT (deepest, smallest);
+    EXPECT_GT (lowest, 0.);
+    EXPECT_LT (gain, 1e-3);
+  }
+
   // -------------------------------------------------------------------------------
   // The breakable block thrown at 250 m/s onto the face of a held rigid box (a rigid
   // body, friction 0.45, [impact]) for 8 mm of travel. Bounds: no DE ever goes deeper
@@ -142,21 +166,37 @@ namespace
             "subsection Contact\n set Parts = DEM, Rigid body\nend\n";
     SceneRun run ("block_on_rigid_face", text);
     run.run ();
-    const auto &p = dem_of (run).store ();
-    double smallest = 1e300, lowest = 1e300;
-    for (std::size_t i = 0; i < p.n_owned; ++i)
-      {
-        smallest = std::min (smallest, p.radius[i]);
-        lowest = std::min (lowest, p.position[i].z - face);
-      }
-    const auto depth = run.column ("contact: Contact penetration");
-    const double deepest = *std::max_element (depth.begin (), depth.end ());
-    const double gain = relative_energy_gain (run);
-    std::cout << "250 m/s on a rigid face: deepest overlap " << deepest / smallest << " of the smallest radius, lowest "
-              << "centre " << lowest << " m above the face at the end, energy gain " << gain << "\n";
-    EXPECT_LT (deepest, smallest);
-    EXPECT_GT (lowest, 0.);
-    EXPECT_LT (gain, 1e-3);
+    expect_no_de_through (run, face, "a rigid face");
+  }
+
+  // -------------------------------------------------------------------------------
+  // The same block at 250 m/s onto an FE concrete slab (5.4 x 5.4 x 2.7 cm, 2 x 2 x 1
+  // hexahedra held at its bottom, the host mesh's cells above it void), friction 0.45:
+  // the DEs against the slab's top facets ([impact]), for 8 mm of travel. Bounds: no
+  // DE ever goes deeper into a facet than the smallest radius, none lies below the
+  // lowest point of the deflected face at the end; the energy as above.
+  // -------------------------------------------------------------------------------
+  TEST (Extremes, NoDePassesThroughAnFeFaceAt250MetresPerSecond)
+  {
+    const double v = 250.;
+    std::string text = with_entry (with_entry (breakable_block (), "End time", text_of (0.008 / v)), "Velocity",
+                                   "0, 0, " + text_of (-v));
+    text = with_entry (with_entry (text, "Lower corner", "0, 0, -0.027"), "Subdivisions", "2, 2, 3");
+    text = with_block (text, "DEM", "  set Zone = box -1 -1 0.0035 1 1 1\n");
+    text += "subsection Solid\n set Region = box -1 -1 -1 1 1 0\n subsection Imposed velocity\n"
+            "  set Region = box -1 -1 -1 1 1 -0.0269\n end\nend\n"
+            "subsection Contact\n set Parts = DEM, Solid\nend\n";
+    SceneRun run ("block_on_fe_face", text);
+    run.run ();
+    // The face's lowest point, deflected: the top nodes' smallest displacement.
+    const auto &solid = run.scene->find_part<spall::fem::SolidPart> ();
+    const std::vector<spall::base::Vec3> node = solid.owned_dof_nodes ();
+    const std::vector<unsigned int> component = solid.owned_components ();
+    double face = 0.;
+    for (std::size_t i = 0; i < node.size (); ++i)
+      if (component[i] == 2 && node[i].z == 0.)
+        face = std::min (face, solid.displacement_vector ().local_element (i));
+    expect_no_de_through (run, face, "an FE face");
   }
 
   // -------------------------------------------------------------------------------

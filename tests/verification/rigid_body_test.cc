@@ -20,6 +20,7 @@ namespace
   using spall::base::Vec3;
   using spall::testing::read_scene;
   using spall::testing::SceneRun;
+  using spall::testing::with_block;
   using spall::testing::with_entry;
 
   double
@@ -93,6 +94,83 @@ namespace
     EXPECT_LT (std::abs (coarse), 1e-4);
     // Second order: a quarter with half the step (2.5 allows for the phase of the contact's start).
     EXPECT_GT (std::abs (coarse / fine), 2.5);
+  }
+
+  /** Hertz's duration of a contact of reduced mass @p m, radius R* @p radius, modulus E* @p modulus at closing speed @p v. */
+  double
+  hertz_duration (const double m, const double radius, const double modulus, const double v)
+  {
+    const double deepest = std::pow (15. * m * v * v / (16. * modulus * std::sqrt (radius)), 0.4);
+    return 2.9432751844 * deepest / v; // 2 ∫0^1 dx / sqrt(1 − x^(5/2))
+  }
+
+  /** Steel on steel: E* = E / (2 (1 − ν²)). */
+  const double steel_modulus = 210e9 / (2. * (1. - 0.09)), steel_sphere = 7850. * 4. / 3. * M_PI * 1e-6;
+
+  double
+  contact_time (const SceneRun &run)
+  {
+    const auto t = run.column ("time"), contacts = run.column ("contact: Contact contacts");
+    return static_cast<double> (std::count (contacts.begin (), contacts.end (), 1.)) * (t[1] - t[0]);
+  }
+
+  TEST (RigidBody, SphereBouncesOffARigidPlaneAsHertzSays)
+  {
+    SceneRun run ("sphere_on_plane", read_scene ("sphere_on_plane.prm"));
+    run.run ();
+    const double expected = hertz_duration (steel_sphere, 0.01, steel_modulus, 1.);
+    const double v = run.column ("rigid: Rigid body velocity z").back ();
+    std::cout << "sphere on a plane: contact " << contact_time (run) << " s against Hertz's " << expected
+              << " s; rebound " << v << " m/s; energy error " << energy_error (run) / incident_energy (run)
+              << " of the impact's\n";
+    EXPECT_NEAR (contact_time (run), expected, 0.05 * expected);
+    EXPECT_NEAR (v, 1., 1e-3);
+    EXPECT_LT (std::abs (energy_error (run)), 1e-4 * incident_energy (run));
+  }
+
+  TEST (RigidBody, TwoSpheresExchangeTheirVelocities)
+  {
+    std::string text = read_scene ("sphere_on_plane.prm");
+    text = text.substr (0, text.find ("subsection Rigid body 2")) +
+           "subsection Rigid body 2\n set Shape = sphere\n set Radius = 0.01\n set Position = 0.01, 0.01, -0.0101\n"
+           " set Velocity = 0.3, 0, 0.5\nend\n" + text.substr (text.find ("subsection Contact"));
+    text = with_entry (text, "Velocity", "0.3, 0, -0.5");
+    SceneRun run ("spheres_collide", text);
+    run.run ();
+    // Head-on along z at 1 m/s, drifting together along x: the z velocities swap.
+    const double expected = hertz_duration (0.5 * steel_sphere, 0.005, steel_modulus, 1.);
+    const double v1 = run.column ("rigid: Rigid body velocity z").back (), v2 = run.column ("rigid: Rigid body 2 velocity z").back ();
+    const double px = steel_sphere * (run.column ("rigid: Rigid body velocity x").back () +
+                                      run.column ("rigid: Rigid body 2 velocity x").back ());
+    std::cout << "two spheres: contact " << contact_time (run) << " s against Hertz's " << expected << " s; after "
+              << v1 << " and " << v2 << " m/s; momentum z " << steel_sphere * (v1 + v2) << ", x " << px
+              << " against " << steel_sphere * 0.6 << "\n";
+    EXPECT_NEAR (contact_time (run), expected, 0.05 * expected);
+    EXPECT_NEAR (v1, 0.5, 1e-3);
+    EXPECT_NEAR (v2, -0.5, 1e-3);
+    EXPECT_NEAR (steel_sphere * (v1 + v2), 0., 1e-15);
+    EXPECT_NEAR (px, steel_sphere * 0.6, 1e-15);
+    EXPECT_LT (std::abs (energy_error (run)), 1e-4 * incident_energy (run));
+  }
+
+  TEST (RigidBody, ASphereThrownSlidingRollsAtFiveSevenths)
+  {
+    std::string text = read_scene ("sphere_on_plane.prm");
+    text = with_entry (with_entry (text, "Friction coefficient", "0.3"), "End time", "0.15");
+    text = with_entry (with_entry (text, "Position", "0.01, 0.01, 0.01"), "Velocity", "1, 0, 0");
+    text = with_entry (with_entry (text, "Watchdog interval", "100"), "Time step factor", "0.3");
+    text = with_block (text, "Rigid body", " set Gravity = 0, 0, -9.81\n");
+    SceneRun run ("sphere_rolls", text);
+    run.run ();
+    const auto &bodies = run.scene->find_part<spall::rigid::RigidBodies> ();
+    const double v = bodies.velocity (0).x, spin = bodies.angular_velocity (0).y;
+    const double friction = run.column ("dissipated: friction").back ();
+    std::cout << "thrown sliding: rolls at " << v << " m/s against 5/7 = " << 5. / 7. << ", spin " << spin * 0.01
+              << " m/s at the rim; friction work " << friction << " J against m v0^2 / 7 = " << steel_sphere / 7.
+              << " J\n";
+    EXPECT_NEAR (v, 5. / 7., 0.01 * 5. / 7.);
+    EXPECT_NEAR (spin * 0.01, v, 0.01 * v);
+    EXPECT_NEAR (friction, steel_sphere / 7., 0.02 * steel_sphere / 7.);
   }
 
   TEST (RigidBody, FlightIsExactForAParabolaAndASymmetricTop)
@@ -234,6 +312,24 @@ namespace
     const double scale = run.column ("kinetic translational").back () + run.column ("dissipated: friction").back ();
     EXPECT_LT (std::abs (energy_error (run)), 1e-6 * scale) << "friction booked in the ledger";
     return {(px.back () - px[from]) / (t.back () - t[from]) / p.mass[0], p.angular_velocity[0].y};
+  }
+
+  TEST (Contact, ABoxReadFromAGmshFileIsTheBox)
+  {
+    // The held plate of de_on_incline.prm as a surface mesh (held_plate.msh, 12 triangles):
+    // the same sliding DE to round-off.
+    const std::string text = with_entry (read_scene ("de_on_incline.prm"), "Friction coefficient", "0.1");
+    SceneRun exact ("incline_on_a_box", text);
+    exact.run ();
+    SceneRun mesh ("incline_on_a_mesh", with_block (with_entry (text, "Shape", "mesh"), "Rigid body",
+                                                     " set Mesh file = " SPALL_TEST_DIR "/held_plate.msh\n"));
+    mesh.run ();
+    const auto &a = exact.scene->find_part<spall::dem::DemPart> ().store ();
+    const auto &b = mesh.scene->find_part<spall::dem::DemPart> ().store ();
+    std::cout << "on the mesh: velocity " << b.velocity[0].x << " against the box's " << a.velocity[0].x << ", spin "
+              << b.angular_velocity[0].y << " against " << a.angular_velocity[0].y << "\n";
+    EXPECT_NEAR (b.velocity[0].x, a.velocity[0].x, 1e-9 * std::abs (a.velocity[0].x));
+    EXPECT_NEAR (b.angular_velocity[0].y, a.angular_velocity[0].y, 1e-9 * std::abs (a.angular_velocity[0].y));
   }
 
   TEST (Contact, DeSlidesDownAnInclineAtTheCoulombRate)

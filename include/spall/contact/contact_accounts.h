@@ -18,8 +18,8 @@ namespace spall::io
 namespace spall::contact
 {
   /**
-   * What one `Contact` pair with a rigid body does in a step, whatever touches the body
-   * (DEs, FE nodes): the reaction it puts on the body (in the view's exact sums, at the
+   * What one `Contact` pair does in a step, whatever touches what (DEs or FE nodes a
+   * rigid body, DEs the solid's faces): the reaction it puts on the body (in the view's exact sums, at the
    * contact point: action equals reaction), its history figures and energies, summed
    * over the ranks where they are reported.
    */
@@ -48,7 +48,13 @@ namespace spall::contact
       const base::Vec3 reaction = -1. * c.force;
       bodies.shared_force[b].add (reaction);
       bodies.shared_moment[b].add (cross (arm, reaction));
-      force.add (reaction);
+      book (c, overlap);
+    }
+    /** Books contact @p c of overlap @p overlap, whose reaction the caller puts on the other part. */
+    void
+    book (const dem::SurfaceContactForce &c, const double overlap)
+    {
+      force.add (-1. * c.force);
       elastic += c.elastic;
       friction_work += c.friction_work;
       largest_overlap = std::max (largest_overlap, overlap);
@@ -77,4 +83,33 @@ namespace spall::contact
       archive.field (self.friction_work);
     }
   };
+
+  /** The ledger's share of each of @p pairs (records with `name` and `accounts`). */
+  template <typename Pairs>
+  void
+  add_pair_energies (const Pairs &pairs, time::EnergyLedger &ledger)
+  {
+    for (const auto &pair : pairs)
+      pair.accounts.add_energies (ledger);
+  }
+
+  /** The history columns of each of @p pairs. */
+  template <typename Pairs>
+  std::vector<std::string>
+  pair_columns (const Pairs &pairs)
+  {
+    std::vector<std::string> names;
+    for (const auto &pair : pairs)
+      ContactAccounts::add_columns (pair.name, names);
+    return names;
+  }
+
+  /** Their values, over the ranks. Collective. */
+  template <typename Pairs>
+  void
+  add_pair_values (const Pairs &pairs, std::vector<double> &values)
+  {
+    for (const auto &pair : pairs)
+      pair.accounts.add_values (values);
+  }
 } // namespace spall::contact

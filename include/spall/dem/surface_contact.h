@@ -59,6 +59,12 @@ namespace spall::dem
   class SurfaceContactMemory
   {
   public:
+    /**
+     * With @p slots > 1, a DE may keep that many contacts with the surface (a DE in a
+     * corner of faces): contact s of DE i is kept under id i slots + s.
+     */
+    explicit SurfaceContactMemory (const std::uint64_t slots = 1) : slots (slots) {}
+
     /** The friction force of DE @p id at the last step (0 for a new contact). */
     Vec3
     shear_of (const std::uint64_t id) const
@@ -80,7 +86,7 @@ namespace spall::dem
     }
     std::size_t size () const { return contacts.size (); }
 
-    /** After DEs have changed rank: keeps those of the @p n_owned DEs with ids @p ids. Collective. */
+    /** After DEs have changed rank: keeps those of the @p n_owned DEs with ids @p ids (the DEs' ids, not the slots'). Collective. */
     void
     redistribute (const std::uint64_t *ids, const std::size_t n_owned)
     {
@@ -89,7 +95,7 @@ namespace spall::dem
       std::sort (owned.begin (), owned.end ());
       contacts.clear ();
       for (const Contact &c : all)
-        if (std::binary_search (owned.begin (), owned.end (), c.id))
+        if (std::binary_search (owned.begin (), owned.end (), c.id / slots))
           contacts.push_back (c);
       std::sort (contacts.begin (), contacts.end (), [] (const Contact &a, const Contact &b) { return a.id < b.id; });
     }
@@ -103,6 +109,7 @@ namespace spall::dem
       std::uint64_t id;
       Vec3 shear;
     };
+    std::uint64_t slots = 1;
     /** The contacts of the last step sorted by id, and those being made (reused memory). */
     std::vector<Contact> contacts, next_contacts;
   };

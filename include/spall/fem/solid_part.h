@@ -26,6 +26,7 @@ namespace dealii
 namespace spall::mesh
 {
   class HostMesh;
+  class Region;
 }
 
 namespace spall::fem
@@ -45,8 +46,12 @@ namespace spall::fem
    * displacements, velocities and reactions move to the new owners of their cells
    * (deal.II's SolutionTransfer) and everything the partition decides (the operator,
    * the lumped mass, the dof groups of the loads and probes) is made anew; layout()
-   * tells the interactions. It covers every cell of the host mesh; sharing the mesh
-   * with the DEM zone comes with the DEM–FE coupling.
+   * tells the interactions. It fills the cells of the host mesh whose centre lies in
+   * `Region` (every cell by default): the other cells are void, no stiffness and no
+   * mass, and their nodes that no filled cell shares keep a lumped mass of 0 and stay
+   * where they are (inverse mass 0, velocity 0), so that a DE block can sit on an FE
+   * slab of one host mesh. The void cells keep their dofs (what they cost: a share of
+   * the operator's loop, measured in `fem.md`); an FE_Nothing core is [coupling]'s.
    */
   class SolidPart : public time::FieldPart
   {
@@ -104,7 +109,29 @@ namespace spall::fem
     std::vector<unsigned int> owned_components () const;
     /** The coupling's weight w_F (empty without a coupling). */
     const PointWeight &coupling_weight () const { return fe_weight; }
-    double share_at (const base::Vec3 &x) const override { return fe_weight ? fe_weight (x) : 1.; }
+    double share_at (const base::Vec3 &x) const override;
+    /** Whether the solid fills the host-mesh cell of centre @p centre (`Region`). */
+    bool fills (const base::Vec3 &centre) const;
+    /** Whether it fills @p cell. */
+    template <typename CellIterator>
+    bool
+    fills_cell (const CellIterator &cell) const
+    {
+      const dealii::Point<3> c = cell->center ();
+      return fills (base::Vec3{c[0], c[1], c[2]});
+    }
+    const dealii::DoFHandler<3> &dof_handler_of () const { return dof_handler; }
+    /**
+     * The displacement and half-step velocity with the ghost entries of this rank's
+     * cells brought up to date (what a contact on the surface reads), until
+     * drop_motion_ghosts(). Collective.
+     */
+    void update_motion_ghosts ();
+    void drop_motion_ghosts ();
+    const Vector &displacement_vector () const { return u; }
+    const Vector &velocity_vector () const { return v; }
+    /** The lumped mass (0 at the nodes that only void cells hold). */
+    const Vector &mass_vector () const { return mass; }
 
     time::DofView dofs () override;
     std::vector<time::PointShape> locate (const std::vector<base::Vec3> &points,
@@ -131,6 +158,8 @@ namespace spall::fem
     /** The imposed dofs' groups and inverse masses, the loads' and probes' dofs. Collective. */
     void select_dofs ();
     void compute_lumped_mass ();
+    /** Refuses a `Region` that cuts a cell or fills none. Collective. */
+    void check_region_follows_cells (const std::string &scene_file) const;
     /** Adds @p cell's lumped masses weighted by w_F to @p weighted (@p cell_mass: unweighted). */
     void add_weighted_masses (const dealii::FEValues<3> &values, const dealii::DoFHandler<3>::active_cell_iterator &cell,
                               const std::vector<dealii::types::global_dof_index> &cell_dofs,
@@ -155,6 +184,10 @@ namespace spall::fem
     std::unique_ptr<dealii::FESystem<3>> fe;
     dealii::DoFHandler<3> dof_handler;
     ElasticityOperator elasticity;
+    /** The weight on the solid's energy: `Region`'s indicator times w_F; empty when neither. */
+    PointWeight energy_weight () const;
+    /** The cells the solid fills (`Region`); null: every cell. */
+    std::shared_ptr<const mesh::Region> region;
     /** The coupling's w_F and mass floor (weight_for_coupling); empty without one. */
     PointWeight fe_weight;
     double mass_floor = 0.;

@@ -1,16 +1,19 @@
 #pragma once
 
+#include <spall/bars/rotation.h>
 #include <spall/base/vec3.h>
 #include <spall/dem/wall_shape.h>
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace spall::rigid
 {
   using base::Vec3;
+  class TriangleSurface;
 
   /** Volume, centre and principal moments of a shape of unit density, in its own frame. */
   struct MassProperties
@@ -30,7 +33,9 @@ namespace spall::rigid
    * - cylinder of `radius` and `length` along z, its tail a flat end, its nose (at +z)
    *   flat, hemispherical (a radius-R cap, part of the length) or a tangent ogive of
    *   radius `ogive_calibres` × 2R (the CRH of ballistics; nose length
-   *   sqrt(ρ² − (ρ − R)²)), the missiles and falling drums of impact tests.
+   *   sqrt(ρ² − (ρ − R)²)), the missiles and falling drums of impact tests;
+   * - mesh: a closed triangulated surface read from gmsh (TriangleSurface), in its
+   *   principal frame (frame_axes() gives the file's): an engine, a cask, a rock.
    * A cylinder is a revolved profile of segments and one arc, so that its distance and
    * its mass properties are those of a plane curve: exact distances, and integrals
    * by Gauss rules on the arc's angle (smooth to the tip, where r(z) is not).
@@ -42,7 +47,8 @@ namespace spall::rigid
     {
       sphere,
       box,
-      cylinder
+      cylinder,
+      mesh
     };
     enum class Nose
     {
@@ -54,6 +60,10 @@ namespace spall::rigid
     static BodyShape sphere (double radius);
     static BodyShape box (const Vec3 &half_size);
     static BodyShape cylinder (double radius, double length, Nose nose, double ogive_calibres);
+    /** A closed surface mesh (@p file names it in describe()), in its principal frame. */
+    static BodyShape mesh (std::shared_ptr<const TriangleSurface> surface, const std::string &file);
+    /** A mesh's principal axes in its file's frame (columns); the identity for the others. */
+    bars::Mat3 frame_axes () const;
 
     /**
      * Where point @p x of the body's frame is: distance to the surface (negative inside)
@@ -85,6 +95,8 @@ namespace spall::rigid
     double nose_length () const;
 
     Kind shape_kind = Kind::sphere;
+    std::shared_ptr<const TriangleSurface> mesh_surface;
+    std::string mesh_file;
     Nose nose = Nose::flat;
     double radius = 0., length = 0., ogive_calibres = 0.;
     Vec3 half_size;

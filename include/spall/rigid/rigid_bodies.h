@@ -44,6 +44,10 @@ namespace spall::rigid
     Vec3 last_reaction, last_reaction_moment;
     /** ∫ F dt of the interactions' forces (the contacts') since t = 0. */
     Vec3 impulse;
+    /** Its material's elastic constants, for the Hertz contact of two bodies. */
+    double youngs_modulus = 210e9, poisson_ratio = 0.3;
+    /** Whether its translation is held whole (every component imposed). */
+    bool held () const { return imposed[0] && imposed[1] && imposed[2]; }
   };
 
   /**
@@ -122,7 +126,8 @@ namespace spall::rigid
     Vec3 interaction_force (const std::size_t b) const { return shared_force[b].value (); }
 
   private:
-    void read_body (dealii::ParameterHandler &prm, const std::string &name, const std::string &where);
+    void read_body (dealii::ParameterHandler &prm, const std::string &name, const std::string &where,
+                    const std::string &scene_file);
     /** Sets the body's velocity components that its imposed motion fixes, for time @p t. */
     void impose (std::size_t b, double t);
     /** The angular momentum of body @p b spinning at @p omega. */

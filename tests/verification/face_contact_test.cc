@@ -1,0 +1,69 @@
+// The contact of the DEs with the FE solid's faces ([impact]): a bonded DE block
+// dropped on a free FE slab keeps the momentum of the two to round-off and the energy
+// to the step's error; a DE slides down an FE face under tilted gravity at
+// the rates of Coulomb friction, across the facets it starts between.
+#include <spall/dem/dem_part.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "scene_runner.h"
+
+namespace
+{
+  using spall::testing::read_scene;
+  using spall::testing::SceneRun;
+  
+  TEST (Contact, DeBlockOnAnFeSlabKeepsMomentumAndEnergy)
+  {
+    SceneRun run ("de_block_on_fe_slab", read_scene ("de_block_on_fe_slab.prm"));
+    run.run ();
+    const auto contacts = run.column ("contact: Contact contacts");
+    EXPECT_GT (*std::max_element (contacts.begin (), contacts.end ()), 30.) << "the block's bottom layer lands";
+    EXPECT_EQ (contacts.back (), 0.) << "and leaves";
+    const double p0 = run.column ("dem: momentum z").front ();
+    for (const char axis : {'x', 'y', 'z'})
+      {
+        const std::string a (1, axis);
+        const auto des = run.column ("dem: momentum " + a), solid = run.column ("solid: momentum " + a);
+        double worst = 0.;
+        for (std::size_t row = 0; row < des.size (); ++row)
+          worst = std::max (worst, std::abs (des[row] + solid[row] - (axis == 'z' ? p0 : 0.)));
+        // The solid's internal forces sum to zero only to round-off, step after step.
+        std::cout << "momentum " << axis << ": off by " << worst / std::abs (p0) << " of the block's at most\n";
+        EXPECT_LT (worst, 1e-11 * std::abs (p0)) << axis;
+      }
+    EXPECT_LT (run.column ("solid: momentum z").back (), p0) << "the slab took more than the block brought: it rebounds";
+    // The penalty springs open and close within steps (measured: 1.5e-4 of the impact's
+    // energy at most at c = 0.2, 6.9e-3 at 0.4, 2.1e-2 at 0.8).
+    const auto error = run.column ("energy balance error");
+    double worst = 0.;
+    for (const double e : error)
+      worst = std::max (worst, std::abs (e));
+    const double incident = run.column ("kinetic translational").front ();
+    std::cout << "largest energy error " << worst / incident << " of the impact's\n";
+    EXPECT_LT (worst, 1e-3 * incident);
+  }
+
+  TEST (Contact, DeSlidesDownAnFeFaceAtTheCoulombRate)
+  {
+    SceneRun run ("de_on_fe_incline", read_scene ("de_on_fe_incline.prm"));
+    run.run ();
+    const double g = 9.81, sine = 0.5, cosine = std::sqrt (0.75), R = 0.002, mu = 0.1;
+    const auto &p = run.scene->find_part<spall::dem::DemPart> ().store ();
+    const auto t = run.column ("time"), px = run.column ("dem: momentum x");
+    const std::size_t from = t.size () / 4;
+    const double a = (px.back () - px[from]) / (t.back () - t[from]) / p.mass[0];
+    const double spin = p.angular_velocity[0].y, spin_expected = 5. * mu * g * cosine / (2. * R) * t.back ();
+    const double scale = run.column ("kinetic translational").back () + run.column ("dissipated: friction").back ();
+    std::cout << "on an FE face: a = " << a << " m/s^2 against g (sin - mu cos) = " << g * (sine - mu * cosine)
+              << "; spin " << spin << " rad/s against " << spin_expected << "; ledger "
+              << run.column ("energy balance error").back () / scale << " of its energy\n";
+    EXPECT_NEAR (a, g * (sine - mu * cosine), 0.01 * g * (sine - mu * cosine));
+    EXPECT_NEAR (spin, spin_expected, 0.01 * spin_expected);
+    EXPECT_LT (std::abs (run.column ("energy balance error").back ()), 1e-6 * scale) << "friction booked in the ledger";
+  }
+} // namespace
