@@ -25,10 +25,10 @@ namespace spall::contact
     const dealii::MappingQ1<3> mapping;
     std::vector<dealii::types::global_dof_index> cell_dofs (fe.n_dofs_per_cell ());
     for (const auto &cell : dofs.active_cell_iterators ())
-      if (cell->is_locally_owned () && solid.fills_cell (cell))
+      if (cell->is_locally_owned ())
         for (const unsigned int f : cell->face_indices ())
           {
-            if (!cell->at_boundary (f) && solid.fills_cell (cell->neighbor (f)))
+            if (!solid.on_surface (cell, f))
               continue;
             // Face f lies at coordinate d = side of the unit cell; (a, b) run along the
             // other two axes in increasing order, so that e_a × e_b = ±e_d.

@@ -461,11 +461,11 @@ namespace spall::fem
     std::size_t n_faces = 0;
     for (const auto &cell : cells_in_global_order (dof_handler))
       for (const unsigned int f : cell->face_indices ())
-        if (cell->face (f)->at_boundary ())
+        if (on_surface (cell, f))
           {
             const auto centre = cell->face (f)->center ();
             const base::Vec3 x{centre[0], centre[1], centre[2]};
-            if (!region.contains (x) || !fills_cell (cell))
+            if (!region.contains (x))
               continue;
             base::check_input (!fe_weight || fe_weight (x) > 0.,
                                load.where + ": region '" + load.region + "' holds a boundary face at " +

@@ -48,6 +48,25 @@ namespace
     EXPECT_LT (worst, 1e-3 * incident);
   }
 
+  TEST (Contact, APressureOnAFaceAgainstTheVoidPushesTheSlab)
+  {
+    // The slab of de_block_on_fe_slab.prm alone, free, a pressure on its top face (against
+    // the void cells above it): its momentum grows at p A.
+    const double p = 1e5, area = 0.04 * 0.04;
+    SceneRun run ("pressure_on_a_void_face",
+                  "subsection Simulation\n set End time = 1e-4\nend\nsubsection Mesh\n set Upper corner = 0.04, 0.04, 0.04\n"
+                  " set Subdivisions = 4, 4, 4\nend\nsubsection Solid\n set Region = box -1 -1 -1 1 1 0.01\n"
+                  " subsection Surface load\n  set Region = box -1 -1 0.009 1 1 0.011\n  set Pressure = 1e5\n end\nend\n"
+                  "subsection Output\n set History interval = 0\n set Frame interval = 0\nend\n");
+    run.run ();
+    const auto t = run.column ("time"), pz = run.column ("solid: momentum z");
+    const double dt = t[1] - t[0];
+    std::cout << "pressure on the void face: momentum " << pz.back () << " against -p A t = " << -p * area * t.back ()
+              << " (one step's impulse " << p * area * dt << ")\n";
+    EXPECT_NEAR (pz.back (), -p * area * t.back (), p * area * dt);
+    EXPECT_LT (pz.back (), -0.9 * p * area * t.back ());
+  }
+
   TEST (Contact, DeSlidesDownAnFeFaceAtTheCoulombRate)
   {
     SceneRun run ("de_on_fe_incline", read_scene ("de_on_fe_incline.prm"));

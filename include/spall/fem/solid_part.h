@@ -120,6 +120,13 @@ namespace spall::fem
       const dealii::Point<3> c = cell->center ();
       return fills (base::Vec3{c[0], c[1], c[2]});
     }
+    /** Whether face @p f of @p cell is on the solid's surface: a filled cell's, on the mesh's boundary or against a void cell. */
+    template <typename CellIterator>
+    bool
+    on_surface (const CellIterator &cell, const unsigned int f) const
+    {
+      return fills_cell (cell) && (cell->at_boundary (f) || !fills_cell (cell->neighbor (f)));
+    }
     const dealii::DoFHandler<3> &dof_handler_of () const { return dof_handler; }
     /**
      * The displacement and half-step velocity with the ghost entries of this rank's
