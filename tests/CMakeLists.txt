@@ -117,6 +117,8 @@ add_mpi_comparison(de_block_on_fe_slab tests/verification/de_block_on_fe_slab.pr
 add_mpi_comparison(block_on_fe_slab tests/mpi/block_on_fe_slab.prm)
 add_mpi_comparison(spheres_on_supported_block tests/mpi/spheres_on_supported_block.prm)
 add_mpi_comparison(pad_block tests/verification/pad_block.prm)
+# Shells ([shell]): owned and ghost cells computed in one order on every rank.
+add_mpi_comparison(shell_roof tests/mpi/shell_roof.prm)
 add_test(NAME mpi/same_packing/layered_packing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_packing.sh $<TARGET_FILE:spall>
                  ${PROJECT_SOURCE_DIR}/tests/mpi/layered_packing.prm ${CMAKE_CURRENT_BINARY_DIR}/mpi_output/same_packing 2,3,4)
@@ -186,12 +188,22 @@ add_restart_test(block_on_fe_slab tests/mpi/block_on_fe_slab.prm 3 mpi)
 add_restart_test(spheres_on_supported_block tests/mpi/spheres_on_supported_block.prm 2 mpi)
 add_restart_test(de_block_on_fe_slab tests/verification/de_block_on_fe_slab.prm 1 verification)
 add_restart_test(pad_block tests/verification/pad_block.prm 2 mpi)
+# The shell's cell states (stresses through the thickness, hourglass and drilling springs).
+add_restart_test(shell_roof tests/mpi/shell_roof.prm 1 verification)
+add_restart_test(shell_roof tests/mpi/shell_roof.prm 3 mpi)
 # spall study stability on the one-link oscillator: its limit is c_stab = 1 (label unit).
 add_test(NAME cli/study_stability
          COMMAND spall study stability ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.prm
                  --output ${CMAKE_CURRENT_BINARY_DIR}/cli_output/study_stability --tolerance 0.005)
 set_tests_properties(cli/study_stability PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "measured stability limit: c_stab = 1\\.00[0-4]")
+# The shell's element step bounds the assembly's ([shell]): the measured limit lies in
+# [1, 1.04) (1.016 when it was written).
+add_test(NAME cli/shell_stability
+         COMMAND spall study stability ${CMAKE_CURRENT_SOURCE_DIR}/mpi/shell_roof.prm
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/cli_output/shell_stability --tolerance 0.01 --largest-factor 2)
+set_tests_properties(cli/shell_stability PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "measured stability limit: c_stab = 1\\.0[0-3]")
 # spall study sweep: table, plots, reuse, refusal, runs on two ranks (label mpi).
 add_test(NAME cli/study_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_sweep.sh $<TARGET_FILE:spall>

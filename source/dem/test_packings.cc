@@ -45,8 +45,12 @@ namespace spall::dem
     const double r_max = radius_ratio * r_min;
     std::mt19937_64 random (seed);
     std::uniform_real_distribution<double> unit (0., 1.);
-    // A fixed grid of cells of size 2 R_max; each stores the spheres whose centre it holds.
-    const double h = 2. * r_max;
+    // A fixed grid of cells of at least 2 R_max; each stores the spheres whose centre it
+    // holds. Not finer than one sphere of the target per cell: tiny radii in a large box
+    // would ask for billions of empty cells.
+    const double volume = (upper.x - lower.x) * (upper.y - lower.y) * (upper.z - lower.z);
+    const double per_sphere = volume / static_cast<double> (std::max<std::size_t> (n_target, 1));
+    const double h = std::max (2. * r_max, std::cbrt (per_sphere));
     int n[3];
     for (unsigned int d = 0; d < 3; ++d)
       n[d] = std::max (1, static_cast<int> (std::ceil ((upper[d] - lower[d]) / h)));

@@ -8,18 +8,20 @@
 
 namespace spall::fem
 {
-  std::vector<dealii::DoFHandler<3>::active_cell_iterator>
-  cells_in_global_order (const dealii::DoFHandler<3> &dofs)
+  template <int dim, int spacedim>
+  std::vector<typename dealii::DoFHandler<dim, spacedim>::active_cell_iterator>
+  cells_in_global_order (const dealii::DoFHandler<dim, spacedim> &dofs)
   {
-    std::vector<dealii::DoFHandler<3>::active_cell_iterator> cells;
+    using Iterator = typename dealii::DoFHandler<dim, spacedim>::active_cell_iterator;
+    std::vector<Iterator> cells;
     for (const auto &cell : dofs.active_cell_iterators ())
       if (cell->is_locally_owned () || cell->is_ghost ())
         cells.push_back (cell);
     // By coarse cell index, then down the tree: the order the cells of a coarse mesh are
     // numbered in, and the dofs with them (p4est's tree order, CellId's, would jump
     // about the dofs of a subdivided box and slow K x by a third).
-    auto key = [] (const dealii::DoFHandler<3>::active_cell_iterator &cell) {
-      dealii::TriaIterator<dealii::CellAccessor<3>> coarse = cell;
+    auto key = [] (const Iterator &cell) {
+      dealii::TriaIterator<dealii::CellAccessor<dim, spacedim>> coarse = cell;
       while (coarse->level () > 0)
         coarse = coarse->parent ();
       const auto path = cell->id ().get_child_indices ();
@@ -29,18 +31,27 @@ namespace spall::fem
     for (std::size_t c = 0; c < cells.size (); ++c)
       keyed.emplace_back (key (cells[c]), c);
     std::sort (keyed.begin (), keyed.end ());
-    std::vector<dealii::DoFHandler<3>::active_cell_iterator> ordered;
+    std::vector<Iterator> ordered;
     for (const auto &entry : keyed)
       ordered.push_back (cells[entry.second]);
     return ordered;
   }
 
+  template <int dim, int spacedim>
   void
-  initialize_relevant_vector (const dealii::DoFHandler<3> &dofs, dealii::LinearAlgebra::distributed::Vector<double> &v)
+  initialize_relevant_vector (const dealii::DoFHandler<dim, spacedim> &dofs,
+                              dealii::LinearAlgebra::distributed::Vector<double> &v)
   {
     v.reinit (dofs.locally_owned_dofs (), dealii::DoFTools::extract_locally_relevant_dofs (dofs),
               dofs.get_communicator ());
   }
+
+  template std::vector<dealii::DoFHandler<3>::active_cell_iterator> cells_in_global_order (const dealii::DoFHandler<3> &);
+  template std::vector<dealii::DoFHandler<2, 3>::active_cell_iterator>
+  cells_in_global_order (const dealii::DoFHandler<2, 3> &);
+  template void initialize_relevant_vector (const dealii::DoFHandler<3> &, dealii::LinearAlgebra::distributed::Vector<double> &);
+  template void initialize_relevant_vector (const dealii::DoFHandler<2, 3> &,
+                                            dealii::LinearAlgebra::distributed::Vector<double> &);
 
   void
   copy_owned (const dealii::LinearAlgebra::distributed::Vector<double> &sums,

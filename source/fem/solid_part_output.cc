@@ -2,6 +2,7 @@
 #include <deal.II/numerics/data_out.h>
 
 #include <spall/base/exceptions.h>
+#include <spall/fem/data_out_frame.h>
 #include <spall/fem/solid_part.h>
 #include <spall/fem/stress_postprocessor.h>
 #include <spall/io/archive.h>
@@ -34,26 +35,9 @@ namespace spall::fem
     out.add_data_vector (v, std::vector<std::string> (3, "velocity"), dealii::DataOut<3>::type_dof_data, vector);
     out.add_data_vector (u, stress);
     out.build_patches (degree);
-    // Uncompressed, as the DE output: frames of one size, which the start-up estimate
-    // of the output and plain readers rely on.
-    dealii::DataOutBase::VtkFlags flags (time, index, true, dealii::DataOutBase::VtkFlags::no_compression);
-    // Without the date: a restarted run writes the same bytes as an uninterrupted one.
-    flags.print_date_and_time = false;
-    out.set_flags (flags);
-    // Each file under a temporary name, then renamed: a crash never leaves a half frame.
-    const std::vector<std::string> pieces = frames.piece_names (index, parallel::n_ranks ());
-    std::ostringstream text;
-    out.write_vtu (text);
-    io::write_file_atomically (directory + "/" + pieces[parallel::this_rank ()], text.str ());
+    write_data_out_frame (out, frames, directory, index, time);
     u.zero_out_ghost_values ();
     v.zero_out_ghost_values ();
-    if (parallel::this_rank () != 0)
-      return;
-    std::ostringstream record;
-    out.write_pvtu_record (record, pieces);
-    const std::string file = frames.frame_name (index) + ".pvtu";
-    io::write_file_atomically (directory + "/" + file, record.str ());
-    frames.record (directory, time, file);
   }
 
   std::vector<std::string>

@@ -11,6 +11,7 @@
 #include <spall/contact/solid_rigid_contact.h>
 #include <spall/coupling/dem_fe_coupling.h>
 #include <spall/dem/dem_part.h>
+#include <spall/fem/shell_part.h>
 #include <spall/fem/solid_part.h>
 #include <spall/mesh/region.h>
 #include <spall/projectile/crushable_pad.h>
@@ -142,6 +143,14 @@ namespace spall::scene
         return std::make_unique<rigid::RigidBodies> (b.prm, b.contents, b.scene_file);
       };
       rows.push_back (rigid);
+
+      WiringRow shell;
+      shell.subsection = "Shell";
+      shell.declare = fem::ShellPart::declare_parameters;
+      shell.make_part = [] (SceneBuild &b) -> std::unique_ptr<time::Part> {
+        return std::make_unique<fem::ShellPart> (b.prm, b.contents, b.meshes, b.scene_file, b.size_limit.max_cells ());
+      };
+      rows.push_back (shell);
 
       WiringRow coupling;
       coupling.subsection = "Coupling";

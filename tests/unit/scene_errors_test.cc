@@ -494,3 +494,92 @@ namespace
     EXPECT_NE (m.find ("the 'Coupling' ties the DEs to the solid already"), std::string::npos) << m;
   }
 } // namespace
+
+namespace
+{
+  /** A gmsh 2.2 file of quadrilaterals beside the test's scene: @p nodes "x y z" lines, @p quads "a b c d" lines. */
+  std::string
+  quad_mesh (const std::string &name, const std::vector<std::string> &nodes, const std::vector<std::string> &quads)
+  {
+    const auto dir = std::filesystem::temp_directory_path () / "spall_scene_errors" /
+                     ::testing::UnitTest::GetInstance ()->current_test_info ()->name ();
+    std::filesystem::create_directories (dir);
+    const std::string path = (dir / name).string ();
+    std::ofstream out (path);
+    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" << nodes.size () << "\n";
+    for (std::size_t n = 0; n < nodes.size (); ++n)
+      out << n + 1 << " " << nodes[n] << "\n";
+    out << "$EndNodes\n$Elements\n" << quads.size () << "\n";
+    for (std::size_t q = 0; q < quads.size (); ++q)
+      out << q + 1 << " 3 2 1 1 " << quads[q] << "\n";
+    out << "$EndElements\n";
+    return path;
+  }
+
+  std::string
+  shell_piece (const std::string &entries)
+  {
+    return "subsection Shell\n subsection Piece\n" + entries + " end\nend\n";
+  }
+
+  TEST (SceneErrors, ShellPiecesAreRefusedWithTheEntryToChange)
+  {
+    std::string m = error_of ("subsection Shell\nend\n");
+    EXPECT_NE (m.find ("subsection 'Shell': a shell needs at least one subsection 'Piece'"), std::string::npos) << m;
+    m = error_of (shell_piece ("  set Subdivisions = 16, 16\n  set Thickness = 0.1\n"));
+    EXPECT_NE (m.find ("subsection 'Shell/Piece', entry 'Thickness': 0.1 m is more than the shortest edge of the "
+                       "cell of centre"), std::string::npos) << m;
+    m = error_of (shell_piece ("  set Edge 2 = 2, 0, 0\n"));
+    EXPECT_NE (m.find ("entries 'Edge 1' and 'Edge 2': they must span a plane"), std::string::npos) << m;
+    m = error_of (shell_piece ("  set Geometry = cylinder\n  set Angle from = 30\n  set Angle to = 20\n"));
+    EXPECT_NE (m.find ("entries 'Angle from' and 'Angle to': 'Angle to' must exceed 'Angle from'"), std::string::npos) << m;
+    m = error_of (shell_piece ("  set Geometry = cylinder\n  set Angle zero direction = 0, 0, 2\n"));
+    EXPECT_NE (m.find ("entry 'Angle zero direction': it must not be parallel to the axis"), std::string::npos) << m;
+    m = error_of (shell_piece ("  set Geometry = mesh\n"));
+    EXPECT_NE (m.find ("entry 'Mesh file': 'Geometry = mesh' needs a gmsh file"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, ShellMeshesMustBeOrientedAndFlat)
+  {
+    const std::vector<std::string> square = {"0 0 0", "1 0 0", "1 1 0", "0 1 0", "2 0 0", "2 1 0"};
+    // The second cell runs along the shared edge (2-3) in the direction of the first.
+    std::string m = error_of (shell_piece ("  set Geometry = mesh\n  set Thickness = 0.01\n  set Mesh file = " +
+                                           quad_mesh ("flipped.msh", square, {"1 2 3 4", "2 3 6 5"}) + "\n"));
+    EXPECT_NE (m.find ("and its neighbour run along their shared edge in the same direction: their normals are opposite"),
+               std::string::npos) << m;
+    const std::vector<std::string> warped = {"0 0 0", "1 0 0", "1 1 0.3", "0 1 0"};
+    m = error_of (shell_piece ("  set Geometry = mesh\n  set Thickness = 0.01\n  set Mesh file = " +
+                               quad_mesh ("warped.msh", warped, {"1 2 3 4"}) + "\n"));
+    EXPECT_NE (m.find ("is warped by 0.0513 (corners' distance from their mean plane over the mean diagonal), above "
+                       "'Warping limit' = 0.05"), std::string::npos) << m;
+  }
+
+  TEST (SceneErrors, ShellSupportsNameTheirComponentsAndNodes)
+  {
+    const std::string piece = " subsection Piece\n  set Thickness = 0.01\n end\n";
+    std::string m = error_of ("subsection Shell\n" + piece + " subsection Imposed velocity\n  set Components = x, w\n end\nend\n");
+    EXPECT_NE (m.find ("subsection 'Shell/Imposed velocity', entry 'Components': 'w' is not a shell component (allowed: "
+                       "'none' or a list of x, y, z, rx, ry, rz)"), std::string::npos) << m;
+    m = error_of ("subsection Shell\n" + piece + " subsection Point load\n  set Region = sphere 5 5 5 0.1\n end\nend\n");
+    EXPECT_NE (m.find ("subsection 'Shell/Point load', entry 'Region': region 'sphere 5 5 5 0.1' holds no node of the shell"),
+               std::string::npos) << m;
+    m = error_of ("subsection Shell\n" + piece + " subsection Imposed velocity\n  set Region = box -1 -1 -1 0.6 2 1\n end\n"
+                  " subsection Imposed velocity 2\n  set Region = box 0.4 -1 -1 2 2 1\n end\nend\n");
+    EXPECT_NE (m.find ("a node is already driven by another imposed velocity"), std::string::npos) << m;
+  }
+} // namespace
+
+namespace
+{
+  TEST (SceneErrors, ShellSteelNamesItsPlasticityEntries)
+  {
+    std::string m = error_of (shell_piece ("  set Young's modulus = 1e8\n  set Yield stress = 2e8\n"));
+    EXPECT_NE (m.find ("subsection 'Shell/Piece', entry 'Yield stress': 2e+08 Pa is not below 'Young's modulus' "
+                       "(1e+08 Pa)"), std::string::npos) << m;
+    m = error_of (shell_piece ("  set Yield stress = 250e6\n  set Hardening modulus = 300e9\n"));
+    EXPECT_NE (m.find ("entry 'Hardening modulus': 3e+11 Pa is not below 'Young's modulus'"), std::string::npos) << m;
+    m = error_of (shell_piece ("  set Cowper-Symonds D = 40.4\n"));
+    EXPECT_NE (m.find ("entries 'Hardening modulus' and 'Cowper-Symonds D': they shape a plastic steel; set its "
+                       "'Yield stress' too"), std::string::npos) << m;
+  }
+} // namespace

@@ -26,7 +26,7 @@ namespace
     std::vector<std::string> order;
     for (const auto &row : table)
       order.push_back (row.subsection);
-    EXPECT_EQ (order, (std::vector<std::string>{"DEM", "Solid", "Bars", "Rigid body", "Coupling", "Bond", "Tie",
+    EXPECT_EQ (order, (std::vector<std::string>{"DEM", "Solid", "Bars", "Rigid body", "Shell", "Coupling", "Bond", "Tie",
                                                  "Contact", "Riera load", "Pad"}));
 
     // A row that needs a part below it, or a part after an interaction, is refused.

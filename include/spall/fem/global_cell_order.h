@@ -19,11 +19,14 @@ namespace spall::fem
    * terms are computed twice (on their owner too), a layer of cells per rank.
    */
 
-  /** The locally owned and ghost cells of @p dofs, in the one order every rank takes. */
-  std::vector<dealii::DoFHandler<3>::active_cell_iterator> cells_in_global_order (const dealii::DoFHandler<3> &dofs);
+  /** The locally owned and ghost cells of @p dofs, in the one order every rank takes (volumes and shells). */
+  template <int dim, int spacedim>
+  std::vector<typename dealii::DoFHandler<dim, spacedim>::active_cell_iterator>
+  cells_in_global_order (const dealii::DoFHandler<dim, spacedim> &dofs);
 
   /** A vector over the owned dofs and every dof of the ghost cells (locally relevant). */
-  void initialize_relevant_vector (const dealii::DoFHandler<3> &dofs,
+  template <int dim, int spacedim>
+  void initialize_relevant_vector (const dealii::DoFHandler<dim, spacedim> &dofs,
                                    dealii::LinearAlgebra::distributed::Vector<double> &v);
 
   /**

@@ -83,6 +83,13 @@ namespace spall::scene
     {
       return registry.find_one<T> ();
     }
+    /** The same, to set a part's state before the run (a test's initial mode shape). */
+    template <typename T>
+    T &
+    find_part ()
+    {
+      return registry.find_one<T> ();
+    }
     const std::string &output_directory () const { return settings.directory; }
     double wall_time () const { return wall_seconds; }
 

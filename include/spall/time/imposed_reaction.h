@@ -64,6 +64,13 @@ namespace spall::time
       power += base::dot (now + last, angular_velocity);
       last = now;
     }
+    /** The same for one rotational component of a point (a shell node's held rotation): its work only. */
+    void
+    add_moment (const double now, double &last, const double angular_velocity)
+    {
+      power += (now + last) * angular_velocity;
+      last = now;
+    }
     /** Ends the step: adds its work over @p dt (0 at t = 0). */
     void finish (const double dt) { work += 0.5 * dt * power; }
 
