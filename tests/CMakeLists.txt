@@ -45,7 +45,8 @@ foreach(scene ${SPALL_SCENES})
   set_tests_properties("study/${name}" PROPERTIES LABELS verification)
 endforeach()
 
-# Long validation runs (label validation, in the CI command: 8 minutes on one core).
+# Long validation runs (label validation, in the CI command: the RC beam 8 minutes and
+# the crushed tube 5 minutes, each on one core).
 # The high COST makes ctest start them first, so that they run beside the short tests
 # rather than after them.
 add_scene_tests(validation validation TIMEOUT 3600 COST 10000)
@@ -119,6 +120,9 @@ add_mpi_comparison(spheres_on_supported_block tests/mpi/spheres_on_supported_blo
 add_mpi_comparison(pad_block tests/verification/pad_block.prm)
 # Shells ([shell]): owned and ghost cells computed in one order on every rank.
 add_mpi_comparison(shell_roof tests/mpi/shell_roof.prm)
+# The shell in contact: the DEs on a plate's cells, a platen and the folds on each other.
+add_mpi_comparison(de_block_on_shell tests/mpi/de_block_on_shell.prm)
+add_mpi_comparison(shell_tube_fold tests/mpi/shell_tube_fold.prm)
 add_test(NAME mpi/same_packing/layered_packing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_packing.sh $<TARGET_FILE:spall>
                  ${PROJECT_SOURCE_DIR}/tests/mpi/layered_packing.prm ${CMAKE_CURRENT_BINARY_DIR}/mpi_output/same_packing 2,3,4)
@@ -191,6 +195,9 @@ add_restart_test(pad_block tests/verification/pad_block.prm 2 mpi)
 # The shell's cell states (stresses through the thickness, hourglass and drilling springs).
 add_restart_test(shell_roof tests/mpi/shell_roof.prm 1 verification)
 add_restart_test(shell_roof tests/mpi/shell_roof.prm 3 mpi)
+# The friction forces of the self-contact (by mesh vertex) and of the DEs on the shell.
+add_restart_test(shell_tube_fold tests/mpi/shell_tube_fold.prm 2 mpi)
+add_restart_test(de_block_on_shell tests/verification/de_block_on_shell.prm 1 verification)
 # spall study stability on the one-link oscillator: its limit is c_stab = 1 (label unit).
 add_test(NAME cli/study_stability
          COMMAND spall study stability ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.prm

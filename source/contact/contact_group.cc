@@ -22,6 +22,17 @@ namespace spall::contact
     return dt;
   }
 
+  double
+  ContactGroup::current_critical_time_step () const
+  {
+    // 0: unchanged; the smallest of the members that changed.
+    double dt = 0.;
+    for (const auto &m : members)
+      if (const double now = m->current_critical_time_step (); now > 0.)
+        dt = dt > 0. ? std::min (dt, now) : now;
+    return dt;
+  }
+
   void
   ContactGroup::prepare (const time::StepTime &step)
   {

@@ -29,13 +29,16 @@ namespace spall::contact
       {
         base::declare_string (prm, "Parts", "DEM, Rigid body",
                               "The two parts in contact, by their subsections: a 'Rigid body [N]' (a projectile, "
-                              "a support, a platen) and 'DEM' (the DEs) or 'Solid' (the FE solid's nodes).");
+                              "a support, a platen) and 'DEM' (the DEs), 'Solid' (the FE solid's nodes), 'Shell' "
+                              "(the shell's nodes) or another body; 'DEM' and 'Solid' or 'Shell' (the DEs on the "
+                              "faces); 'Shell, Shell' (the shell's self-contact: folds).");
         base::declare_double (prm, "Friction coefficient", 0.45, 0., 10., "-",
                               "Coulomb friction between the two (steel on concrete: 0.45).");
         base::declare_double (prm, "Stiffness factor", 1., 1e-6, 1e6, "-",
                               "Contact stiffness over the reference: with the DEs a link of the DE to its mirror "
-                              "image, with the solid 0.2 m omega_e^2 at a node of mass m (omega_e = 2/dt of its "
-                              "elements); the time step follows the stiffest contact.");
+                              "image, with the solid's or the shell's nodes 0.2 m omega_e^2 at a node of mass m "
+                              "(omega_e = 2/dt of its elements), in the shell's self-contact 0.025 m_min omega_e^2 (m_min its lightest node); the "
+                              "time step follows the stiffest contact.");
       }
     };
   } // namespace

@@ -195,12 +195,18 @@ namespace spall::fem
       }
     const TransverseHourglass shear = frame.transverse_hourglass ();
     std::array<double, 6> &hg = state.hourglass;
+    const std::array<double, 6> hg_before = hg;
+    const double rate_xi = shear.rate_xi (v, w), rate_eta = shear.rate_eta (v, w);
     hg[0] += dt * k.membrane * rate[0];
     hg[1] += dt * k.membrane * rate[1];
     hg[2] += dt * k.bending * rate[2];
     hg[3] += dt * k.bending * rate[3];
-    hg[4] += dt * k.transverse_xi * shear.rate_xi (v, w);
-    hg[5] += dt * k.transverse_eta * shear.rate_eta (v, w);
+    hg[4] += dt * k.transverse_xi * rate_xi;
+    hg[5] += dt * k.transverse_eta * rate_eta;
+    for (unsigned int j = 0; j < 4; ++j)
+      state.hourglass_work += 0.5 * (hg_before[j] + hg[j]) * dt * rate[j];
+    state.transverse_work +=
+      0.5 * dt * ((hg_before[4] + hg[4]) * rate_xi + (hg_before[5] + hg[5]) * rate_eta);
     // Drilling: each node's rotation about the normal follows the cell's in-plane spin.
     // Without it a node's rotation about its normal is free, and on a curved surface of
     // flat cells, where that axis is tilted in the neighbours, it frees their rotations
@@ -212,7 +218,9 @@ namespace spall::fem
     double drill_sum = 0.;
     for (unsigned int i = 0; i < 4; ++i)
       {
+        const double before = state.drilling[i];
         state.drilling[i] += dt * k_drill * (w[i].z - spin);
+        state.hourglass_work += 0.5 * (before + state.drilling[i]) * dt * (w[i].z - spin);
         drill_sum += state.drilling[i];
       }
     // The nodal forces and moments (A1.6) with the springs', back in global axes.
@@ -267,16 +275,10 @@ namespace spall::fem
                                  (2. * g);
         energy.elastic += density * 0.5 * t * rule.weight[p] * frame.area;
       }
-    const HourglassStiffness k = hourglass_stiffness (s, frame, t);
-    const std::array<double, 6> &hg = state.hourglass;
-    // ½ Q² / k per spring; the membrane and bending ones only with a coefficient r > 0.
-    if (s.hourglass > 0.)
-      energy.hourglass = 0.5 * ((hg[0] * hg[0] + hg[1] * hg[1]) / k.membrane + (hg[2] * hg[2] + hg[3] * hg[3]) / k.bending);
-    // The transverse springs are the shear's linear part: elastic energy, not a control's.
-    energy.elastic += 0.5 * (hg[4] * hg[4] / k.transverse_xi + hg[5] * hg[5] / k.transverse_eta);
-    if (s.drilling > 0.)
-      for (const double m : state.drilling)
-        energy.hourglass += 0.5 * m * m / (s.drilling * g * t * frame.area);
+    // The springs' work (ShellCellState); the transverse ones are the shear's linear
+    // part: elastic energy, not a control's.
+    energy.hourglass = state.hourglass_work;
+    energy.elastic += state.transverse_work;
     return energy;
   }
 

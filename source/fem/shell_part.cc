@@ -190,9 +190,37 @@ namespace spall::fem
         cells.push_back (c);
       }
     states.assign (cells.size (), {});
+    state_of_active.clear ();
     for (std::size_t c = 0; c < cells.size (); ++c)
-      states[c].thickness = pieces[cells[c].piece].section.thickness;
+      {
+        states[c].thickness = pieces[cells[c].piece].section.thickness;
+        state_of_active[cells[c].active_index] = c;
+      }
     n_global_cells = surface->n_global_active_cells ();
+  }
+
+  time::DofView
+  ShellPart::dofs ()
+  {
+    return {u.locally_owned_size (), u.begin (), v.begin (), force.begin (), mass.begin (), inverse_mass.begin ()};
+  }
+
+  void
+  ShellPart::update_motion_ghosts ()
+  {
+    u.update_ghost_values ();
+    v.update_ghost_values ();
+  }
+
+  std::vector<double>
+  ShellPart::owned_node_thickness () const
+  {
+    std::vector<double> thickness (node_of.size (), 0.);
+    for (const Cell &c : cells)
+      for (const unsigned int i : c.dof)
+        if (i < thickness.size ())
+          thickness[i] = std::max (thickness[i], pieces[c.piece].section.thickness);
+    return thickness;
   }
 
   void

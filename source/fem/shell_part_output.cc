@@ -62,7 +62,8 @@ namespace spall::fem
   std::vector<std::string>
   ShellPart::history_columns () const
   {
-    std::vector<std::string> columns = {"momentum x", "momentum y", "momentum z", "hourglass energy"};
+    std::vector<std::string> columns = {"momentum x", "momentum y", "momentum z", "hourglass energy",
+                                        "critical step now"};
     for (const auto &motion : imposed)
       for (const std::string &c : time::reaction_columns (motion.name))
         columns.push_back (c);
@@ -76,7 +77,7 @@ namespace spall::fem
   {
     const base::Vec3 p = momentum ();
     const ShellCellEnergy stored = stored_energy ();
-    std::vector<double> sums = {p.x, p.y, p.z, stored.hourglass, stored.elastic};
+    std::vector<double> sums = {p.x, p.y, p.z, stored.hourglass, stored.elastic, plastic_work};
     for (const auto &motion : imposed)
       for (unsigned int d = 0; d < 3; ++d)
         sums.push_back (motion.reaction.total ()[d]);
@@ -90,20 +91,22 @@ namespace spall::fem
       }
     parallel::sum_in_place (sums);
     values.insert (values.end (), sums.begin (), sums.begin () + 4);
-    values.insert (values.end (), sums.begin () + 5, sums.begin () + 5 + 3 * static_cast<long> (imposed.size ()));
-    const std::size_t probes_at = 5 + 3 * imposed.size ();
+    values.push_back (parallel::min (current_critical_time_step ()));
+    values.insert (values.end (), sums.begin () + 6, sums.begin () + 6 + 3 * static_cast<long> (imposed.size ()));
+    const std::size_t probes_at = 6 + 3 * imposed.size ();
     for (std::size_t k = 0; k < probes.size (); ++k)
       values.push_back (sums[probes_at + 2 * k] / sums[probes_at + 2 * k + 1]);
     // The hourglass and drilling springs hold energy the element does not have: past 10 %
-    // of what the shell stores, their modes are no longer small ripples (SHELLS.md A1.7).
-    const double share = sums[3] > 0. ? sums[3] / (sums[3] + sums[4]) : 0.;
+    // of the shell's internal energy (stored and plastic work), their modes are no longer
+    // small ripples (SHELLS.md A1.7).
+    const double share = sums[3] > 0. ? sums[3] / (sums[3] + sums[4] + sums[5]) : 0.;
     largest_hourglass_share = std::max (largest_hourglass_share, share);
     if (share > 0.1 && !hourglass_warned)
       {
         hourglass_warned = true;
         if (parallel::this_rank () == 0)
           std::cerr << "shell: warning: the hourglass and drilling springs hold " << share
-                    << " of the shell's stored energy, above 0.1: refine the mesh where it folds, or raise 'Hourglass "
+                    << " of the shell's internal energy, above 0.1: refine the mesh where it folds, or raise 'Hourglass "
                        "coefficient'\n";
       }
   }

@@ -2,6 +2,7 @@
 #include <spall/fem/shell_part.h>
 #include <spall/time/imposed_reaction.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace spall::fem
@@ -213,6 +214,29 @@ namespace spall::fem
     ledger.external_work += gravity_work.work_done ();
     ledger.dissipate (time::Dissipation::damping, damped);
     ledger.dissipate (time::Dissipation::plasticity, plastic_work);
+  }
+
+  namespace
+  {
+    /** A / L_max of a quadrilateral (its diagonals' cross product over two, its longest edge). */
+    double
+    cell_length (const std::array<base::Vec3, 4> &x)
+    {
+      double longest = 0.;
+      for (unsigned int n = 0; n < 4; ++n)
+        longest = std::max (longest, norm (x[(n + 1) % 4] - x[n]));
+      return 0.5 * norm (cross (x[2] - x[0], x[3] - x[1])) / longest;
+    }
+  } // namespace
+
+  double
+  ShellPart::current_critical_time_step () const
+  {
+    double shrunk = 1.;
+    for (const Cell &c : cells)
+      if (c.owned)
+        shrunk = std::min (shrunk, cell_length (positions (c)) / cell_length (c.reference));
+    return shrunk * element_time_step;
   }
 
   bool

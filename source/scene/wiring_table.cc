@@ -6,9 +6,12 @@
 #include <spall/bond/bond_interaction.h>
 #include <spall/contact/body_body_contact.h>
 #include <spall/contact/contact_group.h>
-#include <spall/contact/de_solid_contact.h>
+#include <spall/contact/de_face_contact.h>
 #include <spall/contact/de_rigid_contact.h>
-#include <spall/contact/solid_rigid_contact.h>
+#include <spall/contact/fe_rigid_contact.h>
+#include <spall/contact/shell_self_contact.h>
+#include <spall/contact/shell_surface.h>
+#include <spall/contact/solid_surface.h>
 #include <spall/coupling/dem_fe_coupling.h>
 #include <spall/dem/dem_part.h>
 #include <spall/fem/shell_part.h>
@@ -21,6 +24,7 @@
 #include <spall/tie/bar_solid_tie.h>
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
 namespace spall::scene
@@ -28,9 +32,10 @@ namespace spall::scene
   namespace
   {
     /**
-     * The contacts of a scene's `Contact` subsections: each names a rigid body and the
-     * DEs or the solid (the pairs built so far), checked here against the parts the
-     * scene has; one interaction per kind of pair, grouped when there are both.
+     * The contacts of a scene's `Contact` subsections: each names two of the DEs, the
+     * solid, the shell and the rigid bodies (the pairs built so far), checked here
+     * against the parts the scene has; one interaction per kind of pair, grouped when
+     * there are several.
      */
     std::unique_ptr<time::Interaction>
     make_contact (SceneBuild &b)
@@ -38,33 +43,24 @@ namespace spall::scene
       const std::vector<contact::ContactSettings> all = contact::ContactSettings::parse_all (b.prm, b.contents, b.scene_file);
       auto *des = b.registry.find<dem::DemPart> ("dem");
       auto *solid = b.registry.find<fem::SolidPart> ("solid");
+      auto *shell = b.registry.find<fem::ShellPart> ("shell");
       auto *bodies = b.registry.find<rigid::RigidBodies> ("rigid");
       auto is_body = [bodies] (const std::string &name) { return bodies && bodies->find (name) < bodies->size (); };
-      std::vector<contact::ContactSettings> with_des, with_solid;
-      std::vector<std::size_t> des_bodies, solid_bodies;
-      std::unique_ptr<contact::ContactSettings> face_pair;
+      // The pairs of each kind, and for those with a body, the body of each.
+      std::map<std::string, std::vector<contact::ContactSettings>> with_body;
+      std::map<std::string, std::vector<std::size_t>> body_of;
+      std::map<std::string, contact::ContactSettings> face_pair;
+      std::unique_ptr<contact::ContactSettings> self_pair;
       std::vector<contact::ContactSettings> body_pairs;
       std::vector<std::array<std::size_t, 2>> body_indices;
       for (const contact::ContactSettings &s : all)
         {
           for (const std::string &name : {s.first, s.second})
-            base::check_input ((name == "DEM" && des) || (name == "Solid" && solid) || is_body (name),
+            base::check_input ((name == "DEM" && des) || (name == "Solid" && solid) || (name == "Shell" && shell) ||
+                                 is_body (name),
                                s.where + ", entry 'Parts': '" + name + "' is not a part of the scene (a contact "
-                                 "names 'DEM', 'Solid' or one of its 'Rigid body [N]' subsections)");
+                                 "names 'DEM', 'Solid', 'Shell' or one of its 'Rigid body [N]' subsections)");
           const bool body_first = is_body (s.first), body_second = is_body (s.second);
-          if (!body_first && !body_second && s.first != s.second)
-            {
-              base::check_input (!face_pair, s.where + ", entry 'Parts': the DEs and the solid's faces are in "
-                                                       "contact already (" + (face_pair ? face_pair->where : "") + ")");
-              const auto &built = b.registry.interactions ();
-              base::check_input (std::none_of (built.begin (), built.end (), [] (const auto &i) {
-                                   return dynamic_cast<const coupling::DemFeCoupling *> (i.get ()) != nullptr;
-                                 }),
-                                 s.where + ", entry 'Parts': the 'Coupling' ties the DEs to the solid already; "
-                                           "a contact between them would push where the coupling holds");
-              face_pair = std::make_unique<contact::ContactSettings> (s);
-              continue;
-            }
           if (body_first && body_second)
             {
               const std::size_t first = bodies->find (s.first), second = bodies->find (s.second);
@@ -82,24 +78,58 @@ namespace spall::scene
                                                         : std::array<std::size_t, 2>{second, first});
               continue;
             }
-          base::check_input (body_first != body_second,
-                             s.where + ", entry 'Parts': contact between '" + s.first + "' and '" + s.second +
-                               "' is not built yet; spall has contact between a 'Rigid body' and 'DEM', 'Solid' or "
-                               "another 'Rigid body', and between 'DEM' and 'Solid'");
-          const std::string &other = body_first ? s.second : s.first;
-          const std::size_t body = bodies->find (body_first ? s.first : s.second);
-          (other == "DEM" ? with_des : with_solid).push_back (s);
-          (other == "DEM" ? des_bodies : solid_bodies).push_back (body);
+          if (body_first || body_second)
+            {
+              const std::string &other = body_first ? s.second : s.first;
+              with_body[other].push_back (s);
+              body_of[other].push_back (bodies->find (body_first ? s.first : s.second));
+              continue;
+            }
+          if (s.first == "Shell" && s.second == "Shell")
+            {
+              base::check_input (!self_pair, s.where + ", entry 'Parts': the shell's self-contact is set already (" +
+                                               (self_pair ? self_pair->where : "") + ")");
+              self_pair = std::make_unique<contact::ContactSettings> (s);
+              continue;
+            }
+          const bool de_face = s.first != s.second && (s.first == "DEM" || s.second == "DEM");
+          base::check_input (de_face, s.where + ", entry 'Parts': contact between '" + s.first + "' and '" + s.second +
+                                        "' is not built yet; spall has contact between a 'Rigid body' and 'DEM', "
+                                        "'Solid', 'Shell' or another 'Rigid body', between 'DEM' and 'Solid' or "
+                                        "'Shell', and of the shell with itself ('Shell, Shell')");
+          const std::string fe = s.first == "DEM" ? s.second : s.first;
+          base::check_input (!face_pair.count (fe), s.where + ", entry 'Parts': the DEs and the " +
+                                                      (fe == "Shell" ? "shell" : "solid's faces") +
+                                                      " are in contact already (" +
+                                                      (face_pair.count (fe) ? face_pair.at (fe).where : "") + ")");
+          const auto &built = b.registry.interactions ();
+          base::check_input (fe != "Solid" || std::none_of (built.begin (), built.end (), [] (const auto &i) {
+                               return dynamic_cast<const coupling::DemFeCoupling *> (i.get ()) != nullptr;
+                             }),
+                             s.where + ", entry 'Parts': the 'Coupling' ties the DEs to the solid already; "
+                                       "a contact between them would push where the coupling holds");
+          face_pair.emplace (fe, s);
         }
+      auto surface_of = [&] (const std::string &part) -> std::unique_ptr<contact::ContactSurface> {
+        if (part == "Shell")
+          return std::make_unique<contact::ShellSurface> (*shell);
+        return std::make_unique<contact::SolidSurface> (*solid);
+      };
       std::vector<std::unique_ptr<time::Interaction>> kinds;
-      if (!with_des.empty ())
-        kinds.push_back (std::make_unique<contact::DeRigidContact> (with_des, des_bodies, *des, des->elastic_law (), *bodies));
-      if (!with_solid.empty ())
-        kinds.push_back (std::make_unique<contact::SolidRigidContact> (with_solid, solid_bodies, *solid, *bodies));
+      if (with_body.count ("DEM"))
+        kinds.push_back (std::make_unique<contact::DeRigidContact> (with_body["DEM"], body_of["DEM"], *des,
+                                                                    des->elastic_law (), *bodies));
+      for (const std::string part : {"Solid", "Shell"})
+        if (with_body.count (part))
+          kinds.push_back (std::make_unique<contact::FeRigidContact> (with_body[part], body_of[part], surface_of (part), *bodies));
       if (!body_pairs.empty ())
         kinds.push_back (std::make_unique<contact::BodyBodyContact> (body_pairs, body_indices, *bodies));
-      if (face_pair)
-        kinds.push_back (std::make_unique<contact::DeSolidContact> (*face_pair, *des, des->elastic_law (), *solid));
+      for (const std::string part : {"Solid", "Shell"})
+        if (face_pair.count (part))
+          kinds.push_back (std::make_unique<contact::DeFaceContact> (face_pair.at (part), *des, des->elastic_law (),
+                                                                     surface_of (part)));
+      if (self_pair)
+        kinds.push_back (std::make_unique<contact::ShellSelfContact> (*self_pair, *shell));
       if (kinds.size () == 1)
         return std::move (kinds.front ());
       return std::make_unique<contact::ContactGroup> (std::move (kinds));

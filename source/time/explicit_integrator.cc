@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
 
 namespace spall::time
 {
@@ -156,6 +158,47 @@ namespace spall::time
       if (o->wants (state))
         o->observe (state, energies);
     guard.check (energies, finite, fastest_point (), state.step, state.time);
+    check_current_step (state);
+  }
+
+  void
+  ExplicitIntegrator::check_current_step (const StepState &state) const
+  {
+    // Central differences go unstable past the critical step, and a deformed part's may
+    // have fallen below the run's: stop before the energy does, saying what to change.
+    // Only where it has fallen by more than 2 % since the start: the estimate is a
+    // scaling of the start's (a shell's cell lengths), and a run set at a factor near or
+    // above 1 on purpose (`spall study stability`) is the watchdog's to judge.
+    double now = std::numeric_limits<double>::max ();
+    unsigned int which = 0;
+    for (unsigned int k = 0; k < parts.size () + interactions.size (); ++k)
+      {
+        const bool is_part = k < parts.size ();
+        const double step = is_part ? parts[k]->current_critical_time_step ()
+                                    : interactions[k - parts.size ()]->current_critical_time_step ();
+        if (step <= 0. || step >= now || step >= dt)
+          continue;
+        const double start = is_part ? parts[k]->critical_time_step () : interactions[k - parts.size ()]->critical_time_step ();
+        if (step < shortened_step_share * start)
+          {
+            now = step;
+            which = k;
+          }
+      }
+    parallel::broadcast (which, parallel::rank_of_max (-now));
+    now = parallel::min (now);
+    if (now >= dt)
+      return;
+    const std::string what = which < parts.size () ? "the " + parts[which]->name () + "'s elements"
+                                                    : "the " + interactions[which - parts.size ()]->name () +
+                                                        " of a deformed part";
+    std::ostringstream message;
+    message << "the run would go unstable at step " << state.step << " (t = " << state.time << " s): the critical step "
+            << "of " << what << " has fallen to " << now << " s as the part deformed (it was " << dt_crit
+            << " s for the scene at the start), below the step dt = " << dt << " s. Lower 'Time step factor' in "
+            << "subsection 'Simulation' (now " << settings.time_step_factor << ") below "
+            << settings.time_step_factor * now / dt << " and run again: a crushed shell's cells keep shortening.";
+    throw base::UnstableRun (message.str ());
   }
 
   FastestPoint

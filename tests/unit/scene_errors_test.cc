@@ -567,6 +567,24 @@ namespace
                   " subsection Imposed velocity 2\n  set Region = box 0.4 -1 -1 2 2 1\n end\nend\n");
     EXPECT_NE (m.find ("a node is already driven by another imposed velocity"), std::string::npos) << m;
   }
+
+  TEST (SceneErrors, ShellContactsNamePairsThatAreBuilt)
+  {
+    const std::string shell = "subsection Shell\n subsection Piece\n  set Thickness = 0.01\n end\nend\n";
+    std::string m = error_of (shell + "subsection Contact\n set Parts = Shell, Shell\nend\nsubsection Contact 2\n"
+                              " set Parts = Shell, Shell\nend\n");
+    EXPECT_NE (m.find ("subsection 'Contact 2', entry 'Parts': the shell's self-contact is set already ("),
+               std::string::npos) << m;
+    m = error_of (dem + shell + "subsection Contact\n set Parts = DEM, Shell\nend\nsubsection Contact 2\n"
+                  " set Parts = Shell, DEM\nend\n");
+    EXPECT_NE (m.find ("subsection 'Contact 2', entry 'Parts': the DEs and the shell are in contact already ("),
+               std::string::npos) << m;
+    m = error_of (dem + shell + "subsection Solid\nend\nsubsection Contact\n set Parts = Solid, Shell\nend\n");
+    EXPECT_NE (m.find ("entry 'Parts': contact between 'Solid' and 'Shell' is not built yet"), std::string::npos) << m;
+    m = error_of ("subsection Contact\n set Parts = Shell, DEM\nend\n" + dem);
+    EXPECT_NE (m.find ("entry 'Parts': 'Shell' is not a part of the scene (a contact names 'DEM', 'Solid', 'Shell'"),
+               std::string::npos) << m;
+  }
 } // namespace
 
 namespace

@@ -27,11 +27,7 @@ namespace
     const double p0 = run.column ("dem: momentum z").front ();
     for (const char axis : {'x', 'y', 'z'})
       {
-        const std::string a (1, axis);
-        const auto des = run.column ("dem: momentum " + a), solid = run.column ("solid: momentum " + a);
-        double worst = 0.;
-        for (std::size_t row = 0; row < des.size (); ++row)
-          worst = std::max (worst, std::abs (des[row] + solid[row] - (axis == 'z' ? p0 : 0.)));
+        const double worst = spall::testing::worst_momentum_offset (run, {"dem", "solid"}, axis, axis == 'z' ? p0 : 0.);
         // The solid's internal forces sum to zero only to round-off, step after step.
         std::cout << "momentum " << axis << ": off by " << worst / std::abs (p0) << " of the block's at most\n";
         EXPECT_LT (worst, 1e-11 * std::abs (p0)) << axis;
@@ -39,10 +35,7 @@ namespace
     EXPECT_LT (run.column ("solid: momentum z").back (), p0) << "the slab took more than the block brought: it rebounds";
     // The penalty springs open and close within steps (measured: 1.5e-4 of the impact's
     // energy at most at c = 0.2, 6.9e-3 at 0.4, 2.1e-2 at 0.8).
-    const auto error = run.column ("energy balance error");
-    double worst = 0.;
-    for (const double e : error)
-      worst = std::max (worst, std::abs (e));
+    const double worst = spall::testing::largest_magnitude (run, "energy balance error");
     const double incident = run.column ("kinetic translational").front ();
     std::cout << "largest energy error " << worst / incident << " of the impact's\n";
     EXPECT_LT (worst, 1e-3 * incident);

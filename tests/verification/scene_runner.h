@@ -131,4 +131,36 @@ namespace spall::testing
     vibration.energy_drift = (e_max - e_min) / e_max;
     return vibration;
   }
+
+  /**
+   * The largest |Σ_p momentum of part p along @p axis − @p expected| over the history's
+   * rows, @p parts the parts' history prefixes ("dem", "solid"): how far two parts that
+   * only push each other lose the momentum they share.
+   */
+  inline double
+  worst_momentum_offset (const SceneRun &run, const std::vector<std::string> &parts, const char axis, const double expected)
+  {
+    std::vector<std::vector<double>> columns;
+    for (const std::string &p : parts)
+      columns.push_back (run.column (p + ": momentum " + std::string (1, axis)));
+    double worst = 0.;
+    for (std::size_t row = 0; row < columns.front ().size (); ++row)
+      {
+        double sum = 0.;
+        for (const auto &c : columns)
+          sum += c[row];
+        worst = std::max (worst, std::abs (sum - expected));
+      }
+    return worst;
+  }
+
+  /** The largest |value| of history column @p name. */
+  inline double
+  largest_magnitude (const SceneRun &run, const std::string &name)
+  {
+    double worst = 0.;
+    for (const double e : run.column (name))
+      worst = std::max (worst, std::abs (e));
+    return worst;
+  }
 } // namespace spall::testing

@@ -20,6 +20,7 @@ namespace spall::contact
     std::string name () const override { return "contact"; }
     void describe (std::ostream &out) const override;
     double critical_time_step () const override;
+    double current_critical_time_step () const override;
     void prepare (const time::StepTime &step) override;
     void add_forces (const time::StepTime &step) override;
     void add_energies (time::EnergyLedger &ledger) const override;

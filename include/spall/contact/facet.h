@@ -10,7 +10,7 @@ namespace spall::contact
   using base::Vec3;
 
   /**
-   * One boundary face of the FE solid as a contact sees it in a step: the nodes of the
+   * One boundary face of the FE solid (or one cell of a shell) as a contact sees it in a step: the nodes of the
    * face of an FE_Q(p) cell (p = 1, 2) on a (p+1) × (p+1) grid of face coordinates
    * (a, b) ∈ [0, 1]², node k = i + (p+1) j at (i/p, j/p), with their current positions
    * and velocities; the face is x(a, b) = Σ N_k(a, b) x_k with N_k the tensor products
@@ -28,6 +28,11 @@ namespace spall::contact
     unsigned int side = 2;
     /** ±1: the outward normal is orientation × (∂x/∂a × ∂x/∂b). */
     double orientation = 1.;
+    /**
+     * Half the thickness of a shell's cell: the facet is its mid-surface and has two
+     * sides, each at this distance; 0 for a solid's face (one side, the outward).
+     */
+    double half_thickness = 0.;
     std::array<Vec3, max_nodes> x{}, v{};
     /** Each node's three dofs (global indices) and the rank that owns them. */
     std::array<std::array<std::uint64_t, 3>, max_nodes> dofs{};

@@ -1,7 +1,7 @@
 #pragma once
 
 #include <spall/contact/facet.h>
-#include <spall/contact/solid_surface.h>
+#include <spall/contact/contact_surface.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +13,8 @@ namespace spall::contact
 {
   /**
    * A bucket search of facets: cubic bins of the size of the largest facet (or of the
-   * reach, if larger), each facet listed in every bin its box grown by the reach
-   * overlaps, so that a point's bin lists every facet within the reach of it. Its cost
+   * reach, if larger), each facet listed in every bin its box grown by the reach (and
+   * a shell's half thickness) overlaps, so that a point's bin lists every facet within the reach of it. Its cost
    * goes with the number of facets; a point costs one binary search.
    */
   class FacetGrid
@@ -27,7 +27,7 @@ namespace spall::contact
         {
           for (unsigned int k = 0; k < facets[f].n_nodes (); ++k)
             boxes[f].extend (facets[f].x[k]);
-          boxes[f].inflate (reach);
+          boxes[f].inflate (reach + facets[f].half_thickness);
           for (unsigned int d = 0; d < 3; ++d)
             largest = std::max (largest, boxes[f].upper[d] - boxes[f].lower[d]);
           origin.extend (boxes[f].lower);

@@ -36,8 +36,9 @@ namespace spall::fem
   /**
    * The history of one cell: the co-rotated stresses at the points through the thickness
    * (xx, yy, xy, yz, zx in the cell's frame) and their plastic strains, the hourglass
-   * resultants (membrane x, y, bending x, y, transverse ξ, η), the drilling moments and
-   * the current thickness. Plain data, for the checkpoint.
+   * resultants (membrane x, y, bending x, y, transverse ξ, η), the drilling moments,
+   * the work done on those springs and the current thickness. Plain data, for the
+   * checkpoint.
    */
   struct ShellCellState
   {
@@ -48,6 +49,14 @@ namespace spall::fem
     /** The equivalent plastic strain at the points through the thickness. */
     std::array<double, max_thickness_points> plastic_strain{};
     double thickness = 0.;
+    /**
+     * The work done since the start on the membrane and bending hourglass and drilling
+     * springs, and on the transverse ones: their energy, integrated step by step (the
+     * trapezoidal rule, exact for a fixed stiffness) because their stiffness follows
+     * the cell's shape and thickness, and ½ Q² / k would change where no force worked
+     * (a folding tube's cells: 4 % of the absorbed energy, shell.md).
+     */
+    double hourglass_work = 0., transverse_work = 0.;
   };
 
   /** The four nodes of a cell, counter-clockwise about its normal: positions, velocities, angular velocities. */

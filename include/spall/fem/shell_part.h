@@ -11,9 +11,11 @@
 #include <spall/fem/shell_loads.h>
 #include <spall/fem/shell_piece.h>
 #include <spall/io/frame_series.h>
+#include <spall/time/field_part.h>
 #include <spall/time/part.h>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +63,12 @@ namespace spall::fem
     std::string name () const override { return "shell"; }
     void describe (std::ostream &out) const override;
     double critical_time_step () const override { return element_time_step; }
+    /**
+     * The element step scaled by the most any owned cell's length A / L_max (its area
+     * over its longest edge, LS-DYNA's shell length) has shrunk since the start: folds
+     * and crushing shorten cells, and the step with them.
+     */
+    double current_critical_time_step () const override;
 
     void predict_positions (double dt) override;
     void zero_forces () override;
@@ -95,8 +103,22 @@ namespace spall::fem
     /** This rank's elastic and hourglass energies (owned cells). */
     ShellCellEnergy stored_energy () const;
 
-  private:
+    // What a contact reads and adds to (contact::ShellSurface).
     using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
+    const dealii::DoFHandler<2, 3> &dof_handler_of () const { return *dof_handler; }
+    const Vector &displacement_vector () const { return u; }
+    const Vector &velocity_vector () const { return v; }
+    const Vector &mass_vector () const { return mass; }
+    /** The owned dofs, all six components of each node. */
+    time::DofView dofs ();
+    /** The displacement's and velocity's ghosts brought up to date. Collective. */
+    void update_motion_ghosts ();
+    /** The current thickness of the cell of active index @p active_index (owned, or a ghost of this rank). */
+    double thickness_of_cell (unsigned int active_index) const { return states[state_of_active.at (active_index)].thickness; }
+    /** The largest thickness at the start of the cells at each owned dof's node, by local index. */
+    std::vector<double> owned_node_thickness () const;
+
+  private:
 
     /**
      * One cell the rank computes (owned or ghost), in the global order: the local
@@ -136,6 +158,8 @@ namespace spall::fem
     std::unique_ptr<dealii::DoFHandler<2, 3>> dof_handler;
     std::vector<Cell> cells;
     std::vector<ShellCellState> states;
+    /** The index in `cells` and `states` of each active cell this rank computes (by active index). */
+    std::map<unsigned int, std::size_t> state_of_active;
     std::size_t n_global_cells = 0;
     /** Reference node and component of each owned dof. */
     std::vector<base::Vec3> node_of;

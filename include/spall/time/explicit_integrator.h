@@ -125,6 +125,9 @@ namespace spall::time
     std::ostream &log;
     bool log_active;
     double dt = 0., dt_crit = 0.;
+    /** Throws base::UnstableRun where the parts' and interactions' current critical step has fallen below dt, and by more than 2 %. Collective. */
+    void check_current_step (const StepState &state) const;
+    static constexpr double shortened_step_share = 0.98;
     unsigned long step = 0, n_steps = 0;
     Watchdog guard;
     EigenfrequencyEstimate eigen;

@@ -49,6 +49,8 @@ namespace spall::time
     virtual void describe (std::ostream &out) const = 0;
 
     virtual double critical_time_step () const { return std::numeric_limits<double>::max (); }
+    /** As Part::current_critical_time_step: from the current step of the parts it joins, or 0 where unchanged. Local. */
+    virtual double current_critical_time_step () const { return 0.; }
     virtual void prepare (const StepTime &) {}
     virtual void add_forces (const StepTime &) {}
     virtual void carry_forces (const StepTime &) {}

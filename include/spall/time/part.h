@@ -91,6 +91,12 @@ namespace spall::time
 
     /** Smallest critical step of the part's links and elements (MODEL §1). */
     virtual double critical_time_step () const = 0;
+    /**
+     * The critical step in the part's current state where deformation changes it (a
+     * shell's cells shortened by folds), or 0 where it stays critical_time_step(): the
+     * integrator holds the run's step against it at every watchdog check. Local.
+     */
+    virtual double current_critical_time_step () const { return 0.; }
 
     virtual void predict_positions (double dt) = 0;
     /** Ghost refresh and redistribution, before the forces; collective. */
