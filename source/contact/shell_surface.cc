@@ -1,5 +1,4 @@
 #include <spall/contact/shell_surface.h>
-#include <spall/contact/solid_surface.h>
 #include <spall/fem/shell_part.h>
 
 namespace spall::contact
@@ -60,7 +59,7 @@ namespace spall::contact
   double
   ShellSurface::half_thickness (const Face &face) const
   {
-    return 0.5 * shell.thickness_of_cell (face.cell);
+    return 0.5 * shell.thickness_of_state (face.cell);
   }
 
   void
@@ -75,7 +74,7 @@ namespace spall::contact
           Face face;
           face.facet.cell = cell->id ().template to_binary<2> ();
           face.facet.side = 2;
-          face.cell = cell->active_cell_index ();
+          face.cell = static_cast<unsigned int> (shell.state_of_cell (cell->active_cell_index ()));
           for (unsigned int k = 0; k < 4; ++k)
             {
               for (unsigned int c = 0; c < 3; ++c)

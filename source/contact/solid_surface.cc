@@ -4,7 +4,6 @@
 #include <spall/fem/solid_part.h>
 
 #include <cmath>
-#include <map>
 
 namespace spall::contact
 {
@@ -102,26 +101,5 @@ namespace spall::contact
               }
             faces.push_back (face);
           }
-  }
-
-  std::vector<ContactNode>
-  nodes_of_dofs (const std::vector<Vec3> &node_of_dof, const std::vector<unsigned int> &component,
-                 const std::vector<double> &half_thickness)
-  {
-    std::map<std::array<double, 3>, ContactNode> by_node;
-    for (unsigned int i = 0; i < component.size (); ++i)
-      if (component[i] < 3)
-        {
-          ContactNode &n = by_node[{{node_of_dof[i].x, node_of_dof[i].y, node_of_dof[i].z}}];
-          n.position = node_of_dof[i];
-          n.dofs[component[i]] = i;
-          if (!half_thickness.empty ())
-            n.half_thickness = half_thickness[i];
-        }
-    std::vector<ContactNode> nodes;
-    nodes.reserve (by_node.size ());
-    for (const auto &[x, node] : by_node)
-      nodes.push_back (node);
-    return nodes;
   }
 } // namespace spall::contact

@@ -20,10 +20,7 @@ namespace
   double
   worst_balance (const SceneRun &run, const double scale)
   {
-    double worst = 0.;
-    for (const double e : run.column ("energy balance error"))
-      worst = std::max (worst, std::abs (e));
-    return worst / scale;
+    return spall::testing::largest_magnitude (run, "energy balance error") / scale;
   }
 
   /** The plate's first frequency with @p n × @p n cells, started in its first mode's velocity. */

@@ -112,7 +112,7 @@ namespace spall::contact
       /** Each node's reference position and its dofs' local indices in the part's vectors. */
       std::array<Vec3, Facet::max_nodes> reference;
       std::array<std::array<unsigned int, 3>, Facet::max_nodes> local;
-      /** The part's own index of the face's cell (the shell's thickness). */
+      /** The part's own index of the face's cell (the shell's state, for its thickness). */
       unsigned int cell = 0;
     };
 
@@ -148,4 +148,12 @@ namespace spall::contact
     /** The reactions of this step by the node's first dof. */
     std::map<std::uint64_t, Reaction> reactions;
   };
+
+  /**
+   * The owned nodes of an FE part from the reference node and the component of each
+   * owned dof (translations 0–2; others skipped), sorted by position, each with
+   * @p half_thickness.
+   */
+  std::vector<ContactNode> nodes_of_dofs (const std::vector<Vec3> &node_of_dof, const std::vector<unsigned int> &component,
+                                          const std::vector<double> &half_thickness = {});
 } // namespace spall::contact

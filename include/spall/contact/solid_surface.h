@@ -36,11 +36,4 @@ namespace spall::contact
     fem::SolidPart &solid;
   };
 
-  /**
-   * The owned nodes of an FE part from the reference node and the component of each
-   * owned dof (translations 0–2; others skipped), sorted by position, each with
-   * @p half_thickness.
-   */
-  std::vector<ContactNode> nodes_of_dofs (const std::vector<Vec3> &node_of_dof, const std::vector<unsigned int> &component,
-                                          const std::vector<double> &half_thickness = {});
 } // namespace spall::contact

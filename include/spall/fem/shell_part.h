@@ -113,8 +113,10 @@ namespace spall::fem
     time::DofView dofs ();
     /** The displacement's and velocity's ghosts brought up to date. Collective. */
     void update_motion_ghosts ();
-    /** The current thickness of the cell of active index @p active_index (owned, or a ghost of this rank). */
-    double thickness_of_cell (unsigned int active_index) const { return states[state_of_active.at (active_index)].thickness; }
+    /** The index of the state of the cell of active index @p active_index (owned, or a ghost of this rank). */
+    std::size_t state_of_cell (const unsigned int active_index) const { return state_of_active.at (active_index); }
+    /** The current thickness of the cell of state @p state. */
+    double thickness_of_state (const std::size_t state) const { return states[state].thickness; }
     /** The largest thickness at the start of the cells at each owned dof's node, by local index. */
     std::vector<double> owned_node_thickness () const;
 
