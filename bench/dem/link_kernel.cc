@@ -4,7 +4,9 @@
 // small random velocities and spins so that every link takes a shear increment.
 // Counter: link updates per second ("links/s"). Each law runs twice: in the SIMD
 // batches that add_forces() uses, and one link at a time (add_forces_link_by_link, the
-// code the batches replaced, with the same forces bit for bit).
+// code the batches replaced, with the same forces bit for bit). The laws: linear,
+// nonlinear (Table 4), and the nonlinear law with the impact options, the strain-rate
+// effect (MODEL §2.5), rolling resistance (§2.4), and both.
 //
 // Also the carry of the shear force into the new contact plane, as spall does it
 // (rotate_shear_force: Rodrigues' form, series for the twist's cos and sin) against
@@ -26,13 +28,23 @@ namespace
 {
   using namespace spall::dem;
 
+  /** The link law of a run. */
+  enum class Law
+  {
+    linear,
+    nonlinear,
+    rate_effect,
+    rolling,
+    rate_effect_and_rolling
+  };
+
   /** A perturbed fcc cube of about @p n DEs of radius 2 mm, bonded with lambda 1.05. */
   struct Assembly
   {
     ParticleStore particles;
     CohesiveLinks links;
 
-    Assembly (const std::size_t n, const bool nonlinear)
+    Assembly (const std::size_t n, const Law law)
     {
       const double radius = 0.002, side = 2. * radius * std::cbrt (static_cast<double> (n) / 1.41421356);
       const auto spheres = lattice_packing (LatticeType::face_centred, radius, {0., 0., 0.}, {side, side, side},
@@ -48,12 +60,16 @@ namespace
           particles.velocity[i] = 0.01 * Vec3{jitter (random), jitter (random), jitter (random)};
           particles.angular_velocity[i] = 1. * Vec3{jitter (random), jitter (random), jitter (random)};
         }
-      MicroMacro law;
-      law.youngs_modulus = 30e9;
-      law.poisson_ratio = 0.2;
-      links.create (particles, 1.05, law);
-      if (nonlinear)
+      MicroMacro micro_macro;
+      micro_macro.youngs_modulus = 30e9;
+      micro_macro.poisson_ratio = 0.2;
+      links.create (particles, 1.05, micro_macro);
+      if (law != Law::linear)
         links.set_strength (CohesiveStrength{2.3e6, 4.5e6, std::tan (35. * M_PI / 180.), 6.});
+      if (law == Law::rate_effect || law == Law::rate_effect_and_rolling)
+        links.set_rate_effect (StrainRateEffect{});
+      if (law == Law::rolling || law == Law::rate_effect_and_rolling)
+        links.set_rolling_resistance (RollingResistance{});
     }
 
     void
@@ -69,9 +85,9 @@ namespace
   };
 
   void
-  link_kernel (benchmark::State &state, const bool nonlinear, const bool batched)
+  link_kernel (benchmark::State &state, const Law law, const bool batched)
   {
-    Assembly a (static_cast<std::size_t> (state.range (0)), nonlinear);
+    Assembly a (static_cast<std::size_t> (state.range (0)), law);
     const double dt = 1e-7;
     for (auto _ : state)
       {
@@ -147,12 +163,24 @@ BENCHMARK_TEMPLATE (shear_carry, rotate_shear_force);
 BENCHMARK_TEMPLATE (shear_carry, rotate_through_unit_axis);
 // What add_forces() runs, the links in SIMD batches (cohesive_link_batches.cc), and the
 // per-link code they replaced, which gives the same forces bit for bit.
-BENCHMARK_CAPTURE (link_kernel, linear_links, false, true)
+BENCHMARK_CAPTURE (link_kernel, linear_links, Law::linear, true)
   ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
-BENCHMARK_CAPTURE (link_kernel, nonlinear_links, true, true)
+BENCHMARK_CAPTURE (link_kernel, nonlinear_links, Law::nonlinear, true)
   ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
-BENCHMARK_CAPTURE (link_kernel, linear_links_one_by_one, false, false)
+BENCHMARK_CAPTURE (link_kernel, rate_effect, Law::rate_effect, true)
   ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
-BENCHMARK_CAPTURE (link_kernel, nonlinear_links_one_by_one, true, false)
+BENCHMARK_CAPTURE (link_kernel, rolling, Law::rolling, true)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (link_kernel, rate_effect_and_rolling, Law::rate_effect_and_rolling, true)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (link_kernel, linear_links_one_by_one, Law::linear, false)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (link_kernel, nonlinear_links_one_by_one, Law::nonlinear, false)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (link_kernel, rate_effect_one_by_one, Law::rate_effect, false)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (link_kernel, rolling_one_by_one, Law::rolling, false)
+  ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (link_kernel, rate_effect_and_rolling_one_by_one, Law::rate_effect_and_rolling, false)
   ->Arg (10000)->Arg (100000)->Arg (300000)->Unit (benchmark::kMillisecond);
 BENCHMARK_MAIN ();

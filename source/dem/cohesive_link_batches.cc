@@ -11,9 +11,15 @@
 //  3. apply, in link order: store the new state, add the forces and moments to the DEs,
 //     break links. The DEs thus receive their forces in the same order as before.
 //
+// With the strain-rate effect, pass 2 begins with the links' filtered strain rates (in
+// lanes) and their dynamic increase factors (std::pow and std::cbrt, one lane at a
+// time: a vector pow would not round as the scalar one does); the law then takes T and
+// C0 of each lane times its factors, which are 1 without the effect. Rolling
+// resistance is a template argument of pass 2, as the shear force's carry is.
+//
 // A link the batch cannot take, a normal turned by more than 120 degrees or a twist
 // above twist_series_limit in one step, is flagged in pass 2 and done in pass 3 by
-// the per-link code. Rolling resistance and the rate effect stay on that code too.
+// the per-link code.
 #include <spall/base/cpu_clones.h>
 #include <spall/dem/cohesive_links.h>
 #include <spall/dem/link_kinematics.h>
@@ -53,13 +59,19 @@ namespace spall::dem
     VectorLanes offset, velocity_difference, spin_i, spin_j;
     double r_i[batch_size], r_j[batch_size], surface_weight[batch_size];
     double d0[batch_size], k_n[batch_size], k_s[batch_size], max_opening[batch_size];
-    /** Stored shear force and previous normal in; the new ones out. */
-    VectorLanes shear_force, normal;
+    /** Stored shear force, previous normal and rolling moment in; the new ones out. */
+    VectorLanes shear_force, normal, rolling_moment;
+    /**
+     * The rate effect's filtered strain rate and its factors on T and C0 (1 and 1
+     * without it), stored in, new out; whether the link was intact (1 or 0).
+     */
+    double filtered_rate[batch_size], tensile_factor[batch_size], shear_factor[batch_size],
+      intact[batch_size];
     // Computed: force on J, moments on I and J, normal force, largest opening, slip
     // work, and lane flags as doubles (1 or 0), so that the loop has one element width.
     VectorLanes force, moment_i, moment_j;
-    double f_n[batch_size], new_max_opening[batch_size], slip[batch_size], breaks[batch_size],
-      per_link[batch_size];
+    double f_n[batch_size], new_max_opening[batch_size], slip[batch_size], rolling_slip[batch_size],
+      breaks[batch_size], per_link[batch_size];
   };
 
   namespace
@@ -70,6 +82,12 @@ namespace spall::dem
       bool nonlinear;
       CohesiveStrength strength;
       double dt;
+      /** The strain-rate effect, on where filter_weight (its filter's weight) > 0. */
+      StrainRateEffect rate_effect;
+      double filter_weight, high_rate_coefficient;
+      /** Rolling resistance, on where has_rolling. */
+      RollingResistance rolling;
+      bool has_rolling;
     };
 
     /** Secant stiffness to the softening point of @p opening, or K_N at no opening. */
@@ -129,7 +147,7 @@ namespace spall::dem
      * the linear or the nonlinear law (template arguments, since GCC does not unswitch
      * a loop this long).
      */
-    template <bool nonlinear, bool cohesion_follows_damage>
+    template <bool nonlinear, bool cohesion_follows_damage, bool rolling>
     SPALL_ALWAYS_INLINE void
     compute_lane (LinkBatch &b, const std::size_t k, const BatchLaw &law)
     {
@@ -137,9 +155,13 @@ namespace spall::dem
       const LinkGeometry g = link_geometry (b.offset[k], r_i, r_j);
       // A weight of 1 (no coupling) leaves the surface bit for bit.
       const double surface = MicroMacro::interaction_surface (r_i, r_j) * b.surface_weight[k];
+      // The link's law (link_strength()): factors of 1 leave T and C0 bit for bit.
+      CohesiveStrength strength = law.strength;
+      strength.tensile_strength *= b.tensile_factor[k];
+      strength.cohesion *= b.shear_factor[k];
       double f_n, cohesion_factor = 1.;
       if (nonlinear)
-        f_n = nonlinear_normal_force<cohesion_follows_damage> (b, k, g.distance, law.strength, surface,
+        f_n = nonlinear_normal_force<cohesion_follows_damage> (b, k, g.distance, strength, surface,
                                                                cohesion_factor);
       else
         f_n = -b.k_n[k] * (g.distance - b.d0[k]);
@@ -151,18 +173,27 @@ namespace spall::dem
       b.per_link[k] = (c > rodrigues_cosine_limit) & (std::abs (twist) < twist_series_limit) ? 0. : 1.;
       double cos_twist, sin_twist;
       twist_series (twist, cos_twist, sin_twist);
-      const Vec3 carried = twist_about (
-        carry_in_rodrigues_form (b.shear_force[k], n_old, cross (n_old, g.normal), c), g.normal,
-        cos_twist, sin_twist);
+      const Vec3 axis = cross (n_old, g.normal);
+      const Vec3 carried =
+        twist_about (carry_in_rodrigues_form (b.shear_force[k], n_old, axis, c), g.normal, cos_twist, sin_twist);
       const Vec3 dv = b.velocity_difference[k];
       Vec3 f_s = carried - (b.k_s[k] * law.dt) *
                              tangential_velocity (dv, w_i, w_j, r_i, r_j, g, law.dt);
       b.slip[k] = 0.;
       if (nonlinear)
         b.slip[k] = capped_shear (f_s, carried,
-                                  f_n * law.strength.tan_friction +
-                                    surface * (cohesion_factor * law.strength.cohesion),
+                                  f_n * strength.tan_friction + surface * (cohesion_factor * strength.cohesion),
                                   b.k_s[k]);
+      if (rolling)
+        {
+          // advance_rolling_moment() (rolling_resistance.h), carried as the shear force is.
+          const Vec3 moment_carried = twist_about (carry_in_rodrigues_form (b.rolling_moment[k], n_old, axis, c),
+                                                   g.normal, cos_twist, sin_twist);
+          const double k_r = law.rolling.stiffness (b.k_s[k], r_i, r_j);
+          Vec3 moment = moment_carried - k_r * rolling_increment (w_i, w_j, g.normal, law.dt);
+          b.rolling_slip[k] = capped_shear (moment, moment_carried, law.rolling.limit (f_n, r_i, r_j), k_r);
+          b.rolling_moment.set (k, moment);
+        }
 
       const Vec3 f = f_n * g.normal + f_s;
       b.f_n[k] = f_n;
@@ -173,44 +204,85 @@ namespace spall::dem
       b.moment_j.set (k, cross (g.arm_j, f));
     }
 
-    template <bool nonlinear, bool cohesion_follows_damage>
+    template <bool nonlinear, bool cohesion_follows_damage, bool rolling>
     SPALL_ALWAYS_INLINE void
     compute_lanes (LinkBatch &b, const BatchLaw &law_in)
     {
       const BatchLaw law = law_in; // a copy the compiler knows the batch does not alias
       const std::size_t n = b.size;
       for (std::size_t k = 0; k < n; ++k)
-        compute_lane<nonlinear, cohesion_follows_damage> (b, k, law);
+        compute_lane<nonlinear, cohesion_follows_damage, rolling> (b, k, law);
     }
 
     // Pass 2 over the batch, one function per law (GCC clones no templates).
-    SPALL_CPU_CLONES void
-    compute_linear_batch (LinkBatch &b, const BatchLaw &law)
+#define SPALL_LINK_BATCH_KERNEL(name, nonlinear, cohesion_follows_damage, rolling)                      \
+  SPALL_CPU_CLONES void name (LinkBatch &b, const BatchLaw &law)                                        \
+  {                                                                                                     \
+    compute_lanes<nonlinear, cohesion_follows_damage, rolling> (b, law);                                \
+  }
+    SPALL_LINK_BATCH_KERNEL (compute_linear_batch, false, false, false)
+    SPALL_LINK_BATCH_KERNEL (compute_linear_batch_rolling, false, false, true)
+    SPALL_LINK_BATCH_KERNEL (compute_nonlinear_batch, true, false, false)
+    SPALL_LINK_BATCH_KERNEL (compute_nonlinear_batch_rolling, true, false, true)
+    SPALL_LINK_BATCH_KERNEL (compute_nonlinear_batch_damaged_cohesion, true, true, false)
+    SPALL_LINK_BATCH_KERNEL (compute_nonlinear_batch_damaged_cohesion_rolling, true, true, true)
+#undef SPALL_LINK_BATCH_KERNEL
+
+    /**
+     * update_strength_factor() of CohesiveLinks on lane k, first part: the link's
+     * strain rate over the step, (l^{n+1} - l^n) / (l^0 dt), into the filter.
+     */
+    SPALL_ALWAYS_INLINE void
+    filter_lane_strain_rate (LinkBatch &b, const std::size_t k, const BatchLaw &law)
     {
-      compute_lanes<false, false> (b, law);
+      const LinkGeometry g = link_geometry (b.offset[k], b.r_i[k], b.r_j[k]);
+      const double previous_length = norm (g.distance * g.normal - law.dt * b.velocity_difference[k]);
+      const double rate = (g.distance - previous_length) / (b.d0[k] * law.dt);
+      b.filtered_rate[k] += law.filter_weight * (rate - b.filtered_rate[k]);
     }
 
+    /** The filtered strain rates of the batch, in lanes. */
     SPALL_CPU_CLONES void
-    compute_nonlinear_batch (LinkBatch &b, const BatchLaw &law)
+    filter_strain_rates (LinkBatch &b, const BatchLaw &law_in)
     {
-      compute_lanes<true, false> (b, law);
+      const BatchLaw law = law_in;
+      const std::size_t n = b.size;
+      for (std::size_t k = 0; k < n; ++k)
+        filter_lane_strain_rate (b, k, law);
     }
 
-    SPALL_CPU_CLONES void
-    compute_nonlinear_batch_damaged_cohesion (LinkBatch &b, const BatchLaw &law)
+    /**
+     * The second part, one lane at a time: the factors on T of the intact links at
+     * their filtered rates (a damaged link keeps the factor it cracked with), and on C0.
+     */
+    void
+    update_strength_factors (LinkBatch &b, const BatchLaw &law)
     {
-      compute_lanes<true, true> (b, law);
+      const StrainRateEffect &effect = law.rate_effect;
+      for (std::size_t k = 0; k < b.size; ++k)
+        {
+          if (b.intact[k] != 0.)
+            b.tensile_factor[k] = effect.tensile_factor (b.filtered_rate[k], law.high_rate_coefficient);
+          b.shear_factor[k] = effect.shear_factor (b.tensile_factor[k]);
+        }
     }
 
     void
     compute_batch (LinkBatch &b, const BatchLaw &law)
     {
+      if (law.filter_weight > 0.)
+        {
+          filter_strain_rates (b, law);
+          update_strength_factors (b, law);
+        }
+      const bool rolling = law.has_rolling;
       if (!law.nonlinear)
-        compute_linear_batch (b, law);
+        (rolling ? compute_linear_batch_rolling : compute_linear_batch) (b, law);
       else if (law.strength.cohesion_follows_damage)
-        compute_nonlinear_batch_damaged_cohesion (b, law);
+        (rolling ? compute_nonlinear_batch_damaged_cohesion_rolling : compute_nonlinear_batch_damaged_cohesion) (b,
+                                                                                                              law);
       else
-        compute_nonlinear_batch (b, law);
+        (rolling ? compute_nonlinear_batch_rolling : compute_nonlinear_batch) (b, law);
     }
 
     /**
@@ -237,24 +309,33 @@ namespace spall::dem
      * batch is full; returns the link after the last one looked at.
      */
     std::size_t
-    gather_batch (const CohesiveLinks &links, const ParticleStore &p, std::size_t l, LinkBatch &b)
+    gather_batch (const CohesiveLinks &links, const ParticleStore &p, const BatchLaw &law, std::size_t l,
+                  LinkBatch &b)
     {
-      b.size = 0;
+      // The arrays' addresses in locals: the stores into the batch leave them in registers.
+      const Vec3 *position = p.position.data (), *velocity = p.velocity.data (),
+                 *spin = p.angular_velocity.data ();
+      const double *radius = p.radius.data ();
+      const std::uint32_t *first = links.first.data (), *second = links.second.data ();
+      const LinkState *state = links.state.data ();
       const double *weight = links.weight.empty () ? nullptr : links.weight.data ();
-      for (; l < links.size () && b.size < batch_size; ++l)
+      const bool rate_effect = law.filter_weight > 0.;
+      const std::size_t n_links = links.size ();
+      b.size = 0;
+      for (; l < n_links && b.size < batch_size; ++l)
         {
-          if (l + prefetch_distance < links.size ())
-            prefetch_de (p, links.second[l + prefetch_distance]);
-          if (links.state[l] == LinkState::broken)
+          if (l + prefetch_distance < n_links)
+            prefetch_de (p, second[l + prefetch_distance]);
+          if (state[l] == LinkState::broken)
             continue;
-          const std::size_t k = b.size++, i = links.first[l], j = links.second[l];
+          const std::size_t k = b.size++, i = first[l], j = second[l];
           b.link[k] = l;
-          b.offset.set (k, p.position[j] - p.position[i]);
-          b.velocity_difference.set (k, p.velocity[j] - p.velocity[i]);
-          b.spin_i.set (k, p.angular_velocity[i]);
-          b.spin_j.set (k, p.angular_velocity[j]);
-          b.r_i[k] = p.radius[i];
-          b.r_j[k] = p.radius[j];
+          b.offset.set (k, position[j] - position[i]);
+          b.velocity_difference.set (k, velocity[j] - velocity[i]);
+          b.spin_i.set (k, spin[i]);
+          b.spin_j.set (k, spin[j]);
+          b.r_i[k] = radius[i];
+          b.r_j[k] = radius[j];
           b.surface_weight[k] = weight ? weight[l] : 1.;
           b.d0[k] = links.initial_distance[l];
           b.k_n[k] = links.normal_stiffness[l];
@@ -262,6 +343,15 @@ namespace spall::dem
           b.max_opening[k] = links.max_opening[l];
           b.shear_force.set (k, links.shear_force[l]);
           b.normal.set (k, links.previous_normal[l]);
+          b.tensile_factor[k] = rate_effect ? links.strength_factor[l] : 1.;
+          b.shear_factor[k] = 1.;
+          if (rate_effect)
+            {
+              b.filtered_rate[k] = links.filtered_strain_rate[l];
+              b.intact[k] = state[l] == LinkState::intact ? 1. : 0.;
+            }
+          if (law.has_rolling)
+            b.rolling_moment.set (k, links.rolling_moment[l]);
         }
       return l;
     }
@@ -271,34 +361,49 @@ namespace spall::dem
   CohesiveLinks::add_forces_in_batches (ParticleStore &p, const double dt)
   {
     broken_now.clear ();
-    const BatchLaw law{strength.has_value (), strength.value_or (CohesiveStrength{}), dt};
+    // The rate effect scales the nonlinear law only (add_nonlinear_forces()).
+    const bool rate = strength && rate_effect;
+    const BatchLaw law{strength.has_value (),
+                       strength.value_or (CohesiveStrength{}),
+                       dt,
+                       rate_effect.value_or (StrainRateEffect{}),
+                       rate ? rate_effect->filter_weight (dt) : 0.,
+                       rate ? rate_effect->high_rate_coefficient () : 0.,
+                       rolling.value_or (RollingResistance{}),
+                       rolling.has_value ()};
     LinkBatch b;
     for (std::size_t l = 0; l < size ();)
       {
-        l = gather_batch (*this, p, l, b);
+        l = gather_batch (*this, p, law, l, b);
         compute_batch (b, law);
-        apply_batch (p, b, dt);
+        apply_batch (p, b, dt, law.filter_weight);
       }
   }
 
   void
-  CohesiveLinks::apply_batch (ParticleStore &p, const LinkBatch &b, const double dt)
+  CohesiveLinks::apply_batch (ParticleStore &p, const LinkBatch &b, const double dt, const double filter_weight)
   {
     const bool nonlinear = strength.has_value ();
     for (std::size_t k = 0; k < b.size; ++k)
       {
         const std::size_t link = b.link[k], i = first[link], j = second[link];
+        if (b.per_link[k] != 0. && !(nonlinear && b.breaks[k] != 0.))
+          {
+            if (nonlinear)
+              update_nonlinear_link (p, link, dt, filter_weight);
+            else
+              update_linear_link (p, link, dt);
+            continue;
+          }
+        if (filter_weight > 0.)
+          {
+            // Before a break too: the energy of a broken link is that of its factor.
+            filtered_strain_rate[link] = b.filtered_rate[k];
+            strength_factor[link] = b.tensile_factor[k];
+          }
         if (nonlinear && b.breaks[k] != 0.)
           {
             break_link (p, link);
-            continue;
-          }
-        if (b.per_link[k] != 0.)
-          {
-            if (nonlinear)
-              update_nonlinear_link (p, link, dt, 0.);
-            else
-              update_linear_link (p, link, dt);
             continue;
           }
         if (nonlinear)
@@ -308,6 +413,16 @@ namespace spall::dem
               state[link] = LinkState::damaged;
             if (i < p.n_owned)
               slip_work += b.slip[k];
+          }
+        if (rolling)
+          {
+            // finish_link()'s order: the rolling moment, then the force and its moments.
+            const Vec3 m_r = b.rolling_moment[k];
+            rolling_moment[link] = m_r;
+            if (i < p.n_owned)
+              slip_work += b.rolling_slip[k];
+            p.moment[j] += m_r;
+            p.moment[i] -= m_r;
           }
         normal_force[link] = b.f_n[k];
         shear_force[link] = b.shear_force[k];

@@ -239,7 +239,7 @@ namespace spall::dem
   void
   CohesiveLinks::add_forces (ParticleStore &p, const double dt)
   {
-    if (dt != 0. && !rolling && !rate_effect)
+    if (dt != 0.)
       add_forces_in_batches (p, dt);
     else
       add_forces_link_by_link (p, dt);

@@ -1,6 +1,8 @@
 // The cohesive links in SIMD batches (cohesive_link_batches.cc) against the per-link
 // code they replace: the same forces, moments and link states, bit for bit, over a
-// run in which links soften, slide, break, and turn too fast for the batch.
+// run in which links soften, slide, break, and turn too fast for the batch; for every
+// law: linear, nonlinear, cohesion following the damage, the strain-rate effect and
+// rolling resistance.
 #include <spall/dem/cohesive_links.h>
 #include <spall/dem/link_kinematics.h>
 #include <spall/dem/shear_rotation.h>
@@ -8,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -16,6 +19,14 @@ namespace
 {
   using namespace spall::dem;
 
+  /** The law of a run: the nonlinear law's strengths (none: linear), and its options. */
+  struct LinkLaw
+  {
+    std::optional<CohesiveStrength> strength;
+    std::optional<StrainRateEffect> rate_effect;
+    std::optional<RollingResistance> rolling;
+  };
+
   /** A perturbed fcc block, bonded, thrown apart: links soften, slide and break. */
   struct ShakenBlock
   {
@@ -23,7 +34,7 @@ namespace
     CohesiveLinks links;
     double dt = 0.;
 
-    ShakenBlock (const std::optional<CohesiveStrength> &strength)
+    ShakenBlock (const LinkLaw &law)
     {
       const double radius = 0.002;
       const auto spheres = lattice_packing (LatticeType::face_centred, radius, {0., 0., 0.},
@@ -34,12 +45,16 @@ namespace
         p.add (k, spheres[k].centre + 1e-2 * radius * Vec3{jitter (random), jitter (random), jitter (random)},
                (1. + 0.1 * jitter (random)) * spheres[k].radius);
       p.set_material (2500., 0.74);
-      MicroMacro law;
-      law.youngs_modulus = 30e9;
-      law.poisson_ratio = 0.2;
-      links.create (p, 1.05, law);
-      if (strength)
-        links.set_strength (*strength);
+      MicroMacro micro_macro;
+      micro_macro.youngs_modulus = 30e9;
+      micro_macro.poisson_ratio = 0.2;
+      links.create (p, 1.05, micro_macro);
+      if (law.strength)
+        links.set_strength (*law.strength);
+      if (law.rate_effect)
+        links.set_rate_effect (*law.rate_effect);
+      if (law.rolling)
+        links.set_rolling_resistance (*law.rolling);
       dt = 0.3 * links.critical_time_step (p);
       for (std::size_t i = 0; i < p.size (); ++i)
         {
@@ -99,9 +114,9 @@ namespace
 
   /** Runs both codes side by side for @p steps and compares them at every step. */
   void
-  expect_batches_match_link_by_link (const std::optional<CohesiveStrength> &strength, const int steps)
+  expect_batches_match_link_by_link (const LinkLaw &law, const int steps)
   {
-    ShakenBlock batched (strength), reference (strength);
+    ShakenBlock batched (law), reference (law);
     std::size_t broken = 0;
     for (int n = 0; n < steps; ++n)
       {
@@ -113,13 +128,16 @@ namespace
         broken += batched.links.newly_broken ().size ();
       }
     expect_same_bits (batched.links.shear_force, reference.links.shear_force, "shear force");
+    expect_same_bits (batched.links.rolling_moment, reference.links.rolling_moment, "rolling moment");
+    EXPECT_EQ (batched.links.filtered_strain_rate, reference.links.filtered_strain_rate);
+    EXPECT_EQ (batched.links.strength_factor, reference.links.strength_factor);
     EXPECT_EQ (batched.links.max_opening, reference.links.max_opening);
     EXPECT_EQ (batched.links.normal_force, reference.links.normal_force);
     EXPECT_EQ (batched.p.n_intact_links, reference.p.n_intact_links);
     EXPECT_EQ (batched.links.fracture_energy (batched.p), reference.links.fracture_energy (reference.p));
     EXPECT_EQ (batched.links.slip_energy (), reference.links.slip_energy ());
     EXPECT_EQ (batched.links.elastic_energy (batched.p), reference.links.elastic_energy (reference.p));
-    if (strength)
+    if (law.strength)
       {
         // The run went through every branch of the law: elastic at first, then
         // softening, unloading on secants, sliding and breaking.
@@ -139,18 +157,82 @@ namespace
     return s;
   }
 
+  /** The largest strength factor of the links after @p steps of the shaken block. */
+  double
+  largest_strength_factor (const LinkLaw &law, const int steps)
+  {
+    ShakenBlock block (law);
+    for (int n = 0; n < steps; ++n)
+      block.step (true);
+    return *std::max_element (block.links.strength_factor.begin (), block.links.strength_factor.end ());
+  }
+
+  /** Links of the shaken block whose rolling moment sits on its cap after @p steps. */
+  std::size_t
+  links_on_the_rolling_cap (const LinkLaw &law, const int steps)
+  {
+    ShakenBlock block (law);
+    for (int n = 0; n < steps; ++n)
+      block.step (true);
+    const CohesiveLinks &links = block.links;
+    std::size_t n = 0;
+    for (std::size_t l = 0; l < links.size (); ++l)
+      {
+        const double cap = law.rolling->limit (links.normal_force[l], block.p.radius[links.first[l]],
+                                               block.p.radius[links.second[l]]);
+        n += cap > 0. && norm (links.rolling_moment[l]) > (1. - 1e-12) * cap;
+      }
+    return n;
+  }
+
+  /** The rate effect of MODEL §2.5, its filter fast enough to follow the block's shaking. */
+  StrainRateEffect
+  rate_effect ()
+  {
+    return StrainRateEffect{0.033, 1e7, 2.};
+  }
+
+  /** Rolling resistance with a low cap, so that rolling moments slide. */
+  RollingResistance
+  rolling_resistance ()
+  {
+    return RollingResistance{1., 0.05};
+  }
+
   TEST (CohesiveLinkBatches, LinearLinksBitForBit)
   {
-    expect_batches_match_link_by_link (std::nullopt, 100);
+    expect_batches_match_link_by_link ({}, 100);
   }
 
   TEST (CohesiveLinkBatches, NonlinearLawBitForBit)
   {
-    expect_batches_match_link_by_link (weak_concrete (false), 300);
+    expect_batches_match_link_by_link ({weak_concrete (false), {}, {}}, 300);
   }
 
   TEST (CohesiveLinkBatches, CohesionFollowingTheDamageBitForBit)
   {
-    expect_batches_match_link_by_link (weak_concrete (true), 300);
+    expect_batches_match_link_by_link ({weak_concrete (true), {}, {}}, 300);
+  }
+
+  TEST (CohesiveLinkBatches, StrainRateEffectBitForBit)
+  {
+    const LinkLaw law{weak_concrete (false), rate_effect (), {}};
+    // The links' rates raised their strengths: the factors are not all 1.
+    EXPECT_GT (largest_strength_factor (law, 300), 1.1);
+    expect_batches_match_link_by_link (law, 300);
+  }
+
+  TEST (CohesiveLinkBatches, RollingResistanceBitForBit)
+  {
+    expect_batches_match_link_by_link ({std::nullopt, {}, rolling_resistance ()}, 100);
+    const LinkLaw law{weak_concrete (false), {}, rolling_resistance ()};
+    // Rolling moments reached their cap and slid.
+    EXPECT_GT (links_on_the_rolling_cap (law, 300), 10u);
+    expect_batches_match_link_by_link (law, 300);
+  }
+
+  TEST (CohesiveLinkBatches, EveryOptionTogetherBitForBit)
+  {
+    expect_batches_match_link_by_link ({weak_concrete (true), rate_effect (), rolling_resistance ()}, 300);
   }
 } // namespace

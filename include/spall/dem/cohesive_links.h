@@ -142,9 +142,9 @@ namespace spall::dem
      */
     void add_forces (ParticleStore &particles, double dt_increment);
     /**
-     * The same, one link at a time: what add_forces() does with rolling resistance, a
-     * rate effect or dt_increment = 0, and otherwise the reference that its batches
-     * (add_forces_in_batches) match bit for bit, for tests and benchmarks.
+     * The same, one link at a time: what add_forces() does with dt_increment = 0, and
+     * otherwise the reference that its batches (add_forces_in_batches) match bit for
+     * bit, for tests and benchmarks.
      */
     void add_forces_link_by_link (ParticleStore &particles, double dt_increment);
 
@@ -222,13 +222,16 @@ namespace spall::dem
     /** One link of add_forces() under the nonlinear law (not a broken one). */
     void update_nonlinear_link (ParticleStore &particles, std::size_t l, double dt, double filter_weight);
     /**
-     * add_forces() over a step without rolling resistance or rate effect, in batches
-     * whose arithmetic runs in SIMD lanes (cohesive_link_batches.cc); the same forces,
-     * bit for bit, as add_forces_link_by_link().
+     * add_forces() over a step, in batches whose arithmetic runs in SIMD lanes
+     * (cohesive_link_batches.cc); the same forces, bit for bit, as
+     * add_forces_link_by_link().
      */
     void add_forces_in_batches (ParticleStore &particles, double dt);
-    /** Pass 3 of a batch: stores the new states, adds the forces, breaks links, in link order. */
-    void apply_batch (ParticleStore &particles, const LinkBatch &batch, double dt);
+    /**
+     * Pass 3 of a batch: stores the new states, adds the forces, breaks links, in link
+     * order; @p filter_weight is the rate filter's (0 without the rate effect).
+     */
+    void apply_batch (ParticleStore &particles, const LinkBatch &batch, double dt, double filter_weight);
     /** The law of link l: the scene's, with T and C0 scaled by its strength factor. */
     CohesiveStrength link_strength (std::size_t l) const;
     /** Updates the filtered strain rate and, while intact, the strength factor of link l. */

@@ -25,15 +25,21 @@ namespace spall::dem
      * included), (rate / 1e-6)^delta up to 1, then theta (rate / 1e-6)^(1/3) with
      * log10(theta) = 6 delta - 2 (the two branches meet at 1/s).
      */
+    double tensile_factor (const double rate) const { return tensile_factor (rate, high_rate_coefficient ()); }
+
+    /** theta of the branch above 1/s: 10^(6 delta - 2). */
+    double high_rate_coefficient () const { return std::pow (10., 6. * exponent - 2.); }
+
+    /** tensile_factor() with theta = @p high_rate_coefficient computed once for many links. */
     double
-    tensile_factor (const double rate) const
+    tensile_factor (const double rate, const double high_rate_coefficient) const
     {
       constexpr double quasi_static = 1e-6;
       if (rate <= quasi_static)
         return 1.;
       if (rate <= 1.)
         return std::pow (rate / quasi_static, exponent);
-      return std::pow (10., 6. * exponent - 2.) * std::cbrt (rate / quasi_static);
+      return high_rate_coefficient * std::cbrt (rate / quasi_static);
     }
 
     /** The factor on C0: the tensile one, capped. */
