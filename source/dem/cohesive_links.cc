@@ -9,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 
 namespace spall::dem
@@ -94,6 +95,27 @@ namespace spall::dem
       }
   }
 
+  void
+  CohesiveLinks::account_memory (base::MemoryAccount &m) const
+  {
+    m.add ("cohesive links/key", key);
+    m.add ("cohesive links/first", first);
+    m.add ("cohesive links/second", second);
+    m.add ("cohesive links/initial distance", initial_distance);
+    m.add ("cohesive links/normal stiffness", normal_stiffness);
+    m.add ("cohesive links/shear stiffness", shear_stiffness);
+    m.add ("cohesive links/normal force", normal_force);
+    m.add ("cohesive links/max opening", max_opening);
+    m.add ("cohesive links/strength factor", strength_factor);
+    m.add ("cohesive links/filtered strain rate", filtered_strain_rate);
+    m.add ("cohesive links/shear force", shear_force);
+    m.add ("cohesive links/previous normal", previous_normal);
+    m.add ("cohesive links/rolling moment", rolling_moment);
+    m.add ("cohesive links/state", state);
+    m.add ("cohesive links/weight", weight);
+    m.add ("cohesive links/broken now", broken_now);
+  }
+
   CohesiveLinks::Record
   CohesiveLinks::record (const std::size_t l) const
   {
@@ -112,9 +134,32 @@ namespace spall::dem
             weight.empty () ? 1. : weight[l]};
   }
 
+  template <typename Visit>
+  void
+  CohesiveLinks::for_each_record_array (Visit &&visit)
+  {
+    visit (key);
+    visit (initial_distance);
+    visit (normal_stiffness);
+    visit (shear_stiffness);
+    visit (normal_force);
+    visit (max_opening);
+    visit (strength_factor);
+    visit (filtered_strain_rate);
+    visit (shear_force);
+    visit (previous_normal);
+    visit (rolling_moment);
+    visit (state);
+  }
+
   void
   CohesiveLinks::append (const std::vector<Record> &records)
   {
+    // Exactly what the links need: growth by push_back would leave up to twice that.
+    const std::size_t n = key.size () + records.size ();
+    for_each_record_array ([n] (auto &array) { array.reserve (n); });
+    if (!weight.empty ())
+      weight.reserve (n);
     for (const Record &r : records)
       {
         key.push_back (r.key);
@@ -131,7 +176,10 @@ namespace spall::dem
         state.push_back (r.state);
         // Weights are kept only once one differs from 1 (a coupled scene).
         if (weight.empty () && r.weight != 1.)
-          weight.assign (key.size () - 1, 1.);
+          {
+            weight.reserve (n);
+            weight.assign (key.size () - 1, 1.);
+          }
         if (!weight.empty ())
           weight.push_back (r.weight);
       }
@@ -154,6 +202,8 @@ namespace spall::dem
                all.end ());
     std::vector<Record> kept;
     std::vector<std::uint32_t> new_first, new_second;
+    new_first.reserve (all.size ());
+    new_second.reserve (all.size ());
     for (const Record &r : all)
       {
         const auto a = local.find (r.key >> 32), b = local.find (r.key & 0xffffffffULL);
@@ -185,19 +235,9 @@ namespace spall::dem
   void
   CohesiveLinks::clear_records ()
   {
-    key.clear ();
-    initial_distance.clear ();
-    normal_stiffness.clear ();
-    shear_stiffness.clear ();
-    normal_force.clear ();
-    max_opening.clear ();
-    strength_factor.clear ();
-    filtered_strain_rate.clear ();
-    shear_force.clear ();
-    previous_normal.clear ();
-    rolling_moment.clear ();
-    state.clear ();
-    weight.clear ();
+    // Their memory too, so that append() can size them to the links it is given.
+    for_each_record_array ([] (auto &array) { array = std::decay_t<decltype (array)> (); });
+    weight = {};
   }
 
   void

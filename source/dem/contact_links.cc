@@ -227,6 +227,21 @@ namespace spall::dem
     return energy;
   }
 
+  void
+  ContactLinks::account_memory (base::MemoryAccount &m) const
+  {
+    m.add ("contacts/first", first);
+    m.add ("contacts/second", second);
+    m.add ("contacts/key", key);
+    m.add ("contacts/normal stiffness", normal_stiffness);
+    m.add ("contacts/normal force", normal_force);
+    m.add ("contacts/shear force", shear_force);
+    m.add ("contacts/previous normal", previous_normal);
+    m.add ("contacts/rolling moment", rolling_moment);
+    m.add ("contacts/active", active);
+    m.add ("contacts/new candidates", new_candidates);
+  }
+
   std::size_t
   ContactLinks::n_active (const ParticleStore &p) const
   {

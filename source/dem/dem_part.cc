@@ -169,6 +169,7 @@ namespace spall::dem
     skin = prm.get_double ("Verlet skin") * mean_radius;
     built_reach = ghost_reach ();
     ghosts.build (particles, built_reach);
+    particles.release_spare_capacity ();
     cohesive.create (particles, lambda, law);
     if (surface_correction.exponent != 0.)
       {

@@ -153,6 +153,36 @@ namespace spall::dem
   }
 
   void
+  DemPart::add_memory_account (io::JsonObject &memory, const double n_links) const
+  {
+    base::MemoryAccount account;
+    particles.account_memory (account);
+    cohesive.account_memory (account);
+    if (contacts)
+      contacts->account_memory (account);
+    ghosts.account_memory (account);
+    account.add ("part/positions at build", positions_at_build);
+    account.add ("part/previous velocity", previous_velocity);
+    account.add ("part/previous angular velocity", previous_angular_velocity);
+    account.add ("part/bonded keys", bonded_keys);
+    account.add ("part/surface factors", surface_factors);
+    std::vector<double> bytes;
+    for (const auto &entry : account.entries ())
+      bytes.push_back (entry.second);
+    parallel::sum_in_place (bytes); // every rank lists the same arrays in the same order
+    double total = 0.;
+    for (std::size_t k = 0; k < bytes.size (); ++k)
+      {
+        const std::string &name = account.entries ()[k].first;
+        const std::size_t slash = name.find ('/');
+        memory.child (name.substr (0, slash)).set (name.substr (slash + 1), bytes[k]);
+        total += bytes[k];
+      }
+    memory.set ("total", total);
+    memory.set ("bytes per cohesive link", n_links > 0. ? total / n_links : 0.);
+  }
+
+  void
   DemPart::add_summary (io::JsonObject &summary) const
   {
     const double n_links = static_cast<double> (parallel::sum (cohesive.n_counted (particles)));
@@ -186,6 +216,7 @@ namespace spall::dem
     io::JsonObject &kernels = s.child ("wall time per kernel");
     for (const char *phase : {"cohesive links", "contacts"})
       kernels.set (phase, parallel::max (kernel_time.seconds (phase)));
+    add_memory_account (s.child ("memory"), n_links);
     s.set ("interaction coefficient", lambda);
     s.set ("compactness for the mass correction", compactness);
     if (packing_report)

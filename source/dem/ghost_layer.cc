@@ -116,6 +116,20 @@ namespace spall::dem
       });
   }
 
+  void
+  GhostLayer::account_memory (base::MemoryAccount &m) const
+  {
+    // One entry each whatever the number of neighbours: the ranks' lists sum entry by entry.
+    double lists = static_cast<double> (neighbours.capacity () * sizeof (Neighbour)), buffers = 0.;
+    for (const Neighbour &n : neighbours)
+      lists += static_cast<double> (n.send.capacity () * sizeof (std::uint32_t));
+    for (const auto *all : {&send_buffers, &receive_buffers})
+      for (const std::vector<char> &buffer : *all)
+        buffers += static_cast<double> (buffer.capacity ());
+    m.add_bytes ("ghost layer/send lists", lists);
+    m.add_bytes ("ghost layer/buffers", buffers);
+  }
+
   std::size_t
   GhostLayer::n_sent () const
   {

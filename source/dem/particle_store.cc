@@ -80,26 +80,62 @@ namespace spall::dem
   }
 
   void
+  ParticleStore::account_memory (base::MemoryAccount &m) const
+  {
+    m.add ("DEs/global id", global_id);
+    m.add ("DEs/radius", radius);
+    m.add ("DEs/mass", mass);
+    m.add ("DEs/inertia", inertia);
+    m.add ("DEs/inverse mass", inv_mass);
+    m.add ("DEs/inverse inertia", inv_inertia);
+    m.add ("DEs/position", position);
+    m.add ("DEs/initial position", initial_position);
+    m.add ("DEs/velocity", velocity);
+    m.add ("DEs/angular velocity", angular_velocity);
+    m.add ("DEs/force", force);
+    m.add ("DEs/moment", moment);
+    m.add ("DEs/motion group", motion_group);
+    m.add ("DEs/initial links", n_initial_links);
+    m.add ("DEs/intact links", n_intact_links);
+    m.add ("DEs/reaction", reaction);
+    m.add ("DEs/reaction moment", reaction_moment);
+    m.add ("DEs/host cell", host_cell);
+  }
+
+  template <typename Visit>
+  void
+  ParticleStore::for_each_array (Visit &&visit)
+  {
+    visit (global_id);
+    visit (radius);
+    visit (mass);
+    visit (inertia);
+    visit (inv_mass);
+    visit (inv_inertia);
+    visit (position);
+    visit (initial_position);
+    visit (velocity);
+    visit (angular_velocity);
+    visit (force);
+    visit (moment);
+    visit (motion_group);
+    visit (n_initial_links);
+    visit (n_intact_links);
+    visit (reaction);
+    visit (reaction_moment);
+    visit (host_cell);
+  }
+
+  void
+  ParticleStore::release_spare_capacity ()
+  {
+    for_each_array ([] (auto &array) { array.shrink_to_fit (); });
+  }
+
+  void
   ParticleStore::resize_all (const std::size_t n)
   {
-    global_id.resize (n);
-    radius.resize (n);
-    mass.resize (n);
-    inertia.resize (n);
-    inv_mass.resize (n);
-    inv_inertia.resize (n);
-    position.resize (n);
-    initial_position.resize (n);
-    velocity.resize (n);
-    angular_velocity.resize (n);
-    force.resize (n);
-    moment.resize (n);
-    motion_group.resize (n);
-    n_initial_links.resize (n);
-    n_intact_links.resize (n);
-    reaction.resize (n);
-    reaction_moment.resize (n);
-    host_cell.resize (n);
+    for_each_array ([n] (auto &array) { array.resize (n); });
   }
 
   void

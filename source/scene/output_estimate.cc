@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -21,6 +22,19 @@ namespace spall::scene
     if (!(statm >> total_pages >> resident_pages))
       return 0.;
     return resident_pages * static_cast<double> (sysconf (_SC_PAGESIZE));
+  }
+
+  double
+  heap_in_use ()
+  {
+    const struct mallinfo2 heap = mallinfo2 ();
+    return static_cast<double> (heap.uordblks + heap.hblkhd);
+  }
+
+  void
+  return_freed_memory ()
+  {
+    malloc_trim (0);
   }
 
   double
@@ -88,6 +102,7 @@ namespace spall::scene
     e.history_bytes = history_now * rows; // the header counted as one more row: a bound
     e.total_bytes = e.frame_bytes * e.n_frames + e.history_bytes;
     e.resident_bytes = parallel::sum (resident_memory ());
+    e.heap_bytes = parallel::sum (heap_in_use ());
     return e;
   }
 

@@ -159,11 +159,15 @@ namespace spall::scene
         if (restart_from.empty ())
           {
             stepper->initialize ();
+            return_freed_memory ();
             report_output_estimate ();
             report_run_length ();
           }
         else
-          resume_from (restart_from);
+          {
+            resume_from (restart_from);
+            return_freed_memory ();
+          }
         rank_figures.end_setup (std::chrono::duration<double> (std::chrono::steady_clock::now () - created).count ());
         stepper->run ();
       }
@@ -384,6 +388,7 @@ namespace spall::scene
     MPI_Barrier (MPI_COMM_WORLD); // every rank's last frame is written
     output.set ("bytes before the summary", is_root ? directory_bytes (settings.directory) : 0.);
     output.set ("resident memory after set-up", estimate.resident_bytes);
+    output.set ("heap in use after set-up", estimate.heap_bytes);
     output.set ("peak resident memory of all ranks", peak_resident_bytes ());
     summary.set ("time", stepper->time ());
     summary.set ("dt", stepper->time_step ());

@@ -67,6 +67,32 @@ namespace
     EXPECT_GT (links.size (), 100u);
   }
 
+  TEST (CohesiveLinks, HoldTheMemoryTheirLinksNeedAndNoMore)
+  {
+    // [perf]: the per-link arrays sized to the links, not to where push_back's doubling
+    // left them; a scene without coupling keeps no weights.
+    std::mt19937_64 random (5);
+    std::uniform_real_distribution<double> unit (0., 1.);
+    ParticleStore p;
+    for (std::uint64_t k = 0; k < 3000; ++k)
+      p.add (k, {unit (random), unit (random), unit (random)}, 0.04);
+    CohesiveLinks links;
+    links.create (p, 1.4, MicroMacro ());
+    ASSERT_GT (links.size (), 1000u);
+    // key, first and second; l0, K_N, K_S, F_N, max opening, strength factor, filtered
+    // rate; shear force, previous normal, rolling moment; state.
+    const std::size_t per_link = 8 + 4 + 4 + 7 * 8 + 3 * 24 + sizeof (LinkState);
+    const auto link_bytes = [&links] {
+      spall::base::MemoryAccount account;
+      links.account_memory (account);
+      return account.total ();
+    };
+    EXPECT_EQ (link_bytes (), static_cast<double> (links.size () * per_link));
+    // Once more after the links are localized again, as after a redistribution.
+    links.localize (p, 1.);
+    EXPECT_EQ (link_bytes (), static_cast<double> (links.size () * per_link));
+  }
+
   TEST (MicroMacro, InversionReproducesPoissonRatioAndModulus)
   {
     MicroMacro law;

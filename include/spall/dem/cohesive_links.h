@@ -128,6 +128,8 @@ namespace spall::dem
     void localize (const ParticleStore &particles, double reach);
 
     std::size_t size () const { return first.size (); }
+    /** Adds the bytes of every per-link array, as "cohesive links/<array>". */
+    void account_memory (base::MemoryAccount &account) const;
 
     /** Checkpoint: every link held here and the slip work counted here. */
     void save (io::ArchiveWriter &out) const;
@@ -208,8 +210,11 @@ namespace spall::dem
     std::vector<double> weight;
 
   private:
-    /** Empties every per-link array but first and second. */
+    /** Empties every per-link array but first and second, and frees their memory. */
     void clear_records ();
+    /** Calls @p visit on every per-link array but first, second and weight (kept only when coupled). */
+    template <typename Visit>
+    void for_each_record_array (Visit &&visit);
     /**
      * The stored shear force carried into the current plane (returned in @p carried)
      * plus the increment of the step.

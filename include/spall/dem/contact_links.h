@@ -98,6 +98,8 @@ namespace spall::dem
                                std::vector<Vec3> &m) const;
 
     std::size_t n_candidates () const { return first.size (); }
+    /** Adds the bytes of every per-candidate array, as "contacts/<array>". */
+    void account_memory (base::MemoryAccount &account) const;
     /** Calls visit(first, second) with the local indices of the candidates. */
     template <typename Visitor>
     void visit_pairs (Visitor &&visit) const

@@ -191,6 +191,11 @@ namespace spall::dem
     template <typename Self, typename Archive>
     static void transfer_state (Self &self, Archive &archive);
 
+    /**
+     * The bytes of the part's arrays, summed over the ranks, per group and array, with
+     * their total and its share per cohesive link (@p n_links, all ranks).
+     */
+    void add_memory_account (io::JsonObject &memory, double n_links) const;
     io::PointsAndLines particle_grid (const std::vector<std::uint64_t> &fragment) const;
     io::PointsAndLines link_grid () const;
 

@@ -38,6 +38,9 @@ namespace spall::dem
     template <typename T>
     void update (std::vector<T> &values) const;
 
+    /** Adds the bytes of the send lists and of the message buffers, as "ghost layer/<what>". */
+    void account_memory (base::MemoryAccount &account) const;
+
     /** Number of ranks this one exchanges with, and doubles sent per refresh. */
     std::size_t n_neighbours () const { return neighbours.size (); }
     std::size_t n_sent () const;

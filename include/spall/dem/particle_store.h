@@ -1,5 +1,6 @@
 #pragma once
 
+#include <spall/base/memory_account.h>
 #include <spall/base/vec3.h>
 
 #include <cstdint>
@@ -21,7 +22,7 @@ namespace spall::dem
    */
   struct ParticleStore
   {
-    // Every per-DE array is listed in record(), append() and resize_all().
+    // Every per-DE array is listed in record(), append(), for_each_array() and account_memory().
     std::vector<std::uint64_t> global_id;
     std::vector<double> radius;
     std::vector<double> mass, inertia;
@@ -52,6 +53,10 @@ namespace spall::dem
 
     std::size_t size () const { return radius.size (); }
     std::size_t n_ghosts () const { return size () - n_owned; }
+    /** Adds the bytes of every per-DE array, as "DEs/<array>". */
+    void account_memory (base::MemoryAccount &account) const;
+    /** Frees what the arrays hold beyond their DEs (a packing adds DEs one by one). */
+    void release_spare_capacity ();
 
     /** Appends an owned DE at rest; mass and inertia are set by set_material(). */
     void add (std::uint64_t id, const Vec3 &x, double r);
@@ -91,5 +96,8 @@ namespace spall::dem
 
   private:
     void resize_all (std::size_t n);
+    /** Calls @p visit on every per-DE array. */
+    template <typename Visit>
+    void for_each_array (Visit &&visit);
   };
 } // namespace spall::dem

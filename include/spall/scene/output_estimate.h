@@ -12,8 +12,8 @@ namespace spall::scene
   struct OutputEstimate
   {
     double frame_bytes = 0., n_frames = 0., history_bytes = 0., total_bytes = 0.;
-    /** Resident memory of all ranks after set-up. */
-    double resident_bytes = 0.;
+    /** Resident memory of all ranks after set-up, and the heap's bytes in use then. */
+    double resident_bytes = 0., heap_bytes = 0.;
   };
 
   /**
@@ -26,6 +26,13 @@ namespace spall::scene
 
   /** The resident set of this process now, from /proc/self/statm (Linux); 0 if unknown. */
   double resident_memory ();
+  /** Bytes of the heap in use now (glibc's mallinfo2: blocks in the arenas and mapped). */
+  double heap_in_use ();
+  /**
+   * Hands the heap's free pages back to the system (malloc_trim): what the set-up's
+   * scratch (packing, link records, candidate lists) freed stays resident otherwise.
+   */
+  void return_freed_memory ();
   /** The peak resident memory of all ranks so far (getrusage's high-water mark, summed). Collective. */
   double peak_resident_bytes ();
 
