@@ -237,7 +237,7 @@ namespace spall::dem
   {
     // Their memory too, so that append() can size them to the links it is given.
     for_each_record_array ([] (auto &array) { array = std::decay_t<decltype (array)> (); });
-    weight = {};
+    weight = std::vector<double> (); // "= {}" would assign an empty list and keep the capacity
   }
 
   void
